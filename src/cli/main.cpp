@@ -1,0 +1,44 @@
+// vekta: the virtual ektacytometer. One binary, one subcommand per task (product.md).
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "cli/simulate.hpp"
+#include "io/errors.hpp"
+
+int main(int argc, char** argv) {
+  using namespace vekta;
+  CLI::App app{"vekta: a virtual ektacytometer (Spectral Boundary Element method)"};
+  app.require_subcommand(1);
+
+  cli::SimulateOptions sim;
+  CLI::App* simulate = app.add_subcommand("simulate", "Run one cell in one flow (a scene file)");
+  simulate->add_option("scene", sim.scene_path, "Scene file (TOML)")->required();
+  simulate->add_option("-o,--output", sim.output_path, "Results file (HDF5)");
+  simulate->add_flag("--json", sim.json, "Print a JSON summary on stdout");
+  simulate->add_flag("--quiet", sim.quiet, "No progress on stderr");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+
+  try {
+    if (*simulate) return cli::run_simulate(sim);
+  } catch (const InputError& e) {
+    std::cerr << "vekta: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const NumericalError& e) {
+    std::cerr << "vekta: " << e.what() << "\n";
+    return kExitNumerical;
+  } catch (const std::exception& e) {
+    std::cerr << "vekta: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return kExitOk;
+}

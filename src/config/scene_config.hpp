@@ -1,0 +1,64 @@
+#pragma once
+// The typed scene: one struct read from TOML and validated in one place (style.md §9).
+#include <array>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/units.hpp"
+#include "geometry/reference_shape.hpp"
+
+namespace vekta::config {
+
+enum class LawKind { skalak, neo_hookean, mooney_rivlin };
+enum class FlowKind { shear, extensional };
+
+LawKind law_kind_from_name(const std::string& name);
+FlowKind flow_kind_from_name(const std::string& name);
+std::string to_string(LawKind k);
+std::string to_string(FlowKind k);
+
+struct CellConfig {
+  geometry::ShapeKind shape = geometry::ShapeKind::biconcave;
+  LawKind law = LawKind::skalak;
+  double C = 1.0;                               // Skalak K/G_s, or Mooney-Rivlin Psi
+  double tilt_deg = 20.0;                       // initial inclination in the shear plane
+  std::array<double, 3> axes{2.0, 1.0, 0.5};    // ellipsoid semi-axes (a, b, c), in units l
+  units::ErythrocyteLength length_unit = units::ErythrocyteLength::R0;  // solver unit l
+};
+
+struct FlowConfig {
+  FlowKind type = FlowKind::shear;
+  double capillary_number = 1.5;   // Ca = mu G l / G_s
+  double viscosity_ratio = 0.1;    // lambda
+};
+
+struct MeshConfig {
+  int elements = 10;  // N_E: 6, 10 or 14
+  int points = 12;    // N_B: GLL points per direction
+};
+
+struct TimeConfig {
+  double t_end = 0.0;  // in units of 1/G
+};
+
+struct SceneConfig {
+  std::string source_path;  // the file it came from
+  std::string text;         // its verbatim text
+  CellConfig cell;
+  FlowConfig flow;
+  MeshConfig mesh;
+  TimeConfig time;
+};
+
+/// Reads and validates a scene; throws InputError (file, key, value) on any fault.
+SceneConfig load_scene(const std::string& path);
+/// Same, from TOML text (for tests); `label` stands for the file name in messages.
+SceneConfig parse_scene(const std::string& text, const std::string& label);
+
+/// The fully resolved configuration, every default filled in.
+nlohmann::json to_json(const SceneConfig& scene);
+
+/// The reference shape the scene describes, in the run's length unit.
+geometry::ReferenceShape reference_shape(const CellConfig& cell);
+
+}  // namespace vekta::config

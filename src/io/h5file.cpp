@@ -1,0 +1,146 @@
+#include "io/h5file.hpp"
+
+#include <stdexcept>
+
+namespace vekta::io {
+namespace {
+
+[[noreturn]] void h5_fail(const std::string& what, const std::string& path) {
+  throw std::runtime_error("HDF5: " + what + " (" + path + ")");
+}
+
+/// Property list that creates missing parent groups.
+hid_t intermediate_groups() {
+  const hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+  H5Pset_create_intermediate_group(lcpl, 1);
+  return lcpl;
+}
+
+hid_t string_type() {
+  const hid_t t = H5Tcopy(H5T_C_S1);
+  H5Tset_size(t, H5T_VARIABLE);
+  H5Tset_cset(t, H5T_CSET_UTF8);
+  return t;
+}
+
+}  // namespace
+
+H5File::H5File(const std::string& path, Mode mode) : path_(path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported through exceptions
+  switch (mode) {
+    case Mode::create: file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT); break;
+    case Mode::read_write: file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT); break;
+    case Mode::read_only: file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT); break;
+  }
+  if (file_ < 0) h5_fail("cannot open file", path);
+}
+
+H5File::~H5File() {
+  if (file_ >= 0) H5Fclose(file_);
+}
+
+bool H5File::exists(const std::string& object) const {
+  // Check each prefix: H5Lexists fails on a missing intermediate group.
+  size_t pos = 0;
+  while ((pos = object.find('/', pos + 1)) != std::string::npos)
+    if (H5Lexists(file_, object.substr(0, pos).c_str(), H5P_DEFAULT) <= 0) return false;
+  return H5Lexists(file_, object.c_str(), H5P_DEFAULT) > 0;
+}
+
+void H5File::write_string(const std::string& dataset, const std::string& value) {
+  const hid_t type = string_type();
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t lcpl = intermediate_groups();
+  const hid_t ds = H5Dcreate2(file_, dataset.c_str(), type, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
+  const char* ptr = value.c_str();
+  const herr_t st = ds < 0 ? -1 : H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &ptr);
+  if (ds >= 0) H5Dclose(ds);
+  H5Pclose(lcpl);
+  H5Sclose(space);
+  H5Tclose(type);
+  if (st < 0) h5_fail("cannot write string " + dataset, path_);
+}
+
+std::string H5File::read_string(const std::string& dataset) const {
+  const hid_t ds = H5Dopen2(file_, dataset.c_str(), H5P_DEFAULT);
+  if (ds < 0) h5_fail("no dataset " + dataset, path_);
+  const hid_t type = string_type();
+  char* ptr = nullptr;
+  const herr_t st = H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &ptr);
+  std::string out = (st >= 0 && ptr) ? std::string(ptr) : std::string();
+  if (ptr) H5free_memory(ptr);
+  H5Tclose(type);
+  H5Dclose(ds);
+  if (st < 0) h5_fail("cannot read string " + dataset, path_);
+  return out;
+}
+
+void H5File::write_doubles(const std::string& dataset, const double* data,
+                           const std::vector<hsize_t>& shape) {
+  const hid_t space = shape.empty()
+                          ? H5Screate(H5S_SCALAR)
+                          : H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr);
+  const hid_t lcpl = intermediate_groups();
+  const hid_t ds =
+      H5Dcreate2(file_, dataset.c_str(), H5T_IEEE_F64LE, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t st = ds < 0 ? -1 : H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  if (ds >= 0) H5Dclose(ds);
+  H5Pclose(lcpl);
+  H5Sclose(space);
+  if (st < 0) h5_fail("cannot write " + dataset, path_);
+}
+
+void H5File::write_scalar(const std::string& dataset, double value) {
+  write_doubles(dataset, &value, {});
+}
+
+std::vector<double> H5File::read_doubles(const std::string& dataset,
+                                         std::vector<hsize_t>* shape) const {
+  const hid_t ds = H5Dopen2(file_, dataset.c_str(), H5P_DEFAULT);
+  if (ds < 0) h5_fail("no dataset " + dataset, path_);
+  const hid_t space = H5Dget_space(ds);
+  const int rank = H5Sget_simple_extent_ndims(space);
+  std::vector<hsize_t> dims(static_cast<size_t>(std::max(rank, 0)));
+  if (rank > 0) H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+  hsize_t count = 1;
+  for (hsize_t d : dims) count *= d;
+  std::vector<double> out(count);
+  const herr_t st = H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data());
+  H5Sclose(space);
+  H5Dclose(ds);
+  if (st < 0) h5_fail("cannot read " + dataset, path_);
+  if (shape) *shape = dims;
+  return out;
+}
+
+void H5File::set_attribute(const std::string& object, const std::string& name,
+                           const std::string& value) {
+  if (H5Aexists_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT) > 0)
+    H5Adelete_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT);
+  const hid_t type = string_type();
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attr = H5Acreate_by_name(file_, object.c_str(), name.c_str(), type, space,
+                                       H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const char* ptr = value.c_str();
+  const herr_t st = attr < 0 ? -1 : H5Awrite(attr, type, &ptr);
+  if (attr >= 0) H5Aclose(attr);
+  H5Sclose(space);
+  H5Tclose(type);
+  if (st < 0) h5_fail("cannot write attribute " + name + " on " + object, path_);
+}
+
+std::string H5File::attribute(const std::string& object, const std::string& name) const {
+  const hid_t attr = H5Aopen_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
+  if (attr < 0) h5_fail("no attribute " + name + " on " + object, path_);
+  const hid_t type = string_type();
+  char* ptr = nullptr;
+  const herr_t st = H5Aread(attr, type, &ptr);
+  std::string out = (st >= 0 && ptr) ? std::string(ptr) : std::string();
+  if (ptr) H5free_memory(ptr);
+  H5Tclose(type);
+  H5Aclose(attr);
+  if (st < 0) h5_fail("cannot read attribute " + name, path_);
+  return out;
+}
+
+}  // namespace vekta::io

@@ -1,0 +1,42 @@
+#pragma once
+// A thin RAII layer over the HDF5 C library for vekta's results files (readable by h5py).
+#include <hdf5.h>
+
+#include <string>
+#include <vector>
+
+namespace vekta::io {
+
+class H5File {
+ public:
+  enum class Mode { create, read_write, read_only };
+  H5File(const std::string& path, Mode mode);
+  ~H5File();
+  H5File(const H5File&) = delete;
+  H5File& operator=(const H5File&) = delete;
+
+  const std::string& path() const { return path_; }
+  bool exists(const std::string& object) const;
+
+  /// A variable-length UTF-8 string dataset (h5py reads it as bytes or str).
+  void write_string(const std::string& dataset, const std::string& value);
+  std::string read_string(const std::string& dataset) const;
+  /// A double dataset of the given shape (row-major, C order, as h5py shows it).
+  void write_doubles(const std::string& dataset, const double* data,
+                     const std::vector<hsize_t>& shape);
+  void write_scalar(const std::string& dataset, double value);
+  std::vector<double> read_doubles(const std::string& dataset,
+                                   std::vector<hsize_t>* shape = nullptr) const;
+  /// String attribute on an object ("/" for the file).
+  void set_attribute(const std::string& object, const std::string& name,
+                     const std::string& value);
+  std::string attribute(const std::string& object, const std::string& name) const;
+
+  hid_t id() const { return file_; }
+
+ private:
+  std::string path_;
+  hid_t file_ = -1;
+};
+
+}  // namespace vekta::io

@@ -1,0 +1,68 @@
+#pragma once
+// Schema-checked reading of one TOML table: every key read is recorded, and finish() rejects
+// any key that was not, so a misspelt key is an error rather than silently ignored.
+#include <functional>
+#include <set>
+#include <string>
+#include <toml++/toml.h>
+#include <vector>
+
+#include "io/errors.hpp"
+
+namespace vekta::io {
+
+/// TOML text of a node, for error messages ("abc", 1.5, [1, 2]).
+std::string toml_value_text(const toml::node& node);
+
+class TableReader {
+ public:
+  /// `table` may be null (table absent): every key then takes its default.
+  TableReader(std::string file, std::string table_name, const toml::table* table);
+
+  double number(const std::string& key, double fallback, double lo, double hi);
+  /// A number that must be > lo (an open lower bound, e.g. a viscosity ratio > 0).
+  double positive(const std::string& key, double fallback, double hi = 1e300);
+  int integer(const std::string& key, int fallback, int lo, int hi);
+  bool boolean(const std::string& key, bool fallback);
+  std::string string(const std::string& key, const std::string& fallback);
+  /// A string parsed by `parse`, which throws std::invalid_argument with the expected values.
+  template <class T>
+  T choice(const std::string& key, T fallback, const std::function<T(const std::string&)>& parse);
+  std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback,
+                              double lo, double hi);
+  /// Sub-table `key`, or null if absent; an error if present but not a table.
+  const toml::table* subtable(const std::string& key);
+  bool has(const std::string& key) const;
+
+  /// Throws InputError for the first key that no getter asked for.
+  void finish() const;
+
+  [[noreturn]] void fail(const std::string& key, const std::string& value,
+                         const std::string& problem) const;
+  std::string qualified(const std::string& key) const;
+
+ private:
+  const toml::node* find(const std::string& key);
+  std::string file_, name_;
+  const toml::table* table_;
+  std::set<std::string> read_;
+};
+
+template <class T>
+T TableReader::choice(const std::string& key, T fallback,
+                      const std::function<T(const std::string&)>& parse) {
+  const toml::node* node = find(key);
+  if (!node) return fallback;
+  const auto* s = node->as_string();
+  if (!s) fail(key, toml_value_text(*node), "expected a string");
+  try {
+    return parse(s->get());
+  } catch (const std::invalid_argument& e) {
+    fail(key, toml_value_text(*node), e.what());
+  }
+}
+
+/// Parse a TOML document from `path`; a syntax error is an InputError naming line and column.
+toml::table parse_toml_file(const std::string& path, std::string* text_out);
+
+}  // namespace vekta::io

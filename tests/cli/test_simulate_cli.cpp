@@ -1,0 +1,130 @@
+// Runs the real `vekta` binary on scene files, as a user would.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <sys/wait.h>
+
+#include "io/h5file.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RunResult {
+  int exit_code;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class SimulateCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("vekta_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p;
+  }
+
+  RunResult run(const std::string& args) {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string cmd = std::string(VEKTA_BINARY) + " " + args + " >" + out.string() +
+                            " 2>" + err.string() + " </dev/null";
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  }
+
+  fs::path dir_;
+};
+
+const char* kScene = R"([cell]
+shape = "biconcave"
+law = "skalak"
+C = 1.0
+tilt_deg = 20.0
+[flow]
+type = "shear"
+capillary_number = 1.5
+viscosity_ratio = 0.1
+[mesh]
+elements = 10
+points = 12
+[time]
+t_end = 0.0
+)";
+
+}  // namespace
+
+TEST_F(SimulateCli, StaticErythrocyteGivesJsonSummaryAndHdf5) {
+  const fs::path scene = write("rbc.toml", kScene);
+  const fs::path h5 = dir_ / "rbc.h5";
+  const RunResult r = run("simulate " + scene.string() + " -o " + h5.string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "complete");
+  const auto& init = j["initial"];
+  for (const char* key : {"area", "volume", "L", "W", "S", "D", "D_xy", "phi_deg"})
+    ASSERT_TRUE(init.contains(key)) << key;
+  EXPECT_EQ(init["length_unit"], "R0");
+  // Rest cell in R0 units: L/R0 = 1 (rim radius), S/R0 ≈ 0.36 (numerics.md §1), tilt 20°.
+  EXPECT_NEAR(init["L"].get<double>(), 1.11, 0.01);
+  EXPECT_NEAR(init["S"].get<double>(), 0.36, 0.01);
+  EXPECT_NEAR(init["phi_deg"].get<double>(), 20.0, 1e-6);
+  EXPECT_NEAR(init["area"].get<double>(), 134.0897 / (3.91 * 3.91), 1e-4);
+  EXPECT_NEAR(init["volume"].get<double>(), 94.0911 / std::pow(3.91, 3), 1e-4);
+
+  vekta::io::H5File f(h5.string(), vekta::io::H5File::Mode::read_only);
+  EXPECT_EQ(f.attribute("/", "status"), "complete");
+  EXPECT_EQ(f.read_string("/scene/text"), kScene);
+  EXPECT_FALSE(f.read_string("/scene/resolved").empty());
+  std::vector<hsize_t> shape;
+  const std::vector<double> nodes = f.read_doubles("/mesh/reference_nodes", &shape);
+  EXPECT_EQ(shape, (std::vector<hsize_t>{10, 12, 12, 3}));
+  EXPECT_EQ(nodes.size(), 10u * 12u * 12u * 3u);
+  EXPECT_NEAR(f.read_doubles("/diagnostics/initial/D_xy")[0], init["D_xy"].get<double>(), 1e-15);
+  EXPECT_NEAR(f.read_doubles("/units/a_eq_um")[0], 2.82154, 1e-5);
+}
+
+TEST_F(SimulateCli, BadScenesExitWithCodeTwoNamingTheKey) {
+  struct Bad {
+    std::string from, to, key;
+  };
+  const std::vector<Bad> cases = {
+      {"points = 12", "points = 12\nfoo = 1", "[mesh] foo"},
+      {"capillary_number = 1.5", "capillary_number = \"fast\"", "[flow] capillary_number"},
+      {"viscosity_ratio = 0.1", "viscosity_ratio = -2.0", "[flow] viscosity_ratio"},
+      {"\"biconcave\"", "\"cube\"", "[cell] shape"},
+      {"elements = 10", "elements = 7", "[mesh] elements"},
+  };
+  for (const Bad& b : cases) {
+    std::string text = kScene;
+    text.replace(text.find(b.from), b.from.size(), b.to);
+    const fs::path scene = write("bad.toml", text);
+    const RunResult r = run("simulate " + scene.string() + " -o " + (dir_ / "x.h5").string());
+    EXPECT_EQ(r.exit_code, 2) << b.key;
+    EXPECT_NE(r.err.find(b.key), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(scene.string()), std::string::npos) << r.err;
+  }
+}
+
+TEST_F(SimulateCli, MissingFileExitsWithCodeTwo) {
+  const RunResult r = run("simulate " + (dir_ / "nope.toml").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("nope.toml"), std::string::npos);
+}
