@@ -17,6 +17,12 @@ option(VEKTA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 
+# Layers above the engine are built first so that the command line can link them.
+foreach(layer render instrument)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
 add_subdirectory(src)
 
 if(VEKTA_BUILD_TESTS)

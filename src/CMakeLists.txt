@@ -1,21 +1,8 @@
-# libvekta: the engine. Layers: spectral -> geometry -> analysis -> config/io -> cli.
-add_library(vekta_core
-  core/units.cpp
-  spectral/quadrature.cpp
-  spectral/lagrange.cpp
-  geometry/topology.cpp
-  geometry/surface_mesh.cpp
-  geometry/surface_geometry.cpp
-  geometry/surface_quadrature.cpp
-  geometry/reference_shape.cpp
-  geometry/build.cpp
-  geometry/integrals.cpp
-  analysis/equivalent_ellipsoid.cpp
-  analysis/shape_diagnostics.cpp
-  config/scene_config.cpp
-  io/toml_reader.cpp
-  io/h5file.cpp
-)
+# libvekta_core: the engine. Layers: spectral -> geometry -> mechanics, stokes -> dynamics,
+# analysis -> config/io. Every .cpp below src/ except cli/ belongs to it.
+file(GLOB_RECURSE VEKTA_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER VEKTA_CORE_SOURCES EXCLUDE REGEX "/src/cli/")
+add_library(vekta_core ${VEKTA_CORE_SOURCES})
 target_include_directories(vekta_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Threads are vekta's to use (over BIE targets and sweep cases); Eigen stays serial inside.
 target_compile_definitions(vekta_core PUBLIC EIGEN_DONT_PARALLELIZE)
@@ -25,8 +12,16 @@ target_link_libraries(vekta_core
          Boost::headers ${HDF5_C_LIBRARIES}
   PRIVATE vekta_options)
 
-add_library(vekta_cli cli/simulate.cpp)
+# The command line: every .cpp in cli/ but main.cpp, plus the layers above the engine.
+file(GLOB VEKTA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+list(FILTER VEKTA_CLI_SOURCES EXCLUDE REGEX "/main\\.cpp$")
+add_library(vekta_cli ${VEKTA_CLI_SOURCES})
 target_link_libraries(vekta_cli PUBLIC vekta_core CLI11::CLI11 PRIVATE vekta_options)
+foreach(layer vekta_render vekta_instrument)
+  if(TARGET ${layer})
+    target_link_libraries(vekta_cli PUBLIC ${layer})
+  endif()
+endforeach()
 
 add_executable(vekta cli/main.cpp)
 target_link_libraries(vekta PRIVATE vekta_cli vekta_options)
