@@ -48,6 +48,14 @@ int run_simulate(const SimulateOptions& opt) {
   h5.write_doubles("/mesh/reference_nodes", x.data(),
                    {static_cast<hsize_t>(mesh.n_elements()), static_cast<hsize_t>(mesh.n_b()),
                     static_cast<hsize_t>(mesh.n_b()), 3});
+  h5.write_scalar("/mesh/n_elements", mesh.n_elements());
+  h5.write_scalar("/mesh/n_b", mesh.n_b());
+  h5.write_scalar("/mesh/length_to_R0", scales.to_R0());
+  const double t0 = 0.0;
+  h5.write_doubles("/frames/t", &t0, {1});
+  h5.write_doubles("/frames/x", x.data(),
+                   {1, static_cast<hsize_t>(mesh.n_elements()), static_cast<hsize_t>(mesh.n_b()),
+                    static_cast<hsize_t>(mesh.n_b()), 3});
   write_diagnostics(h5, "/diagnostics/initial", initial);
   h5.write_scalar("/units/a_eq_um", scales.a_eq_um);
   h5.write_scalar("/units/R0_um", scales.R0_um);
