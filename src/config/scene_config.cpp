@@ -31,6 +31,30 @@ std::string to_string(LawKind k) {
 
 std::string to_string(FlowKind k) { return k == FlowKind::shear ? "shear" : "extensional"; }
 
+PrestressMode prestress_mode_from_name(const std::string& name) {
+  if (name == "off") return PrestressMode::off;
+  if (name == "fixed") return PrestressMode::fixed;
+  if (name == "adaptive") return PrestressMode::adaptive;
+  throw std::invalid_argument("expected off, fixed or adaptive");
+}
+
+std::string to_string(PrestressMode m) {
+  switch (m) {
+    case PrestressMode::off: return "off";
+    case PrestressMode::fixed: return "fixed";
+    case PrestressMode::adaptive: return "adaptive";
+  }
+  return "?";
+}
+
+TimeScheme time_scheme_from_name(const std::string& name) {
+  if (name == "rk4") return TimeScheme::rk4;
+  if (name == "adaptive") return TimeScheme::adaptive;
+  throw std::invalid_argument("expected rk4 or adaptive");
+}
+
+std::string to_string(TimeScheme s) { return s == TimeScheme::rk4 ? "rk4" : "adaptive"; }
+
 namespace {
 
 CellConfig read_cell(io::TableReader r) {
@@ -58,6 +82,16 @@ FlowConfig read_flow(io::TableReader r) {
   f.type = r.choice<FlowKind>("type", f.type, flow_kind_from_name);
   f.capillary_number = r.number("capillary_number", f.capillary_number, 0.0, 1e4);
   f.viscosity_ratio = r.positive("viscosity_ratio", f.viscosity_ratio, 1e4);
+  if (r.has("ca_schedule")) {
+    const std::vector<double> flat = r.flat_pairs("ca_schedule", 0.0, 1e6);
+    for (size_t k = 0; k + 1 < flat.size(); k += 2) f.ca_schedule.emplace_back(flat[k], flat[k + 1]);
+    if (f.ca_schedule.front().first != 0.0)
+      r.fail("ca_schedule", "", "the first step must be at t = 0");
+    for (size_t k = 1; k < f.ca_schedule.size(); ++k)
+      if (f.ca_schedule[k].first <= f.ca_schedule[k - 1].first)
+        r.fail("ca_schedule", "", "step times must increase");
+    f.capillary_number = f.ca_schedule.front().second;
+  }
   r.finish();
   return f;
 }
@@ -75,8 +109,45 @@ MeshConfig read_mesh(io::TableReader r) {
 TimeConfig read_time(io::TableReader r) {
   TimeConfig t;
   t.t_end = r.number("t_end", t.t_end, 0.0, 1e6);
+  t.scheme = r.choice<TimeScheme>("scheme", t.scheme, time_scheme_from_name);
+  t.dt = r.positive("dt", t.dt, 1.0);
+  t.tolerance = r.positive("tolerance", t.tolerance, 1.0);
+  t.stability = r.positive("stability", t.stability, 100.0);
   r.finish();
   return t;
+}
+
+PrestressConfig read_prestress(io::TableReader r, geometry::ShapeKind shape) {
+  PrestressConfig p;
+  p.mode = geometry::is_erythrocyte(shape) ? PrestressMode::adaptive : PrestressMode::off;
+  p.mode = r.choice<PrestressMode>("mode", p.mode, prestress_mode_from_name);
+  p.alpha = r.number("alpha", p.alpha, -0.5, 1.0);
+  r.finish();
+  return p;
+}
+
+SolverConfig read_solver(io::TableReader r) {
+  SolverConfig s;
+  s.gmres_tolerance = r.number("gmres_tolerance", s.gmres_tolerance, 1e-15, 1e-2);
+  s.smoothing = r.boolean("smoothing", s.smoothing);
+  r.finish();
+  return s;
+}
+
+OutputConfig read_output(io::TableReader r) {
+  OutputConfig o;
+  o.frame_interval = r.positive("frame_interval", o.frame_interval, 1e6);
+  o.checkpoint_interval = r.positive("checkpoint_interval", o.checkpoint_interval, 1e6);
+  r.finish();
+  return o;
+}
+
+MonitorConfig read_monitor(io::TableReader r) {
+  MonitorConfig m;
+  m.volume_drift = r.positive("volume_drift", m.volume_drift, 1.0);
+  m.area_drift = r.positive("area_drift", m.area_drift, 10.0);
+  r.finish();
+  return m;
 }
 
 SceneConfig read_scene(const toml::table& root, const std::string& label) {
@@ -87,6 +158,11 @@ SceneConfig read_scene(const toml::table& root, const std::string& label) {
   s.flow = read_flow(io::TableReader(label, "flow", top.subtable("flow")));
   s.mesh = read_mesh(io::TableReader(label, "mesh", top.subtable("mesh")));
   s.time = read_time(io::TableReader(label, "time", top.subtable("time")));
+  s.prestress =
+      read_prestress(io::TableReader(label, "prestress", top.subtable("prestress")), s.cell.shape);
+  s.solver = read_solver(io::TableReader(label, "solver", top.subtable("solver")));
+  s.output = read_output(io::TableReader(label, "output", top.subtable("output")));
+  s.monitor = read_monitor(io::TableReader(label, "monitor", top.subtable("monitor")));
   top.finish();
   return s;
 }
@@ -127,9 +203,17 @@ nlohmann::json to_json(const SceneConfig& s) {
                {"length_unit", units::to_string(s.cell.length_unit)}};
   j["flow"] = {{"type", to_string(s.flow.type)},
                {"capillary_number", s.flow.capillary_number},
-               {"viscosity_ratio", s.flow.viscosity_ratio}};
+               {"viscosity_ratio", s.flow.viscosity_ratio},
+               {"ca_schedule", s.flow.ca_schedule}};
   j["mesh"] = {{"elements", s.mesh.elements}, {"points", s.mesh.points}};
-  j["time"] = {{"t_end", s.time.t_end}};
+  j["time"] = {{"t_end", s.time.t_end},   {"scheme", to_string(s.time.scheme)},
+               {"dt", s.time.dt},         {"tolerance", s.time.tolerance},
+               {"stability", s.time.stability}};
+  j["prestress"] = {{"mode", to_string(s.prestress.mode)}, {"alpha", s.prestress.alpha}};
+  j["solver"] = {{"gmres_tolerance", s.solver.gmres_tolerance}, {"smoothing", s.solver.smoothing}};
+  j["output"] = {{"frame_interval", s.output.frame_interval},
+                 {"checkpoint_interval", s.output.checkpoint_interval}};
+  j["monitor"] = {{"volume_drift", s.monitor.volume_drift}, {"area_drift", s.monitor.area_drift}};
   return j;
 }
 

@@ -3,6 +3,8 @@
 #include <array>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/units.hpp"
 #include "geometry/reference_shape.hpp"
@@ -30,6 +32,17 @@ struct FlowConfig {
   FlowKind type = FlowKind::shear;
   double capillary_number = 1.5;   // Ca = mu G l / G_s
   double viscosity_ratio = 0.1;    // lambda
+  /// Optional schedule of (t, Ca) steps; empty: Ca is constant. The first step is at t = 0.
+  std::vector<std::pair<double, double>> ca_schedule;
+};
+
+enum class PrestressMode { off, fixed, adaptive };
+PrestressMode prestress_mode_from_name(const std::string& name);
+std::string to_string(PrestressMode m);
+
+struct PrestressConfig {
+  PrestressMode mode = PrestressMode::off;  // default: adaptive for erythrocytes, off otherwise
+  double alpha = 0.0;                       // the fixed value, or the controller's start
 };
 
 struct MeshConfig {
@@ -37,8 +50,31 @@ struct MeshConfig {
   int points = 12;    // N_B: GLL points per direction
 };
 
+enum class TimeScheme { rk4, adaptive };
+TimeScheme time_scheme_from_name(const std::string& name);
+std::string to_string(TimeScheme s);
+
 struct TimeConfig {
-  double t_end = 0.0;  // in units of 1/G
+  double t_end = 0.0;         // in units of 1/G
+  TimeScheme scheme = TimeScheme::rk4;
+  double dt = 5e-4;           // RK4 step; the adaptive scheme's first step
+  double tolerance = 1e-6;    // adaptive: local error per step, max-norm, in units of l
+  double stability = 0.5;     // adaptive: dt <= stability * Ca * dx_min (dissertation eq. 3.6)
+};
+
+struct SolverConfig {
+  double gmres_tolerance = 1e-9;
+  bool smoothing = true;      // geometry and load smoothing (dissertation §3.3)
+};
+
+struct OutputConfig {
+  double frame_interval = 0.5;       // shape frames every this much time
+  double checkpoint_interval = 1.0;  // checkpoints every this much time
+};
+
+struct MonitorConfig {
+  double volume_drift = 0.02;  // fail when |V/V0 - 1| exceeds this
+  double area_drift = 0.10;    // with adaptive prestress: fail when |A/A0 - 1| exceeds this
 };
 
 struct SceneConfig {
@@ -48,6 +84,10 @@ struct SceneConfig {
   FlowConfig flow;
   MeshConfig mesh;
   TimeConfig time;
+  PrestressConfig prestress;
+  SolverConfig solver;
+  OutputConfig output;
+  MonitorConfig monitor;
 };
 
 /// Reads and validates a scene; throws InputError (file, key, value) on any fault.

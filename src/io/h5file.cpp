@@ -1,5 +1,6 @@
 #include "io/h5file.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace vekta::io {
@@ -112,6 +113,98 @@ std::vector<double> H5File::read_doubles(const std::string& dataset,
   if (shape) *shape = dims;
   return out;
 }
+
+void H5File::append_row(const std::string& dataset, const double* row,
+                        const std::vector<hsize_t>& row_shape) {
+  std::vector<hsize_t> dims{0};
+  dims.insert(dims.end(), row_shape.begin(), row_shape.end());
+  const int rank = static_cast<int>(dims.size());
+  hid_t ds;
+  if (!exists(dataset)) {
+    std::vector<hsize_t> maxdims = dims, chunk = dims;
+    maxdims[0] = H5S_UNLIMITED;
+    hsize_t row_size = 1;
+    for (hsize_t d : row_shape) row_size *= d;
+    chunk[0] = std::max<hsize_t>(1, std::min<hsize_t>(256, 65536 / std::max<hsize_t>(1, row_size)));
+    const hid_t space = H5Screate_simple(rank, dims.data(), maxdims.data());
+    const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(dcpl, rank, chunk.data());
+    const hid_t lcpl = intermediate_groups();
+    ds = H5Dcreate2(file_, dataset.c_str(), H5T_IEEE_F64LE, space, lcpl, dcpl, H5P_DEFAULT);
+    H5Pclose(lcpl);
+    H5Pclose(dcpl);
+    H5Sclose(space);
+  } else {
+    ds = H5Dopen2(file_, dataset.c_str(), H5P_DEFAULT);
+  }
+  if (ds < 0) h5_fail("cannot open extendible dataset " + dataset, path_);
+  hid_t space = H5Dget_space(ds);
+  std::vector<hsize_t> cur(static_cast<size_t>(rank));
+  H5Sget_simple_extent_dims(space, cur.data(), nullptr);
+  H5Sclose(space);
+  std::vector<hsize_t> grown = cur, start(static_cast<size_t>(rank), 0), count = cur;
+  grown[0] = cur[0] + 1;
+  start[0] = cur[0];
+  count[0] = 1;
+  herr_t st = H5Dset_extent(ds, grown.data());
+  space = H5Dget_space(ds);
+  st = st < 0 ? st : H5Sselect_hyperslab(space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+  const hid_t mem = H5Screate_simple(rank, count.data(), nullptr);
+  st = st < 0 ? st : H5Dwrite(ds, H5T_NATIVE_DOUBLE, mem, space, H5P_DEFAULT, row);
+  H5Sclose(mem);
+  H5Sclose(space);
+  H5Dclose(ds);
+  if (st < 0) h5_fail("cannot append to " + dataset, path_);
+}
+
+hsize_t H5File::rows(const std::string& dataset) const {
+  if (!exists(dataset)) return 0;
+  const hid_t ds = H5Dopen2(file_, dataset.c_str(), H5P_DEFAULT);
+  const hid_t space = H5Dget_space(ds);
+  const int rank = H5Sget_simple_extent_ndims(space);
+  std::vector<hsize_t> dims(static_cast<size_t>(std::max(rank, 1)), 0);
+  if (rank > 0) H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+  H5Sclose(space);
+  H5Dclose(ds);
+  return rank > 0 ? dims[0] : 1;
+}
+
+void H5File::truncate_rows(const std::string& dataset, hsize_t n) {
+  const hid_t ds = H5Dopen2(file_, dataset.c_str(), H5P_DEFAULT);
+  if (ds < 0) h5_fail("no dataset " + dataset, path_);
+  const hid_t space = H5Dget_space(ds);
+  const int rank = H5Sget_simple_extent_ndims(space);
+  std::vector<hsize_t> dims(static_cast<size_t>(rank));
+  H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+  H5Sclose(space);
+  dims[0] = std::min(dims[0], n);
+  const herr_t st = H5Dset_extent(ds, dims.data());
+  H5Dclose(ds);
+  if (st < 0) h5_fail("cannot truncate " + dataset, path_);
+}
+
+void H5File::replace_doubles(const std::string& dataset, const double* data,
+                             const std::vector<hsize_t>& shape) {
+  if (exists(dataset)) {
+    const hid_t ds = H5Dopen2(file_, dataset.c_str(), H5P_DEFAULT);
+    const hid_t space = H5Dget_space(ds);
+    const int rank = H5Sget_simple_extent_ndims(space);
+    std::vector<hsize_t> dims(static_cast<size_t>(std::max(rank, 0)));
+    if (rank > 0) H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+    H5Sclose(space);
+    if (dims == shape) {  // same shape: overwrite in place, no file growth
+      const herr_t st = H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+      H5Dclose(ds);
+      if (st < 0) h5_fail("cannot write " + dataset, path_);
+      return;
+    }
+    H5Dclose(ds);
+    H5Ldelete(file_, dataset.c_str(), H5P_DEFAULT);
+  }
+  write_doubles(dataset, data, shape);
+}
+
+void H5File::flush() { H5Fflush(file_, H5F_SCOPE_GLOBAL); }
 
 void H5File::set_attribute(const std::string& object, const std::string& name,
                            const std::string& value) {

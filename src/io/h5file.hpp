@@ -27,6 +27,19 @@ class H5File {
   void write_scalar(const std::string& dataset, double value);
   std::vector<double> read_doubles(const std::string& dataset,
                                    std::vector<hsize_t>* shape = nullptr) const;
+  /// Append one row of shape `row_shape` to an extendible dataset (created on first use,
+  /// chunked, unlimited first dimension): the dataset has shape (rows, row_shape...).
+  void append_row(const std::string& dataset, const double* row,
+                  const std::vector<hsize_t>& row_shape = {});
+  /// Number of rows of an extendible dataset (0 if absent).
+  hsize_t rows(const std::string& dataset) const;
+  /// Shrink an extendible dataset to its first `n` rows (used when resuming a run).
+  void truncate_rows(const std::string& dataset, hsize_t n);
+  /// Replace (or create) a fixed-shape double dataset.
+  void replace_doubles(const std::string& dataset, const double* data,
+                       const std::vector<hsize_t>& shape);
+  void flush();
+
   /// String attribute on an object ("/" for the file).
   void set_attribute(const std::string& object, const std::string& name,
                      const std::string& value);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace vekta::io {
@@ -109,6 +110,25 @@ std::vector<double> TableReader::numbers(const std::string& key,
       fail(key, toml_value_text(*node), os.str());
     }
     out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<double> TableReader::flat_pairs(const std::string& key, double lo, double hi) {
+  const toml::node* node = find(key);
+  if (!node) return {};
+  const auto* arr = node->as_array();
+  if (!arr || arr->empty()) fail(key, toml_value_text(*node), "expected an array of [a, b] pairs");
+  std::vector<double> out;
+  for (const toml::node& el : *arr) {
+    const auto* pair = el.as_array();
+    if (!pair || pair->size() != 2) fail(key, toml_value_text(el), "expected a pair [a, b]");
+    for (const toml::node& v : *pair) {
+      const std::optional<double> d = v.value<double>();
+      if (!d || !std::isfinite(*d) || *d < lo || *d > hi)
+        fail(key, toml_value_text(el), "expected numbers in range");
+      out.push_back(*d);
+    }
   }
   return out;
 }

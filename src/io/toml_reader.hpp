@@ -30,6 +30,8 @@ class TableReader {
   T choice(const std::string& key, T fallback, const std::function<T(const std::string&)>& parse);
   std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback,
                               double lo, double hi);
+  /// An array of [a, b] number pairs, flattened: [[0, 1.5], [10, 1.75]] -> {0, 1.5, 10, 1.75}.
+  std::vector<double> flat_pairs(const std::string& key, double lo, double hi);
   /// Sub-table `key`, or null if absent; an error if present but not a table.
   const toml::table* subtable(const std::string& key);
   bool has(const std::string& key) const;
