@@ -1,0 +1,42 @@
+#pragma once
+// Membrane load of an elastic capsule: Δf = -∇s·τ (dissertation eqs. 2.5-2.6 without bending;
+// numerics.md §3), with the membrane laws, reference geometry and smoothing of this layer.
+#include <Eigen/Core>
+
+#include "geometry/surface_mesh.hpp"
+#include "mechanics/membrane_law.hpp"
+#include "mechanics/reference_geometry.hpp"
+#include "mechanics/smoother.hpp"
+#include "mechanics/stretch.hpp"
+
+namespace vekta::mechanics {
+
+/// Membrane state at every node, layout of SurfaceMesh.
+struct MembraneState {
+  Eigen::Matrix3Xd load;           // Δf, traction in units of G_s/l, shape [3, N]
+  Eigen::VectorXd tension_min;     // min(tau_1, tau_2), units of G_s, shape [N]
+  Eigen::VectorXd tension_max;     // max(tau_1, tau_2), units of G_s, shape [N]
+  Eigen::VectorXd stretch1;        // larger principal stretch, after prestress, shape [N]
+  Eigen::VectorXd stretch2;        // smaller principal stretch, after prestress, shape [N]
+  Eigen::VectorXd area_dilation;   // J_s = l1 l2 against the reference, without prestress, [N]
+};
+
+/// Δf = -∇s·τ at the nodes of `x` (shape [3, N]). Prestress `alpha` multiplies both principal
+/// stretches by (1 + alpha) (dissertation §6.2, after Lac et al.). The divergence uses the
+/// conservative identity ∇s·τ = (1/√a) ∂_a (√a τ^{ab} t_b) = (1/√a) ∂_a (√a τ·t^a)
+/// (numerics.md §3), one spectral differentiation per direction, element by element: the load
+/// is not averaged at coincident nodes (Smoother::smooth_load does that).
+MembraneState compute_membrane_state(const geometry::SurfaceMesh& mesh,
+                                     const ReferenceGeometry& ref, const Eigen::Matrix3Xd& x,
+                                     const MembraneLaw& law, double alpha);
+
+/// Extreme principal tension over the surface and where it occurs.
+struct TensionExtreme {
+  double value;              // units of G_s
+  int node;                  // column in the mesh layout
+  Eigen::Vector3d position;  // node position, units of l
+};
+TensionExtreme tension_minimum(const MembraneState& s, const Eigen::Matrix3Xd& x);
+TensionExtreme tension_maximum(const MembraneState& s, const Eigen::Matrix3Xd& x);
+
+}  // namespace vekta::mechanics
