@@ -52,3 +52,54 @@ inline constexpr double kRigidLoad = 2e-10;
 inline constexpr double kMembraneEquilibrium = 1e-8;
 
 }  // namespace vekta::tol
+
+namespace vekta::tol {
+
+/// Zeros of P_n^{(2,2)} from the Golub-Welsch eigenproblem, n <= 21: residual relative to
+/// max |C_n^{(5/2)}|, a few ulps times the derivative's condition.
+inline constexpr double kJacobiZeros = 1e-12;
+/// The Hermite-like operator against eq. 3.10 and on polynomials of degree N_B - 1, N_B <= 25:
+/// an LU solve of the N_B x N_B collocation system, round-off amplified by the GLL derivative.
+inline constexpr double kHermiteOperator = 1e-11;
+
+}  // namespace vekta::tol
+
+namespace vekta::tol {
+
+/// Both Hermite passes with compatible data (derivatives of one polynomial), N_B = 12.
+inline constexpr double kHermitePasses = 1e-12;
+/// Coincident positions after smoothing: the same operations on identical data, round-off.
+inline constexpr double kSmoothedPosition = 1e-14;
+/// Normals at element corners after smoothing: all corner tangents come from one averaged A;
+/// measured <= 2e-13 for N_B >= 10, 1.6e-10 on the smooth shape at N_B = 8.
+inline constexpr double kSmoothedCornerNormal = 1e-9;
+/// Edge-normal mismatch of a smooth shape, before / after: measured 2.9x (N_E=10, N_B=16) to 30x.
+inline constexpr double kSmoothNormalReduction = 2.0;
+/// Second application / first application of the smoothing on a smooth shape: measured < 0.3.
+inline constexpr double kSmoothSecondChangeRatio = 3.0;
+/// Change of a smooth shape by smoothing at N_B = 12: the truncation level; measured 6e-9..9e-9.
+inline constexpr double kSmoothChangeNB12 = 3e-8;
+/// Its decay with N_B (8..16), decades per point: measured 0.70 on N_E = 6, 10, 14.
+inline constexpr double kSmoothChangeRate = 0.5;
+/// Relative change of a smooth membrane load by load smoothing at N_B = 12 (truncation level):
+/// measured 1.3e-5..1.7e-5, the size of the unsmoothed load's own coincident mismatch.
+inline constexpr double kSmoothLoadChangeNB12 = 1e-4;
+
+}  // namespace vekta::tol
+
+// --- Stokes boundary integral solver (tests/stokes) -------------------------------------------
+namespace vekta::tol {
+/// Regular GL quadrature (M = 16, N_E = 6, N_B = 12 sphere) of ∮T·n and ∮S about an interior
+/// point: smooth integrands, converged to round-off times the kernel size.
+inline constexpr double kStokesKernelQuadrature = 1e-9;
+/// Rigid translation and rotation of a sphere (N_E = 10, N_B = 10), relative to max |u|:
+/// the double-layer identity for rigid motion holds to the Duffy/near-field quadrature error.
+inline constexpr double kStokesRigidMotion = 1e-5;
+/// Single-layer identities on the sphere (uniform normal load, rigid-sphere traction), N_E = 10,
+/// N_B = 10, relative to the velocity scale of the load: bounded by the singular quadrature.
+inline constexpr double kStokesSingleLayer = 1e-4;
+/// Eshelby surface velocity of a spherical drop in a linear flow, N_E = 10, N_B = 10.
+inline constexpr double kStokesEshelby = 1e-4;
+/// Rigid motion of the (2,1,0.5) ellipsoid, N_E = 10, N_B = 12 (curvature up to 8 at the tips).
+inline constexpr double kStokesEllipsoidRigid = 1e-4;
+}  // namespace vekta::tol

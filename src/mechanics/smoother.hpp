@@ -18,6 +18,11 @@ class Smoother {
   /// Eqs. 3.7-3.11: average coincident positions; average A = t_a ⊗ T^a over coincident nodes;
   /// edge tangents (t_a)_new = A_new T_a; Hermite-like pass along ξ on every η-line, then along
   /// η on every ξ-line. `x`: node positions, shape [3, N], smoothed in place.
+  /// Measured limitation (tests/mechanics/test_smoothing.cpp): positions and corner normals
+  /// become continuous to round-off, but along edges that are ξ-edges of an element the
+  /// η-pass re-interpolates the imposed ∂x/∂ξ with the corner twist ∂_ξ(∂x/∂η)_new, which is
+  /// incompatible with ∂_η(∂x/∂ξ)_new unless the averaged A is a gradient; an O(mismatch)
+  /// normal jump remains there (the passes are exact for compatible data).
   void smooth_geometry(const ReferenceGeometry& ref, Eigen::Matrix3Xd& x) const;
 
   /// Eqs. 3.12-3.13 on the load Δf (shape [3, N], in place) of the surface `x` (shape [3, N]):
