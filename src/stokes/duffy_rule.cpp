@@ -1,0 +1,72 @@
+#include "stokes/duffy_rule.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "spectral/quadrature.hpp"
+
+namespace vekta::stokes {
+
+namespace {
+
+/// Points t in [0,1] along side AB and weights dt, clustered about the foot of the
+/// perpendicular from c by the sinh map δ = h sinh μ (Johnston & Elliott 2005): the Duffy
+/// integrand of a 1/r kernel behaves like h / sqrt(δ² + h²) along the side, with h the
+/// distance from c to the side, and is constant in μ.
+void side_points(const Eigen::Vector2d& c, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                 const spectral::Rule1D& gt, std::vector<double>& t, std::vector<double>& wt) {
+  const Eigen::Vector2d ab = b - a;
+  const double len = ab.norm();
+  const double foot = std::clamp((c - a).dot(ab) / len, 0.0, len);
+  const double h = std::abs((c - a)(0) * ab(1) - (c - a)(1) * ab(0)) / len;
+  for (const double sign : {-1.0, 1.0}) {  // the pieces before and after the foot
+    const double reach = sign < 0 ? foot : len - foot;
+    if (reach < 1e-14 * len) continue;
+    const double mu_max = std::asinh(reach / h);
+    for (Eigen::Index k = 0; k < gt.nodes.size(); ++k) {
+      const double mu = 0.5 * mu_max * (gt.nodes(k) + 1.0);
+      const double delta = h * std::sinh(mu);
+      t.push_back((foot + sign * delta) / len);
+      wt.push_back(0.5 * mu_max * gt.weights(k) * h * std::cosh(mu) / len);
+    }
+  }
+}
+
+}  // namespace
+
+Rule2D duffy_rule(double xi_c, double eta_c, int n_radial, int n_angular, double grading) {
+  const spectral::Rule1D gs = spectral::gauss_legendre(n_radial);
+  const spectral::Rule1D gt = spectral::gauss_legendre(n_angular);
+  const Eigen::Vector2d c(xi_c, eta_c);
+  const Eigen::Vector2d corner[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  std::vector<double> xi, eta, w;
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector2d a = corner[k], b = corner[(k + 1) % 4];
+    const Eigen::Vector2d ca = a - c, ab = b - a;
+    const double area = 0.5 * std::abs(ca(0) * ab(1) - ca(1) * ab(0));
+    if (area < 1e-12) continue;  // c lies on this side: degenerate triangle
+    std::vector<double> ts, wts;
+    side_points(c, a, b, gt, ts, wts);
+    for (size_t it = 0; it < ts.size(); ++it) {
+      const Eigen::Vector2d edge_point = a + ts[it] * ab;
+      for (int is = 0; is < n_radial; ++is) {
+        const double s = 0.5 * (gs.nodes(is) + 1.0);
+        const double sigma = std::pow(s, grading);
+        const Eigen::Vector2d p = c + sigma * (edge_point - c);
+        // (1/2) maps the [-1,1] GL weight in s to [0,1]; 2|cAB| g s^{2g-1} is the Jacobian.
+        const double jac = 2.0 * area * grading * std::pow(s, 2.0 * grading - 1.0);
+        xi.push_back(p(0));
+        eta.push_back(p(1));
+        w.push_back(0.5 * gs.weights(is) * wts[it] * jac);
+      }
+    }
+  }
+  Rule2D r;
+  r.xi = Eigen::Map<Eigen::VectorXd>(xi.data(), static_cast<Eigen::Index>(xi.size()));
+  r.eta = Eigen::Map<Eigen::VectorXd>(eta.data(), static_cast<Eigen::Index>(eta.size()));
+  r.w = Eigen::Map<Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size()));
+  return r;
+}
+
+}  // namespace vekta::stokes

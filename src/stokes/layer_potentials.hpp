@@ -1,0 +1,95 @@
+#pragma once
+// Single- and double-layer Stokes potentials on a closed spectral surface, evaluated at every
+// basis node (GLL collocation). For a target x0 (node t) and element e, the integral over e is
+//   - a Duffy rule about the node c of e nearest to x0 if |x0 - x_c| < near_distance h_e
+//     (c is x0 itself, or a coincident copy, when x0 lies on e: the singular self element);
+//   - the regular Gauss-Legendre rule otherwise (the far field, an N-body sum).
+// The Duffy rules depend only on the node c within its element, so their interpolation weights
+// are precomputed once per (N_B, rule) and applied per geometry as one dense product.
+//
+// Layouts: surface fields [k, N] as SurfaceMesh; point clouds are row-major [3, P] so that
+// each component is contiguous (structure of arrays).
+#include <Eigen/Core>
+#include <vector>
+
+#include "geometry/surface_mesh.hpp"
+#include "geometry/surface_quadrature.hpp"
+#include "stokes/kernels.hpp"
+#include "stokes/options.hpp"
+
+namespace vekta::stokes {
+
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// The parametric rules and their interpolation weights: fixed for a (mesh, options) pair.
+class QuadratureTables {
+ public:
+  QuadratureTables(const geometry::SurfaceMesh& mesh, const BieOptions& options);
+
+  const geometry::SurfaceMesh& mesh() const { return *mesh_; }
+  const BieOptions& options() const { return options_; }
+  const geometry::SurfaceQuadrature& regular() const { return regular_; }
+  int regular_per_element() const { return regular_.points_per_direction() * regular_.points_per_direction(); }
+
+  /// Rows [duffy_offset(c), duffy_offset(c+1)) of the Duffy tables belong to the rule about
+  /// node c = i + N_B j of an element.
+  Eigen::Index duffy_offset(int c) const { return offset_[static_cast<size_t>(c)]; }
+  Eigen::Index duffy_rows() const { return offset_.back(); }
+  /// Field values at every Duffy point of every element: [k, N] -> row-major [k, N_E R];
+  /// point r of element e is column e R + r.
+  RowMatrix at_duffy_points(const Eigen::MatrixXd& table, const Eigen::MatrixXd& field) const;
+
+  const Eigen::MatrixXd& duffy_interp() const { return interp_; }  // [R, N_B^2]
+  const Eigen::VectorXd& duffy_weights() const { return weight_; }  // [R]
+
+ private:
+  const geometry::SurfaceMesh* mesh_;
+  BieOptions options_;
+  geometry::SurfaceQuadrature regular_;
+  std::vector<Eigen::Index> offset_;
+  Eigen::MatrixXd interp_;
+  Eigen::VectorXd weight_;
+};
+
+/// One Duffy-integrated (element, centre node) pair of a target.
+struct NearPair {
+  int element;
+  int centre;  // node index i + N_B j within the element
+};
+
+/// The layer potentials of one surface geometry x (node positions, shape [3, N]).
+class LayerPotentials {
+ public:
+  LayerPotentials(const QuadratureTables& tables, const Eigen::Matrix3Xd& x);
+
+  /// ∮ S(x, x0) · f(x) dS(x) at every node x0; f shape [3, N] -> [3, N].
+  Eigen::Matrix3Xd single_layer(const Eigen::Matrix3Xd& f) const;
+  /// PV∮ u(x) · T(x, x0) · n(x) dS(x) at every node, by u(x) - u(x0) subtraction and
+  /// PV∮ T·n dS = -4π I; u shape [3, N] -> [3, N].
+  Eigen::Matrix3Xd double_layer(const Eigen::Matrix3Xd& u) const;
+
+  /// The Duffy pairs of target t (diagnostics and tests).
+  std::vector<NearPair> near_pairs(int t) const;
+  /// Surface area by the regular rule.
+  double area() const { return wq_.sum(); }
+
+ private:
+  void classify_targets();
+  Eigen::Vector3d far_stokeslet(int t, const RowMatrix& g) const;
+  Eigen::Vector3d far_stresslet(int t, const RowMatrix& u, const Eigen::Vector3d& u0) const;
+
+  const QuadratureTables* tables_;
+  const Eigen::Matrix3Xd* x_;
+  int n_elements_, per_element_;
+  Eigen::Index duffy_rows_;
+  RowMatrix xq_, mq_;   // regular points: position and n dS, [3, N_E M^2]
+  Eigen::VectorXd wq_;  // regular dS, [N_E M^2]
+  RowMatrix xd_, md_;   // Duffy points: position and n dS, [3, N_E R]
+  Eigen::VectorXd wd_;  // Duffy dS, [N_E R]
+  Eigen::Matrix3Xd centroid_;  // element centroids, [3, N_E]
+  Eigen::VectorXd radius_, size_;  // max node distance from centroid; sqrt(area), [N_E]
+  std::vector<int> pair_begin_;    // [N + 1]
+  std::vector<NearPair> pairs_;    // sorted by element within a target
+};
+
+}  // namespace vekta::stokes

@@ -1,0 +1,24 @@
+#pragma once
+// Quadrature and solver parameters of the boundary integral solver. The defaults are the
+// ones the tests in tests/stokes were run with (see docs/performance.md for accuracy vs cost).
+
+namespace vekta::stokes {
+
+struct BieOptions {
+  /// Gauss-Legendre points per direction per element for regular (far) integration;
+  /// 0 means N_B of the mesh.
+  int far_order = 0;
+  /// Duffy rule about the self / nearest node: GL points along the ray and across each
+  /// triangle (duffy_rule.hpp).
+  int singular_radial = 10, singular_angular = 6;
+  /// Radial grading exponent g of the Duffy rule (σ = s^g): 2 resolves neighbours across an edge.
+  double singular_grading = 2.0;
+  /// An element whose nearest node lies within near_distance * sqrt(element area) of the target
+  /// is integrated with the Duffy rule about that node instead of the regular rule.
+  double near_distance = 0.6;
+  double gmres_tolerance = 1e-10;
+  int gmres_restart = 40;
+  int gmres_max_iterations = 300;
+};
+
+}  // namespace vekta::stokes
