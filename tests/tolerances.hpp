@@ -106,3 +106,9 @@ inline constexpr double kStokesEshelby = 1e-4;
 /// Rigid motion of the (2,1,0.5) ellipsoid, N_E = 10, N_B = 12 (curvature up to 8 at the tips).
 inline constexpr double kStokesEllipsoidRigid = 1e-4;
 }  // namespace vekta::tol
+namespace vekta::tol {
+/// Fitted exponential decay (decades per unit N_B, N_B = 4..9) of the Eshelby error at λ = 5:
+/// set below the measured rates (see tests/stokes/test_bie_convergence.cpp output) so that a
+/// loss of spectral accuracy (e.g. algebraic singular quadrature) fails.
+inline constexpr double kStokesDecayRate = 0.5;
+}  // namespace vekta::tol
