@@ -4,6 +4,7 @@
 
 #include "cli/simulate.hpp"
 #include "io/errors.hpp"
+#include "render/render_command.hpp"
 
 int main(int argc, char** argv) {
   using namespace vekta;
@@ -16,6 +17,9 @@ int main(int argc, char** argv) {
   simulate->add_option("-o,--output", sim.output_path, "Results file (HDF5)");
   simulate->add_flag("--json", sim.json, "Print a JSON summary on stdout");
   simulate->add_flag("--quiet", sim.quiet, "No progress on stderr");
+
+  render::RenderOptions rend;
+  CLI::App* render_cmd = render::add_render_subcommand(app, rend);
 
   try {
     app.parse(argc, argv);
@@ -30,6 +34,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*simulate) return cli::run_simulate(sim);
+    if (*render_cmd) return render::run_render(rend);
   } catch (const InputError& e) {
     std::cerr << "vekta: error: " << e.what() << "\n";
     return kExitBadInput;
