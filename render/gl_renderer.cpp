@@ -40,8 +40,8 @@ void main() {
   // Texel centres of the 256-entry table sit at (k + 0.5) / 256.
   vec3 c = u_use_map == 1
       ? texture1D(u_map, (0.5 + 255.0 * clamp(v_value, 0.0, 1.0)) / 256.0).rgb : u_base;
+  // The surface is closed: back faces show only at silhouettes and keep the outward normal.
   vec3 n = normalize(v_normal);
-  if (!gl_FrontFacing) n = -n;
   if (u_shading == 0) {
     vec3 v = u_ortho == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-v_pos);
     vec3 key = normalize(vec3(-0.45, 0.55, 0.70));

@@ -33,9 +33,10 @@ void draw_colorbar(Image& image, const Font& font, const ValueRange& range,
     image.fill_rect(where.x + where.w, y, where.w / 4, b, ink);
     font.draw(image, where.x + 1.4 * where.w, y + 0.35 * px, format_number(values[k]), px, ink);
   }
+  // Title left-aligned with the bar, shifted left only as far as the image edge requires.
   const double tw = font.width(title, px);
-  font.draw(image, std::max(2.0, where.x + 0.5 * where.w - 0.5 * tw), where.y - 0.9 * px, title,
-            px, ink);
+  const double tx = std::min<double>(where.x - 0.5 * where.w, image.width() - tw - 4.0);
+  font.draw(image, std::max(2.0, tx), where.y - 0.9 * px, title, px, ink);
 }
 
 double nice_length(double limit) {
