@@ -13,12 +13,16 @@ option(VEKTA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(VEKTA_NATIVE "Tune for the build machine (-march=native)" ON)
 option(VEKTA_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(VEKTA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(VEKTA_BUILD_RENDER "Build the OSMesa renderer (render/)" ON)
 
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 
 # Layers above the engine are built first so that the command line can link them.
 foreach(layer render instrument)
+  if(layer STREQUAL "render" AND NOT VEKTA_BUILD_RENDER)
+    continue()
+  endif()
   if(EXISTS ${PROJECT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

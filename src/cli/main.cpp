@@ -1,10 +1,20 @@
 // vekta: the virtual ektacytometer. One binary, one subcommand per task (product.md).
 #include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
 #include <iostream>
 
 #include "cli/simulate.hpp"
 #include "io/errors.hpp"
+#ifdef VEKTA_HAVE_RENDER
 #include "render/render_command.hpp"
+#endif
+
+namespace {
+// SIGINT asks a running simulation to checkpoint and stop (exit 130); the only process state.
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_sigint(int) { g_interrupted.store(true); }
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace vekta;
@@ -13,13 +23,18 @@ int main(int argc, char** argv) {
 
   cli::SimulateOptions sim;
   CLI::App* simulate = app.add_subcommand("simulate", "Run one cell in one flow (a scene file)");
-  simulate->add_option("scene", sim.scene_path, "Scene file (TOML)")->required();
+  simulate->add_option("scene", sim.scene_path, "Scene file (TOML)");
+  simulate->add_option("--resume", sim.resume_path, "Continue the run in this results file");
+  sim.interrupted = &g_interrupted;
+  std::signal(SIGINT, on_sigint);
   simulate->add_option("-o,--output", sim.output_path, "Results file (HDF5)");
   simulate->add_flag("--json", sim.json, "Print a JSON summary on stdout");
   simulate->add_flag("--quiet", sim.quiet, "No progress on stderr");
 
+#ifdef VEKTA_HAVE_RENDER
   render::RenderOptions rend;
   CLI::App* render_cmd = render::add_render_subcommand(app, rend);
+#endif
 
   try {
     app.parse(argc, argv);
@@ -34,7 +49,9 @@ int main(int argc, char** argv) {
 
   try {
     if (*simulate) return cli::run_simulate(sim);
+#ifdef VEKTA_HAVE_RENDER
     if (*render_cmd) return render::run_render(rend);
+#endif
   } catch (const InputError& e) {
     std::cerr << "vekta: error: " << e.what() << "\n";
     return kExitBadInput;

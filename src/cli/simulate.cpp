@@ -4,6 +4,7 @@
 
 #include "analysis/shape_diagnostics.hpp"
 #include "config/scene_config.hpp"
+#include "dynamics/simulation.hpp"
 #include "geometry/build.hpp"
 #include "io/errors.hpp"
 #include "io/h5file.hpp"
@@ -23,15 +24,9 @@ void write_diagnostics(io::H5File& h5, const std::string& group,
   for (const auto& [k, v] : j.items()) h5.write_scalar(group + "/" + k, v.get<double>());
 }
 
-}  // namespace
 
-int run_simulate(const SimulateOptions& opt) {
-  const config::SceneConfig scene = config::load_scene(opt.scene_path);
-  if (scene.time.t_end > 0.0)
-    throw InputError(opt.scene_path, "[time] t_end", std::to_string(scene.time.t_end),
-                     "time evolution is not available in this build; only t_end = 0 "
-                     "(a static scene) can be run");
-
+/// A static scene (t_end = 0): geometry and diagnostics only.
+int run_static(const config::SceneConfig& scene, const SimulateOptions& opt) {
   const geometry::SurfaceMesh mesh(geometry::Topology::with_elements(scene.mesh.elements),
                                    scene.mesh.points);
   const geometry::ReferenceShape shape = config::reference_shape(scene.cell);
@@ -86,6 +81,71 @@ int run_simulate(const SimulateOptions& opt) {
               << "  wrote " << opt.output_path << "\n";
   }
   return kExitOk;
+}
+
+nlohmann::json record_json(const dynamics::StepRecord& r, const std::string& unit) {
+  return {{"area", r.area}, {"volume", r.volume}, {"L", r.L},   {"W", r.W},
+          {"S", r.S},       {"D", r.D},           {"D_xy", r.D_xy}, {"phi_deg", r.phi_deg},
+          {"length_unit", unit}, {"t", r.t}, {"tau_min", r.tau_min}, {"tau_max", r.tau_max},
+          {"alpha", r.alpha}, {"area_error", r.area_error}, {"volume_error", r.volume_error}};
+}
+
+/// A time-dependent scene: the SBE dynamics, with checkpoints.
+int run_dynamic(const config::SceneConfig& scene, const SimulateOptions& opt, bool resume) {
+  dynamics::Simulation sim(scene);
+  dynamics::RunOptions ro;
+  ro.output_path = resume ? opt.resume_path : opt.output_path;
+  ro.resume = resume;
+  ro.quiet = opt.quiet || opt.json;
+  ro.interrupted = opt.interrupted;
+  const dynamics::RunOutcome out = sim.run(ro);
+  const std::string unit = report_unit(scene.cell);
+  nlohmann::json summary;
+  summary["status"] = out.status;
+  summary["output"] = ro.output_path;
+  summary["initial"] = record_json(out.initial, unit);
+  summary["initial"].erase("t");
+  summary["final"] = record_json(out.final, unit);
+  summary["steps"] = out.steps;
+  summary["wall_seconds"] = out.wall_seconds;
+  summary["mesh"] = {{"elements", sim.mesh().n_elements()}, {"points", sim.mesh().n_b()}};
+  if (!out.failure.empty()) summary["failure"] = out.failure;
+  if (opt.json) std::cout << summary.dump(2) << "\n";
+  if (out.status == "failed") {
+    std::cerr << "vekta: " << out.failure << "\n  results up to t = " << out.final.t
+              << " are kept in " << ro.output_path << " (marked incomplete)\n";
+    return kExitNumerical;
+  }
+  if (out.status == "interrupted") {
+    std::cerr << "vekta: interrupted at t = " << out.final.t << "; resume with: vekta simulate --resume "
+              << ro.output_path << "\n";
+    return kExitInterrupted;
+  }
+  if (!opt.json && !opt.quiet)
+    std::cout << "vekta simulate: t = " << out.final.t << " in " << out.steps << " steps, "
+              << out.wall_seconds << " s; D = " << out.final.D << ", D_xy = " << out.final.D_xy
+              << "; wrote " << ro.output_path << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+int run_simulate(const SimulateOptions& opt) {
+  if (!opt.resume_path.empty()) {
+    std::string text;
+    {
+      io::H5File h5(opt.resume_path, io::H5File::Mode::read_only);
+      if (!h5.exists("/checkpoint/scalars"))
+        throw InputError(opt.resume_path, "/checkpoint", "", "no checkpoint to resume from");
+      text = h5.read_string("/scene/text");
+    }
+    return run_dynamic(config::parse_scene(text, opt.resume_path + ":/scene/text"), opt, true);
+  }
+  if (opt.scene_path.empty())
+    throw InputError("(command line)", "scene", "", "a scene file or --resume RUN.h5 is required");
+  const config::SceneConfig scene = config::load_scene(opt.scene_path);
+  if (scene.time.t_end == 0.0) return run_static(scene, opt);
+  return run_dynamic(scene, opt, false);
 }
 
 }  // namespace vekta::cli

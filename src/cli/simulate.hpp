@@ -1,4 +1,5 @@
 #pragma once
+#include <atomic>
 #include <string>
 
 namespace vekta::cli {
@@ -6,11 +7,13 @@ namespace vekta::cli {
 struct SimulateOptions {
   std::string scene_path;
   std::string output_path = "run.h5";
+  std::string resume_path;  // continue the run in this file (its scene is read from it)
   bool json = false;
   bool quiet = false;
+  const std::atomic<bool>* interrupted = nullptr;
 };
 
-/// `vekta simulate`: returns the process exit code; throws InputError / NumericalError.
+/// `vekta simulate`: returns the process exit code; throws InputError on bad input.
 int run_simulate(const SimulateOptions& opt);
 
 }  // namespace vekta::cli

@@ -17,7 +17,8 @@ LawKind law_kind_from_name(const std::string& name) {
 FlowKind flow_kind_from_name(const std::string& name) {
   if (name == "shear") return FlowKind::shear;
   if (name == "extensional") return FlowKind::extensional;
-  throw std::invalid_argument("expected shear or extensional");
+  if (name == "quiescent") return FlowKind::quiescent;
+  throw std::invalid_argument("expected shear, extensional or quiescent");
 }
 
 std::string to_string(LawKind k) {
@@ -29,7 +30,14 @@ std::string to_string(LawKind k) {
   return "?";
 }
 
-std::string to_string(FlowKind k) { return k == FlowKind::shear ? "shear" : "extensional"; }
+std::string to_string(FlowKind k) {
+  switch (k) {
+    case FlowKind::shear: return "shear";
+    case FlowKind::extensional: return "extensional";
+    case FlowKind::quiescent: return "quiescent";
+  }
+  return "?";
+}
 
 PrestressMode prestress_mode_from_name(const std::string& name) {
   if (name == "off") return PrestressMode::off;

@@ -12,7 +12,7 @@
 namespace vekta::config {
 
 enum class LawKind { skalak, neo_hookean, mooney_rivlin };
-enum class FlowKind { shear, extensional };
+enum class FlowKind { shear, extensional, quiescent };
 
 LawKind law_kind_from_name(const std::string& name);
 FlowKind flow_kind_from_name(const std::string& name);

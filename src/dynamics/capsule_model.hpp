@@ -1,0 +1,58 @@
+#pragma once
+// The right-hand side of dx/dt = u: membrane load from the shape, then the Stokes BIE.
+// One evaluation reads as the method: compute_tensions(); smooth_load(); solve_bie().
+#include <Eigen/Core>
+#include <memory>
+
+#include "dynamics/flows.hpp"
+#include "geometry/surface_mesh.hpp"
+#include "mechanics/membrane.hpp"
+#include "stokes/bie_solver.hpp"
+
+namespace vekta::dynamics {
+
+struct ModelParameters {
+  mechanics::MembraneLaw law;
+  double viscosity_ratio;
+  Eigen::Matrix3d flow_gradient;
+  CaSchedule capillary_number;
+  bool smoothing = true;
+  stokes::BieOptions bie;
+};
+
+class CapsuleModel {
+ public:
+  CapsuleModel(const geometry::SurfaceMesh& mesh, const Eigen::Matrix3Xd& x_ref,
+               ModelParameters params);
+
+  struct Evaluation {
+    Eigen::Matrix3Xd u;                  // interface velocity, shape [3, N]
+    mechanics::MembraneState membrane;   // load and tensions at the nodes
+    stokes::BieResult bie;               // solver report (u is moved out)
+  };
+  /// The interface velocity for shape x at time t with prestress alpha; `guess` warm-starts
+  /// GMRES. Throws NumericalError if GMRES does not converge.
+  Evaluation evaluate(double t, const Eigen::Matrix3Xd& x, double alpha,
+                      const Eigen::Matrix3Xd* guess) const;
+  /// Geometry smoothing after a step from x_old to x (dissertation eqs. 3.7-3.11), applied
+  /// to the step's increment: x = x_old + S(x - x_old). S is linear in x (positions,
+  /// tangents A·T_a and the Hermite interpolation all are), so this equals the dissertation's
+  /// S(x) whenever x_old is already smooth (S x_old = x_old). It is not for a spectral shape:
+  /// the interpolated sphere at N_B = 6 has S x - x ~ 2e-6 at every application (5e-11 at
+  /// N_B = 12; measured, docs/validation.md), which smoothing the whole shape adds every step,
+  /// an error that grows like 1/Δt. No-op when smoothing is off.
+  void smooth_geometry(const Eigen::Matrix3Xd& x_old, Eigen::Matrix3Xd& x) const;
+
+  const geometry::SurfaceMesh& mesh() const { return mesh_; }
+  const ModelParameters& parameters() const { return params_; }
+  const mechanics::ReferenceGeometry& reference() const { return ref_; }
+
+ private:
+  const geometry::SurfaceMesh& mesh_;
+  ModelParameters params_;
+  mechanics::ReferenceGeometry ref_;
+  mechanics::Smoother smoother_;
+  stokes::BoundaryIntegralSolver bie_;
+};
+
+}  // namespace vekta::dynamics

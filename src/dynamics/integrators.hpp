@@ -1,0 +1,43 @@
+#pragma once
+// Explicit Runge-Kutta steps for dx/dt = u(t, x) (dissertation eq. 1.7), on node fields [3, N].
+#include <Eigen/Core>
+#include <functional>
+
+namespace vekta::dynamics {
+
+/// The interface velocity at time t for positions x; may throw NumericalError.
+using VelocityFn = std::function<Eigen::Matrix3Xd(double t, const Eigen::Matrix3Xd& x)>;
+
+/// Classical RK4 (4 velocity solves per step).
+Eigen::Matrix3Xd rk4_step(const VelocityFn& u, double t, const Eigen::Matrix3Xd& x, double dt);
+
+/// Bogacki-Shampine 3(2) [BogackiShampine1989]: the 3rd-order solution and the max-norm of its
+/// difference from the embedded 2nd-order one. The last stage is the velocity at the new
+/// point; it is not reused (FSAL) because smoothing and the prestress update change the state
+/// between steps, so each step costs 4 velocity solves.
+struct EmbeddedStep {
+  Eigen::Matrix3Xd x;
+  double error;  // max |x3 - x2| over nodes and components
+};
+EmbeddedStep bogacki_shampine_step(const VelocityFn& u, double t, const Eigen::Matrix3Xd& x,
+                                   double dt);
+
+/// Step-size controller for the embedded 3(2) pair, whose error estimate is O(dt^3):
+/// proportional-integral control [HairerWanner1996, §IV.2], with limits. `memory` is the
+/// previous accepted error ratio (1 for a fresh start), kept in checkpoints.
+class StepController {
+ public:
+  StepController(double tolerance, double dt_min, double dt_max, double memory = 1.0)
+      : tol_(tolerance), dt_min_(dt_min), dt_max_(dt_max), prev_ratio_(memory) {}
+  double memory() const { return prev_ratio_; }
+  /// Whether a step with this error is accepted, and the next step size.
+  bool accept(double error, double dt, double* dt_next);
+  void set_dt_max(double dt_max) { dt_max_ = dt_max; }
+  double dt_max() const { return dt_max_; }
+
+ private:
+  double tol_, dt_min_, dt_max_;
+  double prev_ratio_;
+};
+
+}  // namespace vekta::dynamics

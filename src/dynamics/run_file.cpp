@@ -1,0 +1,101 @@
+#include "dynamics/run_file.hpp"
+
+#include <stdexcept>
+
+#include "geometry/build.hpp"
+
+namespace vekta::dynamics {
+namespace {
+
+std::vector<hsize_t> node_field_shape(const geometry::SurfaceMesh& mesh, hsize_t components) {
+  std::vector<hsize_t> s{static_cast<hsize_t>(mesh.n_elements()), static_cast<hsize_t>(mesh.n_b()),
+                         static_cast<hsize_t>(mesh.n_b())};
+  if (components > 1) s.push_back(components);
+  return s;
+}
+
+}  // namespace
+
+void write_run_header(io::H5File& h5, const Simulation& sim) {
+  const geometry::SurfaceMesh& mesh = sim.mesh();
+  h5.write_string("/scene/text", sim.scene().text);
+  h5.write_string("/scene/resolved", config::to_json(sim.scene()).dump(2));
+  h5.write_scalar("/mesh/n_elements", mesh.n_elements());
+  h5.write_scalar("/mesh/n_b", mesh.n_b());
+  h5.write_scalar("/mesh/length_to_R0", sim.report_factor());
+  const Eigen::Matrix3Xd x_ref =
+      geometry::place_shape(mesh, sim.shape(), geometry::tilt_in_shear_plane(sim.scene().cell.tilt_deg));
+  h5.write_doubles("/mesh/reference_nodes", x_ref.data(), node_field_shape(mesh, 3));
+  const units::LengthScales& sc = sim.shape().scales();
+  h5.write_scalar("/units/a_eq_um", sc.a_eq_um);
+  h5.write_scalar("/units/R0_um", sc.R0_um);
+  h5.write_scalar("/units/solver_unit_um", sc.unit_um);
+}
+
+void append_timeseries(io::H5File& h5, const StepRecord& r) {
+  const std::vector<double> v = values(r);
+  const auto& names = step_record_names();
+  for (size_t k = 0; k < names.size(); ++k) h5.append_row("/timeseries/" + names[k], &v[k]);
+}
+
+void append_frame(io::H5File& h5, const Simulation& sim, double t, double alpha,
+                  const Eigen::Matrix3Xd& x, const mechanics::MembraneState& m) {
+  const geometry::SurfaceMesh& mesh = sim.mesh();
+  h5.append_row("/frames/t", &t);
+  h5.append_row("/frames/alpha", &alpha);
+  h5.append_row("/frames/x", x.data(), node_field_shape(mesh, 3));
+  h5.append_row("/frames/tension_max", m.tension_max.data(), node_field_shape(mesh, 1));
+  h5.append_row("/frames/tension_min", m.tension_min.data(), node_field_shape(mesh, 1));
+  const Eigen::VectorXd dilation = m.stretch1.cwiseProduct(m.stretch2);
+  h5.append_row("/frames/area_dilation", dilation.data(), node_field_shape(mesh, 1));
+}
+
+void write_checkpoint(io::H5File& h5, const RunState& s) {
+  const hsize_t n = static_cast<hsize_t>(s.x.cols());
+  h5.replace_doubles("/checkpoint/x", s.x.data(), {n, 3});
+  h5.replace_doubles("/checkpoint/u", s.u.data(), {n, 3});
+  const double scalars[] = {s.t,
+                            static_cast<double>(s.step),
+                            s.dt_next,
+                            s.step_ratio,
+                            s.prestress.alpha,
+                            s.prestress.e1,
+                            s.prestress.e2,
+                            static_cast<double>(s.prestress.steps),
+                            s.next_frame_t,
+                            s.next_checkpoint_t,
+                            static_cast<double>(h5.rows("/timeseries/t")),
+                            static_cast<double>(h5.rows("/frames/t"))};
+  h5.replace_doubles("/checkpoint/scalars", scalars, {12});
+  h5.flush();
+}
+
+RunState read_checkpoint(const io::H5File& h5, int n_nodes) {
+  RunState s;
+  const std::vector<double> x = h5.read_doubles("/checkpoint/x");
+  const std::vector<double> u = h5.read_doubles("/checkpoint/u");
+  const std::vector<double> c = h5.read_doubles("/checkpoint/scalars");
+  if (static_cast<int>(x.size()) != 3 * n_nodes || c.size() != 12)
+    throw std::runtime_error("checkpoint does not match the scene's mesh");
+  s.x = Eigen::Map<const Eigen::Matrix3Xd>(x.data(), 3, n_nodes);
+  s.u = Eigen::Map<const Eigen::Matrix3Xd>(u.data(), 3, n_nodes);
+  s.t = c[0];
+  s.step = static_cast<long>(c[1]);
+  s.dt_next = c[2];
+  s.step_ratio = c[3];
+  s.prestress = {c[4], c[5], c[6], static_cast<int>(c[7])};
+  s.next_frame_t = c[8];
+  s.next_checkpoint_t = c[9];
+  return s;
+}
+
+void truncate_to_checkpoint(io::H5File& h5, const RunState&) {
+  const std::vector<double> c = h5.read_doubles("/checkpoint/scalars");
+  const auto rows = static_cast<hsize_t>(c[10]), frames = static_cast<hsize_t>(c[11]);
+  for (const std::string& name : step_record_names()) h5.truncate_rows("/timeseries/" + name, rows);
+  for (const char* f : {"/frames/t", "/frames/alpha", "/frames/x", "/frames/tension_max",
+                        "/frames/tension_min", "/frames/area_dilation"})
+    if (h5.exists(f)) h5.truncate_rows(f, frames);
+}
+
+}  // namespace vekta::dynamics

@@ -1,0 +1,25 @@
+#pragma once
+// The HDF5 layout of a run (documented in README.md, "Results file").
+#include <Eigen/Core>
+#include <string>
+
+#include "config/scene_config.hpp"
+#include "dynamics/simulation.hpp"
+#include "io/h5file.hpp"
+
+namespace vekta::dynamics {
+
+/// Scene, resolved configuration, mesh, reference nodes and units.
+void write_run_header(io::H5File& h5, const Simulation& sim);
+/// One row of every /timeseries dataset.
+void append_timeseries(io::H5File& h5, const StepRecord& r);
+/// One shape frame: positions and per-node membrane fields.
+void append_frame(io::H5File& h5, const Simulation& sim, double t, double alpha,
+                  const Eigen::Matrix3Xd& x, const mechanics::MembraneState& m);
+/// The state needed to continue the run, overwritten in place each time.
+void write_checkpoint(io::H5File& h5, const RunState& s);
+RunState read_checkpoint(const io::H5File& h5, int n_nodes);
+/// Drop time-series rows and frames written after the checkpoint (used on resume).
+void truncate_to_checkpoint(io::H5File& h5, const RunState& s);
+
+}  // namespace vekta::dynamics

@@ -1,0 +1,151 @@
+#include "dynamics/simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "dynamics/integrators.hpp"
+#include "dynamics/run_file.hpp"
+#include "geometry/build.hpp"
+#include "geometry/surface_geometry.hpp"
+#include "io/errors.hpp"
+#include "io/h5file.hpp"
+
+namespace vekta::dynamics {
+namespace {
+
+ModelParameters model_parameters(const config::SceneConfig& s) {
+  ModelParameters p{mechanics::MembraneLaw(s.cell.law, s.cell.C), s.flow.viscosity_ratio,
+                    flow_gradient(s.flow.type),
+                    s.flow.ca_schedule.empty() ? CaSchedule(s.flow.capillary_number)
+                                               : CaSchedule(s.flow.ca_schedule),
+                    s.solver.smoothing, stokes::BieOptions{}};
+  p.bie.gmres_tolerance = s.solver.gmres_tolerance;
+  return p;
+}
+
+/// Smallest distance between neighbouring nodes along element lines (the Δx_min of eq. 3.6).
+double min_node_spacing(const geometry::SurfaceMesh& mesh, const Eigen::Matrix3Xd& x) {
+  double h = std::numeric_limits<double>::infinity();
+  const int nb = mesh.n_b();
+  for (int e = 0; e < mesh.n_elements(); ++e)
+    for (int j = 0; j < nb; ++j)
+      for (int i = 0; i + 1 < nb; ++i) {
+        h = std::min(h, (x.col(mesh.node(e, i + 1, j)) - x.col(mesh.node(e, i, j))).norm());
+        h = std::min(h, (x.col(mesh.node(e, j, i + 1)) - x.col(mesh.node(e, j, i))).norm());
+      }
+  return h;
+}
+
+/// Curvature of the section z = 0 at the node furthest along +x (the edge of a capsule in
+/// planar extension): the normal curvature -b(v,v)/a(v,v) along the tangent v closest to e_y.
+double edge_curvature(const geometry::SurfaceMesh& mesh, const Eigen::Matrix3Xd& x) {
+  Eigen::Index tip;
+  x.row(0).maxCoeff(&tip);
+  const geometry::SurfaceGeometry g = geometry::compute_geometry(mesh, x);
+  const Eigen::Vector3d n = g.n.col(tip);
+  const Eigen::Vector3d v = (Eigen::Vector3d::UnitY() - n.y() * n).normalized();
+  const double v1 = v.dot(g.tc1.col(tip)), v2 = v.dot(g.tc2.col(tip));
+  const auto b = g.curv.col(tip);
+  return -(b(0) * v1 * v1 + 2.0 * b(1) * v1 * v2 + b(2) * v2 * v2);
+}
+
+}  // namespace
+
+Simulation::Simulation(config::SceneConfig scene)
+    : scene_(std::move(scene)),
+      mesh_(geometry::Topology::with_elements(scene_.mesh.elements), scene_.mesh.points),
+      quad_(mesh_, 2 * scene_.mesh.points),
+      shape_(config::reference_shape(scene_.cell)) {
+  x_ref_ = geometry::place_shape(mesh_, shape_, geometry::tilt_in_shear_plane(scene_.cell.tilt_deg));
+  const analysis::ShapeDiagnostics d0 = analysis::shape_diagnostics(quad_, x_ref_);
+  area0_ = d0.area;
+  volume0_ = d0.volume;
+  model_ = std::make_unique<CapsuleModel>(mesh_, x_ref_, model_parameters(scene_));
+}
+
+Simulation::~Simulation() = default;
+
+StepRecord Simulation::record(double t, double dt, const Eigen::Matrix3Xd& x, double alpha,
+                              const mechanics::MembraneState& m, double gmres) const {
+  const analysis::ShapeDiagnostics raw = analysis::shape_diagnostics(quad_, x);
+  const double f = report_factor();
+  const analysis::ShapeDiagnostics d = raw.scaled(f);
+  StepRecord r;
+  r.t = t;
+  r.dt = dt;
+  r.L = d.ellipsoid.L;
+  r.W = d.ellipsoid.W;
+  r.S = d.ellipsoid.S;
+  r.D = d.ellipsoid.D;
+  r.D_xy = d.ellipsoid.D_xy;
+  r.phi_deg = d.ellipsoid.phi_deg;
+  r.area = d.area;
+  r.volume = d.volume;
+  r.area_error = raw.area / area0_ - 1.0;
+  r.volume_error = raw.volume / volume0_ - 1.0;
+  Eigen::Index kmin, kmax;
+  r.tau_min = m.tension_min.minCoeff(&kmin);
+  r.tau_max = m.tension_max.maxCoeff(&kmax);
+  r.tau_min_at = f * x.col(kmin);
+  r.tau_max_at = f * x.col(kmax);
+  r.edge_curvature = edge_curvature(mesh_, x) / f;
+  r.alpha = alpha;
+  r.gmres_iterations = gmres;
+  r.centroid = d.centroid;
+  return r;
+}
+
+void Simulation::check_state(const RunState& s, const StepRecord& r) const {
+  if (!s.x.allFinite())
+    throw NumericalError(s.t, "positions", "not finite (NaN or Inf)",
+                         "reduce [time] dt or use scheme = \"adaptive\"");
+  if (std::abs(r.volume_error) > scene_.monitor.volume_drift)
+    throw NumericalError(s.t, "volume", "drift " + std::to_string(r.volume_error) +
+                                            " exceeds [monitor] volume_drift",
+                         "raise the resolution ([mesh] points) or reduce the time step");
+  if (scene_.prestress.mode == config::PrestressMode::adaptive &&
+      std::abs(r.area_error) > scene_.monitor.area_drift)
+    throw NumericalError(s.t, "area", "drift " + std::to_string(r.area_error) +
+                                          " exceeds [monitor] area_drift",
+                         "the prestress control could not hold the area");
+}
+
+void Simulation::advance(RunState& s, double dt_limit, double* gmres) {
+  const double alpha = scene_.prestress.mode == config::PrestressMode::off ? 0.0 : s.prestress.alpha;
+  const VelocityFn u = [&](double t, const Eigen::Matrix3Xd& x) {
+    CapsuleModel::Evaluation ev = model_->evaluate(t, x, alpha, &s.u);
+    *gmres += ev.bie.iterations;
+    s.u = ev.u;
+    return ev.u;
+  };
+  if (scene_.time.scheme == config::TimeScheme::rk4) {
+    const double dt = std::min(scene_.time.dt, dt_limit);
+    s.x = rk4_step(u, s.t, s.x, dt);
+    s.t += dt;
+    s.dt_next = scene_.time.dt;
+    return;
+  }
+  // Adaptive: dt <= stability * Ca * dx_min (eq. 3.6), and the local error <= tolerance.
+  const double ca = model_->parameters().capillary_number.at(s.t);
+  const double dt_stable = scene_.time.stability * std::max(ca, 1e-3) * min_node_spacing(mesh_, s.x);
+  StepController control(scene_.time.tolerance, 1e-7, dt_stable, s.step_ratio);
+  double dt = std::min({s.dt_next > 0 ? s.dt_next : scene_.time.dt, dt_stable, dt_limit});
+  for (int attempt = 0; attempt < 30; ++attempt) {
+    const EmbeddedStep step = bogacki_shampine_step(u, s.t, s.x, dt);
+    double dt_next;
+    if (control.accept(step.error, dt, &dt_next) && step.x.allFinite()) {
+      s.x = step.x;
+      s.t += dt;
+      s.dt_next = dt_next;
+      s.step_ratio = control.memory();
+      return;
+    }
+    dt = std::min(dt_next, 0.5 * dt);
+  }
+  throw NumericalError(s.t, "time step", "the adaptive step was rejected 30 times",
+                       "lower [time] tolerance or raise the resolution");
+}
+
+}  // namespace vekta::dynamics

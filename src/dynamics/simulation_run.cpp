@@ -1,0 +1,146 @@
+// The time loop of Simulation: step, smooth, control, record, checkpoint.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "dynamics/run_file.hpp"
+#include "dynamics/simulation.hpp"
+#include "io/errors.hpp"
+#include "io/h5file.hpp"
+
+namespace vekta::dynamics {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string format_duration(double seconds) {
+  char buf[32];
+  const long s = static_cast<long>(seconds);
+  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s / 60) % 60);
+  else if (s >= 60) std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
+  else std::snprintf(buf, sizeof buf, "%lds", s);
+  return buf;
+}
+
+/// Progress with an ETA on stderr, at most every two seconds.
+class Progress {
+ public:
+  Progress(bool quiet, double t0, double t_end) : quiet_(quiet), t0_(t0), t_end_(t_end) {}
+  void update(const StepRecord& r, long step) {
+    const auto now = Clock::now();
+    if (quiet_ || now - last_ < std::chrono::seconds(2)) return;
+    last_ = now;
+    const double el = std::chrono::duration<double>(now - start_).count();
+    const double frac = (r.t - t0_) / std::max(t_end_ - t0_, 1e-300);
+    const double eta = frac > 0 ? el * (1.0 - frac) / frac : 0.0;
+    std::fprintf(stderr, "\r  t = %.4g / %.4g (%3.0f%%)  step %ld  dt %.2e  D %.4f  GMRES %.0f  ETA %s   ",
+                 r.t, t_end_, 100.0 * frac, step, r.dt, r.D, r.gmres_iterations,
+                 format_duration(eta).c_str());
+    std::fflush(stderr);
+    printed_ = true;
+  }
+  void finish() {
+    if (printed_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool quiet_;
+  double t0_, t_end_;
+  Clock::time_point start_ = Clock::now(), last_ = Clock::now();
+  bool printed_ = false;
+};
+
+}  // namespace
+
+RunOutcome Simulation::run(const RunOptions& opt) {
+  const auto wall0 = Clock::now();
+  RunOutcome out;
+  io::H5File h5(opt.output_path, opt.resume ? io::H5File::Mode::read_write : io::H5File::Mode::create);
+  RunState s;
+  PrestressController::Gains gains;
+  const bool prestressed = scene_.prestress.mode != config::PrestressMode::off;
+
+  if (opt.resume) {
+    s = read_checkpoint(h5, mesh_.n_nodes());
+    truncate_to_checkpoint(h5, s);
+    out.initial = record_from_values([&] {
+      std::vector<double> v;
+      for (const std::string& n : step_record_names()) v.push_back(h5.read_doubles("/timeseries/" + n)[0]);
+      return v;
+    }());
+  } else {
+    h5.set_attribute("/", "status", "incomplete");
+    write_run_header(h5, *this);
+    s.x = x_ref_;
+    s.u = Eigen::Matrix3Xd::Zero(3, mesh_.n_nodes());
+    s.prestress.alpha = prestressed ? scene_.prestress.alpha : 0.0;
+    s.dt_next = scene_.time.dt;
+    const mechanics::MembraneState m0 = mechanics::compute_membrane_state(
+        mesh_, model_->reference(), s.x, model_->parameters().law, s.prestress.alpha);
+    out.initial = record(0.0, 0.0, s.x, s.prestress.alpha, m0, 0.0);
+    append_timeseries(h5, out.initial);
+    append_frame(h5, *this, 0.0, s.prestress.alpha, s.x, m0);
+    s.next_frame_t = scene_.output.frame_interval;
+    s.next_checkpoint_t = scene_.output.checkpoint_interval;
+    write_checkpoint(h5, s);
+  }
+  PrestressController control(gains, s.prestress);
+  out.final = out.initial;
+  Progress progress(opt.quiet, s.t, scene_.time.t_end);
+  const double t_end = scene_.time.t_end;
+  RunState last_good = s;
+
+  try {
+    while (t_end - s.t > 1e-12 * std::max(1.0, t_end)) {
+      if (opt.interrupted && opt.interrupted->load()) {
+        out.status = "interrupted";
+        break;
+      }
+      last_good = s;
+      const double limit = std::min({t_end, model_->parameters().capillary_number.next_switch(s.t),
+                                     s.next_frame_t}) - s.t;
+      double gmres = 0.0;
+      const double t_before = s.t;
+      advance(s, limit, &gmres);
+      model_->smooth_geometry(last_good.x, s.x);  // dissertation §3.3: after every step
+      ++s.step;
+      const double alpha_used = prestressed ? control.alpha() : 0.0;
+      const mechanics::MembraneState m = mechanics::compute_membrane_state(
+          mesh_, model_->reference(), s.x, model_->parameters().law, alpha_used);
+      StepRecord r = record(s.t, s.t - t_before, s.x, alpha_used, m, gmres);
+      if (m.stretch1.cwiseProduct(m.stretch2).minCoeff() < 1e-2)
+        throw NumericalError(s.t, "element Jacobian", "a surface element has collapsed (local area ratio < 0.01)",
+                             "raise the resolution or reduce the time step");
+      check_state(s, r);
+      if (scene_.prestress.mode == config::PrestressMode::adaptive)
+        control.update(r.area_error, r.dt);  // eq. 6.2: the next step uses the new alpha
+      s.prestress = control.history();
+      append_timeseries(h5, r);
+      if (s.t >= s.next_frame_t - 1e-12) {
+        append_frame(h5, *this, s.t, alpha_used, s.x, m);
+        s.next_frame_t += scene_.output.frame_interval;
+      }
+      if (s.t >= s.next_checkpoint_t - 1e-12) {
+        s.next_checkpoint_t += scene_.output.checkpoint_interval;
+        write_checkpoint(h5, s);
+      }
+      out.final = r;
+      progress.update(r, s.step);
+    }
+    if (out.status.empty()) out.status = "complete";
+  } catch (const NumericalError& e) {
+    out.status = "failed";
+    out.failure = e.what();
+    h5.set_attribute("/", "failure", out.failure);
+    s = last_good;  // keep the last good state so that nothing computed is lost
+  }
+  progress.finish();
+  write_checkpoint(h5, s);
+  h5.set_attribute("/", "status", out.status == "complete" ? "complete" : "incomplete");
+  out.steps = s.step;
+  out.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+  return out;
+}
+
+}  // namespace vekta::dynamics

@@ -1,0 +1,42 @@
+#include "dynamics/step_record.hpp"
+
+namespace vekta::dynamics {
+
+const std::vector<std::string>& step_record_names() {
+  static const std::vector<std::string> names = {
+      "t",          "dt",          "L",           "W",           "S",
+      "D",          "D_xy",        "phi_deg",     "area",        "volume",
+      "area_error", "volume_error", "tau_min",    "tau_max",     "tau_min_x",
+      "tau_min_y",  "tau_min_z",   "tau_max_x",   "tau_max_y",   "tau_max_z",
+      "edge_curvature", "alpha",   "gmres_iterations", "centroid_x", "centroid_y",
+      "centroid_z"};
+  return names;
+}
+
+std::vector<double> values(const StepRecord& r) {
+  return {r.t,          r.dt,           r.L,           r.W,             r.S,
+          r.D,          r.D_xy,         r.phi_deg,     r.area,          r.volume,
+          r.area_error, r.volume_error, r.tau_min,     r.tau_max,       r.tau_min_at.x(),
+          r.tau_min_at.y(), r.tau_min_at.z(), r.tau_max_at.x(), r.tau_max_at.y(),
+          r.tau_max_at.z(), r.edge_curvature, r.alpha,  r.gmres_iterations, r.centroid.x(),
+          r.centroid.y(), r.centroid.z()};
+}
+
+StepRecord record_from_values(const std::vector<double>& v) {
+  StepRecord r;
+  size_t k = 0;
+  for (double* p : {&r.t, &r.dt, &r.L, &r.W, &r.S, &r.D, &r.D_xy, &r.phi_deg, &r.area, &r.volume,
+                    &r.area_error, &r.volume_error, &r.tau_min, &r.tau_max})
+    *p = v[k++];
+  r.tau_min_at = {v[k], v[k + 1], v[k + 2]};
+  k += 3;
+  r.tau_max_at = {v[k], v[k + 1], v[k + 2]};
+  k += 3;
+  r.edge_curvature = v[k++];
+  r.alpha = v[k++];
+  r.gmres_iterations = v[k++];
+  r.centroid = {v[k], v[k + 1], v[k + 2]};
+  return r;
+}
+
+}  // namespace vekta::dynamics

@@ -1,0 +1,27 @@
+#pragma once
+// What one time step leaves in the time series (lengths in the report unit, R0 or radius).
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace vekta::dynamics {
+
+struct StepRecord {
+  double t = 0, dt = 0;
+  double L = 0, W = 0, S = 0, D = 0, D_xy = 0, phi_deg = 0;
+  double area = 0, volume = 0;
+  double area_error = 0, volume_error = 0;  // relative to the initial shape
+  double tau_min = 0, tau_max = 0;          // principal tensions, units of G_s
+  Eigen::Vector3d tau_min_at = Eigen::Vector3d::Zero(), tau_max_at = Eigen::Vector3d::Zero();
+  double edge_curvature = 0;                // section curvature at the tip in z = 0
+  double alpha = 0;                         // prestress
+  double gmres_iterations = 0;              // summed over the step's solves
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+};
+
+/// Names of the /timeseries datasets, in the order of `values()`.
+const std::vector<std::string>& step_record_names();
+std::vector<double> values(const StepRecord& r);
+StepRecord record_from_values(const std::vector<double>& v);
+
+}  // namespace vekta::dynamics

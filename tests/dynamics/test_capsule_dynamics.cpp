@@ -1,0 +1,116 @@
+// Short runs of the full SBE dynamics (mechanics + smoothing + BIE + RK4) at coarse resolution.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "config/scene_config.hpp"
+#include "dynamics/simulation.hpp"
+#include "io/h5file.hpp"
+
+using namespace vekta;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string scene_text(const std::string& flow, double lambda, double ca, double t_end, double dt,
+                       int ne = 6, int nb = 8) {
+  return "[cell]\nshape = \"sphere\"\nlaw = \"neo_hookean\"\ntilt_deg = 0.0\n"
+         "[flow]\ntype = \"" + flow + "\"\ncapillary_number = " + std::to_string(ca) +
+         "\nviscosity_ratio = " + std::to_string(lambda) +
+         "\n[mesh]\nelements = " + std::to_string(ne) + "\npoints = " + std::to_string(nb) +
+         "\n[time]\nt_end = " + std::to_string(t_end) + "\ndt = " + std::to_string(dt) +
+         "\n[output]\nframe_interval = 100.0\ncheckpoint_interval = 100.0\n";
+}
+
+fs::path temp_file(const std::string& stem) {
+  return fs::temp_directory_path() /
+         (stem + "_" + std::to_string(::getpid()) + "_" +
+          ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".h5");
+}
+
+dynamics::RunOutcome run(const std::string& text, const fs::path& out) {
+  dynamics::Simulation sim(config::parse_scene(text, "test.toml"));
+  dynamics::RunOptions opt;
+  opt.output_path = out.string();
+  opt.quiet = true;
+  return sim.run(opt);
+}
+
+}  // namespace
+
+// A sphere at rest in its reference shape carries no load: it must stay put to round-off.
+TEST(QuiescentCapsule, UnloadedSphereStaysPutToRoundOff) {
+  const fs::path out = temp_file("quiescent0");
+  const dynamics::RunOutcome r = run(scene_text("quiescent", 1.0, 1.0, 0.02, 1e-3, 6, 6), out);
+  fs::remove(out);
+  ASSERT_EQ(r.status, "complete") << r.failure;
+  EXPECT_EQ(r.steps, 20);
+  EXPECT_LT(std::abs(r.final.L - r.initial.L), 1e-14);
+  EXPECT_LT(std::abs(r.final.volume_error), 1e-14);
+}
+
+// A prestressed sphere at rest carries a uniform isotropic tension, i.e. a uniform normal
+// load, whose single layer vanishes on a sphere (numerics.md §5.3): it stays put up to the
+// BIE discretization error, which at N_B = 8 gives |u| ~ 2e-6 (measured over 500 steps).
+TEST(QuiescentCapsule, PrestressedSphereStaysPut) {
+  std::string text = scene_text("quiescent", 1.0, 1.0, 0.02, 1e-3, 6, 8);
+  text.replace(text.find("[mesh]"), 6, "[prestress]\nmode = \"fixed\"\nalpha = 0.05\n[mesh]");
+  const fs::path out = temp_file("quiescent");
+  const dynamics::RunOutcome r = run(text, out);
+  fs::remove(out);
+  ASSERT_EQ(r.status, "complete") << r.failure;
+  EXPECT_LT(std::abs(r.final.L - r.initial.L), 1e-7);
+  EXPECT_LT(std::abs(r.final.S - r.initial.S), 1e-7);
+  EXPECT_LT(std::abs(r.final.volume_error), 1e-7);
+  EXPECT_LT(r.final.centroid.norm(), 1e-10);
+}
+
+// numerics.md §5.4: a spherical capsule starts deforming at dD/dt(0) = 5/(2(2λ+3)) in simple
+// shear, the interior strain rate of Bilby, Eshelby & Kundu 1975.
+TEST(InitialDeformationRate, MatchesEshelbyForThreeViscosityRatios) {
+  for (double lambda : {0.1, 1.0, 5.0}) {
+    const double t = 0.01;
+    const fs::path out = temp_file("rate");
+    const dynamics::RunOutcome r = run(scene_text("shear", lambda, 1.0, t, 2e-3, 6, 6), out);
+    fs::remove(out);
+    ASSERT_EQ(r.status, "complete") << r.failure;
+    const double expected = 5.0 / (2.0 * (2.0 * lambda + 3.0));
+    // D(t) = rate t + O(t^2/Ca): at t = 0.01, Ca = 1 the relative deviation is ~1e-2.
+    EXPECT_NEAR(r.final.D / t, expected, 0.02 * expected) << "lambda = " << lambda;
+  }
+}
+
+TEST(CapsuleRun, CheckpointResumeMatchesUninterruptedRun) {
+  const std::string text = scene_text("extensional", 1.0, 0.2, 0.02, 2e-3, 6, 6);
+  std::string with_ckpt = text;
+  with_ckpt.replace(with_ckpt.find("checkpoint_interval = 100.0"), 27, "checkpoint_interval = 0.01");
+  const fs::path a = temp_file("full"), b = temp_file("part");
+  const dynamics::RunOutcome full = run(with_ckpt, a);
+  ASSERT_EQ(full.status, "complete");
+  // A run stopped after its first checkpoint (t = 0.01), then resumed to t = 0.02.
+  std::string part = with_ckpt;
+  part.replace(part.find("t_end = "), std::string("t_end = 0.020000").size(), "t_end = 0.010000");
+  ASSERT_EQ(run(part, b).status, "complete");
+  {
+    // Put back the full t_end in the stored scene so that resume continues to 0.02.
+    io::H5File h5(b.string(), io::H5File::Mode::read_write);
+    H5Ldelete(h5.id(), "/scene/text", H5P_DEFAULT);
+    h5.write_string("/scene/text", with_ckpt);
+  }
+  dynamics::Simulation sim(config::parse_scene(with_ckpt, "resume.toml"));
+  dynamics::RunOptions opt;
+  opt.output_path = b.string();
+  opt.resume = true;
+  opt.quiet = true;
+  const dynamics::RunOutcome resumed = sim.run(opt);
+  ASSERT_EQ(resumed.status, "complete");
+  EXPECT_DOUBLE_EQ(resumed.final.t, full.final.t);
+  EXPECT_NEAR(resumed.final.D, full.final.D, 1e-13);
+  EXPECT_NEAR(resumed.final.L, full.final.L, 1e-13);
+  io::H5File ha(a.string(), io::H5File::Mode::read_only), hb(b.string(), io::H5File::Mode::read_only);
+  EXPECT_EQ(ha.rows("/timeseries/t"), hb.rows("/timeseries/t"));
+  fs::remove(a);
+  fs::remove(b);
+}
