@@ -1,0 +1,8 @@
+# libvekta_instrument: the virtual instruments (ektacytometer, rheoscope), protocol files, measured
+# curves and the G_s fit. It builds on the engine (src/) and knows nothing of the command line.
+file(GLOB VEKTA_INSTRUMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(vekta_instrument ${VEKTA_INSTRUMENT_SOURCES})
+target_include_directories(vekta_instrument PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vekta_instrument
+  PUBLIC vekta_core
+  PRIVATE PkgConfig::FFTW3 vekta_options)
