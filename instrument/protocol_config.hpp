@@ -1,0 +1,91 @@
+#pragma once
+// The typed instrument protocol (product.md, Files and Instruments): physical inputs, read from
+// TOML and validated in one place; expand_cases() turns it into the dimensionless cases.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/units.hpp"
+#include "instrument/units_conversion.hpp"
+
+namespace vekta::instrument {
+
+enum class InstrumentKind { ektacytometer, rheoscope };
+InstrumentKind instrument_kind_from_name(const std::string& name);  // throws invalid_argument
+std::string to_string(InstrumentKind k);
+
+struct MediumConfig {
+  double viscosity_mPa_s = 30.0;  // PVP medium at 37 °C, about 30 mPa·s (an assumption)
+};
+
+struct ProtocolCellConfig {
+  std::vector<CellGeometry> geometries{CellGeometry::normal};
+  /// Given by the file, or std::nullopt when the file gives viscosity_ratio (or neither).
+  std::optional<double> cytoplasm_viscosity_mPa_s;
+  /// λ; the dissertation's 0.1 by default (product.md: cytoplasm ~6 mPa·s would give ~0.2).
+  /// When cytoplasm_viscosity_mPa_s is given, this is that over the medium viscosity.
+  double viscosity_ratio = 0.1;
+  std::vector<double> G_s_uN_per_m{2.43};  // dissertation Fig. 6.8
+};
+
+struct SweepConfig {
+  /// Wall shear stresses, strictly ascending (the order of a ramp); the LORCA 9-point grid.
+  std::vector<double> shear_stress_Pa{0.3, 0.53, 0.95, 1.69, 3.0, 5.33, 9.49, 16.87, 30.0};
+};
+
+struct AccuracyConfig {
+  double D_xy_abs_tol = 0.005;  // absolute tolerance of the time-averaged D_xy
+};
+
+struct RheoscopeConfig {
+  int cells = 200;                // cells sampled at random phases (per G_s value)
+  int seed = 1;                   // random seed of the sampling
+  double G_s_cv = 0.0;            // coefficient of variation of a lognormal G_s (0: none)
+  double swollen_fraction = 0.0;  // fraction of swollen cells in the population
+};
+
+struct ModelConfig {
+  units::ErythrocyteLength length_unit = units::ErythrocyteLength::a_eq;  // l in Ca = l σ/G_s
+};
+
+struct ProtocolOutputConfig {
+  bool images = false;
+};
+
+struct ProtocolConfig {
+  std::string source_path;  // the file it came from
+  std::string text;         // its verbatim text
+  std::string name;         // [protocol] name; default: the file's stem
+  InstrumentKind instrument = InstrumentKind::ektacytometer;
+  MediumConfig medium;
+  ProtocolCellConfig cell;
+  SweepConfig sweep;
+  AccuracyConfig accuracy;
+  std::optional<RheoscopeConfig> rheoscope;  // present iff instrument is the rheoscope
+  ModelConfig model;
+  ProtocolOutputConfig output;
+};
+
+/// Reads and validates a protocol; throws InputError (file, key, value) on any fault.
+ProtocolConfig load_protocol(const std::string& path);
+/// Same, from TOML text; `label` stands for the file name in messages.
+ProtocolConfig parse_protocol(const std::string& text, const std::string& label);
+
+/// One simulation of the sweep, physical and dimensionless.
+struct Case {
+  int index = 0;  // position in expand_cases()
+  double shear_stress_Pa = 0.0;
+  double G_s_uN_per_m = 0.0;
+  CellGeometry geometry = CellGeometry::normal;
+  double capillary_number = 0.0;
+  double viscosity_ratio = 0.0;
+  double shear_rate_per_s = 0.0;
+  double time_unit_s = 0.0;     // 1/G
+  double length_unit_um = 0.0;  // l
+};
+
+/// The cases geometry × G_s × shear stress, with the stress innermost and ascending (so a ramp
+/// can continue each case from the previous one's steady state).
+std::vector<Case> expand_cases(const ProtocolConfig& protocol);
+
+}  // namespace vekta::instrument
