@@ -63,6 +63,14 @@ TimeScheme time_scheme_from_name(const std::string& name) {
 
 std::string to_string(TimeScheme s) { return s == TimeScheme::rk4 ? "rk4" : "adaptive"; }
 
+StopRule stop_rule_from_name(const std::string& name) {
+  if (name == "t_end") return StopRule::t_end;
+  if (name == "steady") return StopRule::steady;
+  throw std::invalid_argument("expected \"t_end\" or \"steady\"");
+}
+
+std::string to_string(StopRule r) { return r == StopRule::t_end ? "t_end" : "steady"; }
+
 namespace {
 
 CellConfig read_cell(io::TableReader r) {
@@ -121,6 +129,8 @@ TimeConfig read_time(io::TableReader r) {
   t.dt = r.positive("dt", t.dt, 1.0);
   t.tolerance = r.positive("tolerance", t.tolerance, 1.0);
   t.stability = r.positive("stability", t.stability, 100.0);
+  t.until = r.choice<StopRule>("until", t.until, stop_rule_from_name);
+  t.steady_tolerance = r.positive("steady_tolerance", t.steady_tolerance, 1.0);
   r.finish();
   return t;
 }
@@ -216,7 +226,8 @@ nlohmann::json to_json(const SceneConfig& s) {
   j["mesh"] = {{"elements", s.mesh.elements}, {"points", s.mesh.points}};
   j["time"] = {{"t_end", s.time.t_end},   {"scheme", to_string(s.time.scheme)},
                {"dt", s.time.dt},         {"tolerance", s.time.tolerance},
-               {"stability", s.time.stability}};
+               {"stability", s.time.stability}, {"until", to_string(s.time.until)},
+               {"steady_tolerance", s.time.steady_tolerance}};
   j["prestress"] = {{"mode", to_string(s.prestress.mode)}, {"alpha", s.prestress.alpha}};
   j["solver"] = {{"gmres_tolerance", s.solver.gmres_tolerance}, {"smoothing", s.solver.smoothing}};
   j["output"] = {{"frame_interval", s.output.frame_interval},

@@ -51,6 +51,9 @@ struct MeshConfig {
 };
 
 enum class TimeScheme { rk4, adaptive };
+enum class StopRule { t_end, steady };
+StopRule stop_rule_from_name(const std::string& name);
+std::string to_string(StopRule r);
 TimeScheme time_scheme_from_name(const std::string& name);
 std::string to_string(TimeScheme s);
 
@@ -60,6 +63,8 @@ struct TimeConfig {
   double dt = 5e-4;           // RK4 step; the adaptive scheme's first step
   double tolerance = 1e-6;    // adaptive: local error per step, max-norm, in units of l
   double stability = 0.5;     // adaptive: dt <= stability * Ca * dx_min (dissertation eq. 3.6)
+  StopRule until = StopRule::t_end;  // "steady": stop once the period averages converge
+  double steady_tolerance = 1e-3;    // absolute agreement of successive period means of D_xy
 };
 
 struct SolverConfig {

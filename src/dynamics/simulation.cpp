@@ -59,6 +59,7 @@ Simulation::Simulation(config::SceneConfig scene)
       quad_(mesh_, 2 * scene_.mesh.points),
       shape_(config::reference_shape(scene_.cell)) {
   x_ref_ = geometry::place_shape(mesh_, shape_, geometry::tilt_in_shear_plane(scene_.cell.tilt_deg));
+  x_ref_.row(0).maxCoeff(&marker_);  // the tracked material point: the node furthest along x
   const analysis::ShapeDiagnostics d0 = analysis::shape_diagnostics(quad_, x_ref_);
   area0_ = d0.area;
   volume0_ = d0.volume;
@@ -94,6 +95,8 @@ StepRecord Simulation::record(double t, double dt, const Eigen::Matrix3Xd& x, do
   r.alpha = alpha;
   r.gmres_iterations = gmres;
   r.centroid = d.centroid;
+  const Eigen::Vector3d m = x.col(marker_) - raw.centroid;
+  r.marker_angle = std::atan2(m.z(), m.x());
   return r;
 }
 

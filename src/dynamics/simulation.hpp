@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "analysis/oscillation.hpp"
 #include "analysis/shape_diagnostics.hpp"
 #include "config/scene_config.hpp"
 #include "dynamics/capsule_model.hpp"
@@ -43,6 +44,7 @@ struct RunOutcome {
   std::string status;       // "complete", "failed" or "interrupted"
   std::string failure;      // what failed and when (status "failed")
   StepRecord initial, final;
+  analysis::SteadyState steady;  // whole-period analysis of the run (shear flow)
   long steps = 0;
   double wall_seconds = 0.0;
 };
@@ -66,6 +68,7 @@ class Simulation {
  private:
   void advance(RunState& s, double dt_limit, double* gmres);
   void check_state(const RunState& s, const StepRecord& r) const;
+  analysis::SteadyState analyse(const std::vector<StepRecord>& records) const;
 
   config::SceneConfig scene_;
   geometry::SurfaceMesh mesh_;
@@ -74,6 +77,7 @@ class Simulation {
   Eigen::Matrix3Xd x_ref_;
   std::unique_ptr<CapsuleModel> model_;
   double area0_ = 0.0, volume0_ = 0.0;
+  Eigen::Index marker_ = 0;  // node tracked for the tank-treading frequency
 };
 
 }  // namespace vekta::dynamics

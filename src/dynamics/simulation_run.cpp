@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <utility>
 
 #include "dynamics/run_file.hpp"
 #include "dynamics/simulation.hpp"
@@ -51,7 +52,57 @@ class Progress {
   bool printed_ = false;
 };
 
+/// The records of /timeseries, for the steady-state analysis of a resumed run.
+std::vector<StepRecord> read_records(const io::H5File& h5) {
+  std::vector<std::vector<double>> cols;
+  for (const std::string& n : step_record_names()) {
+    cols.push_back(h5.exists("/timeseries/" + n) ? h5.read_doubles("/timeseries/" + n)
+                                                 : std::vector<double>());
+  }
+  std::vector<StepRecord> out;
+  for (size_t k = 0; k < cols[0].size(); ++k) {
+    std::vector<double> v;
+    for (const auto& c : cols) v.push_back(k < c.size() ? c[k] : 0.0);
+    out.push_back(record_from_values(v));
+  }
+  return out;
+}
+
+/// Whether the L series has just passed a maximum (the moment a new period completes).
+bool just_peaked(const std::vector<StepRecord>& r) {
+  const size_t n = r.size();
+  return n >= 3 && r[n - 2].L > r[n - 3].L && r[n - 2].L >= r[n - 1].L;
+}
+
+void write_steady(io::H5File& h5, const analysis::SteadyState& st) {
+  const std::pair<const char*, double> v[] = {
+      {"D_xy_mean", st.D_xy_mean}, {"D_xy_range", st.D_xy_range}, {"D_xy_min", st.D_xy_min},
+      {"D_xy_max", st.D_xy_max},   {"D_xy_p05", st.D_xy_p05},     {"D_xy_p95", st.D_xy_p95},
+      {"L_mean", st.L_mean},       {"W_mean", st.W_mean},         {"S_mean", st.S_mean},
+      {"D_mean", st.D_mean},       {"phi_mean_deg", st.phi_mean_deg},
+      {"phi_amplitude_deg", st.phi_amplitude_deg}, {"period", st.period},
+      {"phase_lag", st.phase_lag}, {"tank_treading_frequency", st.tank_treading_frequency},
+      {"t_start", st.t_start},     {"converged", st.converged ? 1.0 : 0.0}};
+  for (const auto& [name, value] : v) h5.replace_doubles(std::string("/steady/") + name, &value, {});
+  h5.set_attribute("/steady", "regime", st.regime);
+}
+
 }  // namespace
+
+analysis::SteadyState Simulation::analyse(const std::vector<StepRecord>& records) const {
+  analysis::ShapeSeries s;
+  for (const StepRecord& r : records) {
+    s.t.push_back(r.t);
+    s.L.push_back(r.L);
+    s.W.push_back(r.W);
+    s.S.push_back(r.S);
+    s.D.push_back(r.D);
+    s.D_xy.push_back(r.D_xy);
+    s.phi_deg.push_back(r.phi_deg);
+    s.marker_angle.push_back(r.marker_angle);
+  }
+  return analysis::analyse_steady_state(s, scene_.time.steady_tolerance);
+}
 
 RunOutcome Simulation::run(const RunOptions& opt) {
   const auto wall0 = Clock::now();
@@ -64,11 +115,7 @@ RunOutcome Simulation::run(const RunOptions& opt) {
   if (opt.resume) {
     s = read_checkpoint(h5, mesh_.n_nodes());
     truncate_to_checkpoint(h5, s);
-    out.initial = record_from_values([&] {
-      std::vector<double> v;
-      for (const std::string& n : step_record_names()) v.push_back(h5.read_doubles("/timeseries/" + n)[0]);
-      return v;
-    }());
+    out.initial = read_records(h5).front();
   } else {
     h5.set_attribute("/", "status", "incomplete");
     write_run_header(h5, *this);
@@ -86,6 +133,8 @@ RunOutcome Simulation::run(const RunOptions& opt) {
     write_checkpoint(h5, s);
   }
   PrestressController control(gains, s.prestress);
+  std::vector<StepRecord> records = read_records(h5);
+  const bool until_steady = scene_.time.until == config::StopRule::steady;
   out.final = out.initial;
   Progress progress(opt.quiet, s.t, scene_.time.t_end);
   const double t_end = scene_.time.t_end;
@@ -126,7 +175,12 @@ RunOutcome Simulation::run(const RunOptions& opt) {
         write_checkpoint(h5, s);
       }
       out.final = r;
+      records.push_back(r);
       progress.update(r, s.step);
+      if (until_steady && just_peaked(records)) {
+        out.steady = analyse(records);
+        if (out.steady.converged) break;  // the question is answered: stop here
+      }
     }
     if (out.status.empty()) out.status = "complete";
   } catch (const NumericalError& e) {
@@ -137,6 +191,10 @@ RunOutcome Simulation::run(const RunOptions& opt) {
   }
   progress.finish();
   write_checkpoint(h5, s);
+  if (records.size() >= 5) {
+    out.steady = analyse(records);
+    write_steady(h5, out.steady);
+  }
   h5.set_attribute("/", "status", out.status == "complete" ? "complete" : "incomplete");
   out.steps = s.step;
   out.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();

@@ -17,6 +17,7 @@ struct StepRecord {
   double alpha = 0;                         // prestress
   double gmres_iterations = 0;              // summed over the step's solves
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double marker_angle = 0;  // a material point's angle about the centroid in xz, from x to z
 };
 
 /// Names of the /timeseries datasets, in the order of `values()`.

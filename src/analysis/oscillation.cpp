@@ -1,0 +1,171 @@
+#include "analysis/oscillation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <utility>
+
+namespace vekta::analysis {
+namespace {
+
+/// Linear interpolation of y at time x (t ascending, x within range).
+double interp(const std::vector<double>& t, const std::vector<double>& y, double x) {
+  const auto it = std::upper_bound(t.begin(), t.end(), x);
+  if (it == t.begin()) return y.front();
+  if (it == t.end()) return y.back();
+  const size_t k = static_cast<size_t>(it - t.begin());
+  const double w = (x - t[k - 1]) / (t[k] - t[k - 1]);
+  return (1.0 - w) * y[k - 1] + w * y[k];
+}
+
+/// Min, max and time-weighted percentiles of y over [a, b] (samples plus the two ends).
+struct WindowStats {
+  double min, max, p05, p95;
+};
+WindowStats window_stats(const std::vector<double>& t, const std::vector<double>& y, double a,
+                         double b) {
+  std::vector<std::pair<double, double>> vw;  // (value, weight)
+  std::vector<double> tt{a}, yy{interp(t, y, a)};
+  for (size_t k = 0; k < t.size(); ++k)
+    if (t[k] > a && t[k] < b) {
+      tt.push_back(t[k]);
+      yy.push_back(y[k]);
+    }
+  tt.push_back(b);
+  yy.push_back(interp(t, y, b));
+  for (size_t k = 0; k + 1 < tt.size(); ++k)
+    vw.emplace_back(0.5 * (yy[k] + yy[k + 1]), tt[k + 1] - tt[k]);
+  std::sort(vw.begin(), vw.end());
+  double total = 0;
+  for (const auto& p : vw) total += p.second;
+  auto quantile = [&](double q) {
+    double acc = 0;
+    for (const auto& p : vw) {
+      acc += p.second;
+      if (acc >= q * total) return p.first;
+    }
+    return vw.back().first;
+  };
+  return {*std::min_element(yy.begin(), yy.end()), *std::max_element(yy.begin(), yy.end()),
+          quantile(0.05), quantile(0.95)};
+}
+
+/// Times at which phi (folded into (-90, 90]) wraps from about -90 to about +90: one half
+/// turn of the long axis, the signature of tumbling in u = (z, 0, 0) (rotation towards -Φ).
+std::vector<double> wrap_times(const std::vector<double>& t, const std::vector<double>& phi) {
+  std::vector<double> w;
+  for (size_t k = 1; k < phi.size(); ++k)
+    if (phi[k] - phi[k - 1] > 150.0) w.push_back(0.5 * (t[k] + t[k - 1]));
+  return w;
+}
+
+void fill_window_means(const ShapeSeries& s, double a, double b, SteadyState& r) {
+  r.L_mean = time_average(s.t, s.L, a, b);
+  r.W_mean = time_average(s.t, s.W, a, b);
+  r.S_mean = time_average(s.t, s.S, a, b);
+  r.D_mean = time_average(s.t, s.D, a, b);
+  r.D_xy_mean = time_average(s.t, s.D_xy, a, b);
+  r.phi_mean_deg = time_average(s.t, s.phi_deg, a, b);
+  const WindowStats dxy = window_stats(s.t, s.D_xy, a, b);
+  r.D_xy_min = dxy.min;
+  r.D_xy_max = dxy.max;
+  r.D_xy_range = dxy.max - dxy.min;
+  r.D_xy_p05 = dxy.p05;
+  r.D_xy_p95 = dxy.p95;
+  const WindowStats phi = window_stats(s.t, s.phi_deg, a, b);
+  r.phi_amplitude_deg = 0.5 * (phi.max - phi.min);
+  r.t_start = a;
+  if (s.marker_angle.size() == s.t.size()) {
+    // Unwrapped angle of the material point; its mean rate over the window.
+    std::vector<double> ang = s.marker_angle;
+    for (size_t k = 1; k < ang.size(); ++k) {
+      double d = ang[k] - ang[k - 1];
+      d -= 2.0 * std::numbers::pi * std::round(d / (2.0 * std::numbers::pi));
+      ang[k] = ang[k - 1] + d;
+    }
+    r.tank_treading_frequency = std::abs(interp(s.t, ang, b) - interp(s.t, ang, a)) / (b - a);
+  }
+}
+
+}  // namespace
+
+double time_average(const std::vector<double>& t, const std::vector<double>& y, double a, double b) {
+  if (!(b > a)) throw std::invalid_argument("time_average: empty window");
+  double sum = 0.0, prev_t = a, prev_y = interp(t, y, a);
+  for (size_t k = 0; k < t.size(); ++k) {
+    if (t[k] <= a) continue;
+    const double tk = std::min(t[k], b), yk = t[k] <= b ? y[k] : interp(t, y, b);
+    sum += 0.5 * (prev_y + yk) * (tk - prev_t);
+    prev_t = tk;
+    prev_y = yk;
+    if (t[k] >= b) break;
+  }
+  return sum / (b - a);
+}
+
+std::vector<double> local_maxima(const std::vector<double>& t, const std::vector<double>& y) {
+  std::vector<double> m;
+  for (size_t k = 1; k + 1 < y.size(); ++k) {
+    if (!(y[k] > y[k - 1] && y[k] >= y[k + 1])) continue;
+    // Vertex of the parabola through (t[k-1], y[k-1]), (t[k], y[k]), (t[k+1], y[k+1]).
+    const double t0 = t[k - 1] - t[k], t2 = t[k + 1] - t[k];
+    const double d0 = y[k - 1] - y[k], d2 = y[k + 1] - y[k];
+    const double den = t0 * t2 * (t0 - t2);
+    const double a = (d0 * t2 - d2 * t0) / den;  // y - y_k = a τ² + b τ
+    const double b = (d2 * t0 * t0 - d0 * t2 * t2) / den;
+    m.push_back(a < 0.0 ? t[k] - b / (2.0 * a) : t[k]);
+  }
+  return m;
+}
+
+SteadyState analyse_steady_state(const ShapeSeries& s, double tolerance, double flat_amplitude,
+                                 double flat_window) {
+  SteadyState r;
+  if (s.t.size() < 5) return r;
+  const std::vector<double> wraps = wrap_times(s.t, s.phi_deg);
+  if (wraps.size() >= 3) {  // tumbling: average over whole half turns
+    r.regime = "tumbling";
+    const size_t n = wraps.size();
+    r.period = wraps[n - 1] - wraps[n - 2];
+    r.periods = static_cast<int>(n - 1);
+    fill_window_means(s, wraps[n - 2], wraps[n - 1], r);
+    const double prev = time_average(s.t, s.D_xy, wraps[n - 3], wraps[n - 2]);
+    r.mean_change = std::abs(r.D_xy_mean - prev);
+    r.converged = r.mean_change <= tolerance;
+    return r;
+  }
+  // Flat signal: a steady tank-treading shape (e.g. an initially spherical capsule).
+  const double t_end = s.t.back();
+  if (t_end - s.t.front() >= 2.0 * flat_window) {
+    const WindowStats w = window_stats(s.t, s.L, t_end - flat_window, t_end);
+    if (w.max - w.min < flat_amplitude) {
+      r.regime = "steady";
+      fill_window_means(s, t_end - flat_window, t_end, r);
+      const double prev = time_average(s.t, s.D_xy, t_end - 2.0 * flat_window, t_end - flat_window);
+      r.mean_change = std::abs(r.D_xy_mean - prev);
+      r.converged = r.mean_change <= tolerance;
+      return r;
+    }
+  }
+  const std::vector<double> peaks = local_maxima(s.t, s.L);
+  if (peaks.size() < 3) return r;  // fewer than two whole periods: still transient
+  const size_t n = peaks.size();
+  r.regime = "tank_treading";
+  r.periods = static_cast<int>(n - 1);
+  r.period = peaks[n - 1] - peaks[n - 2];
+  fill_window_means(s, peaks[n - 2], peaks[n - 1], r);
+  const double prev = time_average(s.t, s.D_xy, peaks[n - 3], peaks[n - 2]);
+  r.mean_change = std::abs(r.D_xy_mean - prev);
+  r.converged = r.mean_change <= tolerance;
+  // Phase lag: from the last complete period's L maximum to the next maximum of Φ.
+  const std::vector<double> phi_peaks = local_maxima(s.t, s.phi_deg);
+  for (double tp : phi_peaks)
+    if (tp >= peaks[n - 2]) {
+      r.phase_lag = std::fmod(tp - peaks[n - 2], r.period) / r.period;
+      break;
+    }
+  return r;
+}
+
+}  // namespace vekta::analysis

@@ -1,0 +1,44 @@
+#pragma once
+// Periodic steady state of a cell in shear flow: period, phase lag, whole-period averages,
+// the range of D_xy, tank-treading frequency, tumbling (numerics.md §7, dissertation §6.3).
+#include <string>
+#include <vector>
+
+namespace vekta::analysis {
+
+/// Samples of one run, all the same length, t strictly increasing (nonuniform steps allowed).
+struct ShapeSeries {
+  std::vector<double> t, L, W, S, D, D_xy, phi_deg;
+  /// Angle (rad) of a tracked material point about the centroid in the shear plane (xz),
+  /// measured from x towards z; empty if not tracked.
+  std::vector<double> marker_angle;
+};
+
+struct SteadyState {
+  std::string regime = "transient";  // "tank_treading", "tumbling", "steady" or "transient"
+  bool converged = false;            // two successive whole-period means agree to tolerance
+  double t_start = 0.0;              // start of the averaging window
+  int periods = 0;                   // whole periods found
+  double period = 0.0;               // Π: between successive maxima of L (tumbling: of a half turn)
+  double phase_lag = 0.0;            // time from a maximum of L to the next maximum of Φ, / Π
+  double L_mean = 0, W_mean = 0, S_mean = 0, D_mean = 0, phi_mean_deg = 0, phi_amplitude_deg = 0;
+  double D_xy_mean = 0, D_xy_min = 0, D_xy_max = 0, D_xy_range = 0;
+  double D_xy_p05 = 0, D_xy_p95 = 0;  // time-weighted 5th and 95th percentiles over the window
+  double tank_treading_frequency = 0;  // mean angular velocity of the material point, per 1/G
+  double mean_change = 0;              // |difference| of the last two period means of D_xy
+};
+
+/// Whole-period analysis of the latest part of `s`. `tolerance` is the absolute agreement
+/// required between the D_xy means of the last two periods. A signal whose L varies less
+/// than `flat_amplitude` over the last window is treated as steady (no oscillation), with
+/// period 0, converged when the means of the last two windows of length `flat_window` agree.
+SteadyState analyse_steady_state(const ShapeSeries& s, double tolerance,
+                                 double flat_amplitude = 1e-6, double flat_window = 2.0);
+
+/// Times of the local maxima of y(t), refined by a parabola through the neighbouring samples.
+std::vector<double> local_maxima(const std::vector<double>& t, const std::vector<double>& y);
+
+/// Time average of y over [a, b] by the trapezoidal rule on the samples (linear in between).
+double time_average(const std::vector<double>& t, const std::vector<double>& y, double a, double b);
+
+}  // namespace vekta::analysis

@@ -1,0 +1,109 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "analysis/oscillation.hpp"
+
+using vekta::analysis::ShapeSeries;
+using vekta::analysis::analyse_steady_state;
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+// A tank-treading-like signal: period P, phase lag `lag` (fraction of P) of Φ behind L,
+// D_xy oscillating about 0.3 with range 0.12, after an exponentially decaying transient.
+ShapeSeries synthetic(double P, double lag, double t_end, double dt, double omega_tt) {
+  ShapeSeries s;
+  for (double t = 0.0; t <= t_end; t += dt) {
+    const double ph = 2.0 * kPi * t / P, tr = std::exp(-t);
+    s.t.push_back(t);
+    s.L.push_back(1.2 + 0.05 * std::sin(ph) + 0.3 * tr);
+    s.W.push_back(0.9 - 0.03 * std::sin(ph));
+    s.S.push_back(0.3);
+    s.D.push_back(0.6 + 0.02 * std::sin(ph));
+    s.D_xy.push_back(0.3 + 0.06 * std::sin(ph) + 0.1 * tr);
+    s.phi_deg.push_back(15.0 + 4.0 * std::sin(ph - 2.0 * kPi * lag));
+    s.marker_angle.push_back(std::remainder(-omega_tt * t, 2.0 * kPi));
+  }
+  return s;
+}
+}  // namespace
+
+TEST(SteadyState, KnownPeriodPhaseLagRangeAndMeans) {
+  const ShapeSeries s = synthetic(8.5, 0.2, 60.0, 0.01, 0.74);
+  const auto r = analyse_steady_state(s, 1e-4);
+  EXPECT_EQ(r.regime, "tank_treading");
+  EXPECT_TRUE(r.converged);
+  EXPECT_NEAR(r.period, 8.5, 1e-4);
+  EXPECT_NEAR(r.phase_lag, 0.2, 1e-3);
+  EXPECT_NEAR(r.D_xy_mean, 0.3, 1e-5);
+  EXPECT_NEAR(r.D_xy_range, 0.12, 1e-5);
+  EXPECT_NEAR(r.D_xy_min, 0.24, 1e-5);
+  EXPECT_NEAR(r.D_xy_max, 0.36, 1e-5);
+  EXPECT_NEAR(r.L_mean, 1.2, 1e-5);
+  EXPECT_NEAR(r.phi_mean_deg, 15.0, 1e-4);
+  EXPECT_NEAR(r.phi_amplitude_deg, 4.0, 1e-4);
+  EXPECT_NEAR(r.tank_treading_frequency, 0.74, 1e-6);
+  // A sine's 5th percentile lies at 0.3 - 0.06 cos(0.05 pi)... = 0.3 - 0.06 * sin(0.45 pi).
+  EXPECT_NEAR(r.D_xy_p05, 0.3 - 0.06 * std::sin(0.45 * kPi), 2e-3);
+}
+
+TEST(SteadyState, NotConvergedDuringTheTransient) {
+  // Three maxima of L by t = 30; the e^{-t} transient still moves the period mean by ~1e-7.
+  const ShapeSeries s = synthetic(8.5, 0.2, 30.0, 0.01, 0.74);
+  const auto r = analyse_steady_state(s, 1e-9);
+  EXPECT_EQ(r.regime, "tank_treading");
+  EXPECT_FALSE(r.converged);
+  EXPECT_GT(r.mean_change, 1e-9);
+}
+
+TEST(SteadyState, TooShortIsTransient) {
+  const auto r = analyse_steady_state(synthetic(8.5, 0.2, 12.0, 0.01, 0.74), 1e-3);
+  EXPECT_EQ(r.regime, "transient");
+  EXPECT_FALSE(r.converged);
+}
+
+TEST(SteadyState, TumblingIsDetectedWithItsHalfTurnPeriod) {
+  ShapeSeries s;
+  const double half_turn = 6.0;  // Φ decreases by 180° every 6 time units
+  for (double t = 0.0; t <= 40.0; t += 0.01) {
+    double phi = 45.0 - 180.0 * t / half_turn;
+    phi = phi - 180.0 * std::floor((phi + 90.0) / 180.0);  // fold into [-90, 90)
+    s.t.push_back(t);
+    s.phi_deg.push_back(phi);
+    s.L.push_back(1.1);
+    s.W.push_back(1.0);
+    s.S.push_back(0.4);
+    s.D.push_back(0.5);
+    s.D_xy.push_back(0.2 + 0.1 * std::cos(2.0 * kPi * t / half_turn));
+  }
+  const auto r = analyse_steady_state(s, 1e-4);
+  EXPECT_EQ(r.regime, "tumbling");
+  EXPECT_NEAR(r.period, half_turn, 0.011);
+  EXPECT_TRUE(r.converged);
+  EXPECT_NEAR(r.D_xy_mean, 0.2, 1e-3);
+}
+
+TEST(SteadyState, FlatSignalIsSteady) {
+  ShapeSeries s;
+  for (double t = 0.0; t <= 10.0; t += 0.01) {
+    s.t.push_back(t);
+    s.L.push_back(1.3);
+    s.W.push_back(0.95);
+    s.S.push_back(0.8);
+    s.D.push_back(0.24);
+    s.D_xy.push_back(0.2);
+    s.phi_deg.push_back(25.0);
+  }
+  const auto r = analyse_steady_state(s, 1e-6);
+  EXPECT_EQ(r.regime, "steady");
+  EXPECT_TRUE(r.converged);
+  EXPECT_NEAR(r.D_xy_mean, 0.2, 1e-12);
+  EXPECT_NEAR(r.D_xy_range, 0.0, 1e-12);
+}
+
+TEST(TimeAverage, TrapezoidOnNonuniformSamples) {
+  const std::vector<double> t = {0.0, 0.5, 2.0, 3.0}, y = {0.0, 1.0, 4.0, 6.0};  // y = 2t
+  EXPECT_NEAR(vekta::analysis::time_average(t, y, 0.25, 2.5), 2.75, 1e-12);
+}
