@@ -9,3 +9,15 @@ inline constexpr double kConversionRoundTrip = 1e-14;
 inline constexpr double kPrinted2Decimals = 0.005;
 
 }  // namespace vekta::tol
+
+namespace vekta::tol {
+
+/// Per-point inversion of noise-free data: TOMS 748 in log Ca to 1e-13, so G_s to ~1e-13;
+/// the brief's target is 1e-8.
+inline constexpr double kPerPointInversion = 1e-8;
+/// Coverage of a nominal 95 % interval over 200 seeded noise draws: binomial SD 1.5 %, so
+/// [0.90, 0.99] is about -3.3 and +2.6 SD around 0.95.
+inline constexpr double kCoverageLow = 0.90;
+inline constexpr double kCoverageHigh = 0.99;
+
+}  // namespace vekta::tol

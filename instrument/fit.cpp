@@ -1,0 +1,283 @@
+#include "instrument/fit.hpp"
+
+#include <algorithm>
+#include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/distributions/fisher_f.hpp>
+#include <boost/math/distributions/normal.hpp>
+#include <boost/math/tools/minima.hpp>
+#include <boost/math/tools/roots.hpp>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "instrument/units_conversion.hpp"
+#include "io/errors.hpp"
+
+namespace vekta::instrument {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+/// Points of the coarse scan of the objective that brackets its global minimum for Brent.
+constexpr int kScanPoints = 400;
+/// Root and minimum tolerances in log G_s (= relative tolerance of G_s).
+constexpr double kLogTolerance = 1e-13;
+
+/// Fritsch-Butland slopes (as boost::math::interpolators::pchip): weighted harmonic mean of
+/// neighbouring secants, zero at extrema; one-sided secants at the ends. Monotone data give a
+/// monotone interpolant (Fritsch & Carlson 1980).
+std::vector<double> monotone_slopes(const std::vector<double>& x, const std::vector<double>& y) {
+  const std::size_t n = x.size();
+  std::vector<double> s(n);
+  s[0] = (y[1] - y[0]) / (x[1] - x[0]);
+  s[n - 1] = (y[n - 1] - y[n - 2]) / (x[n - 1] - x[n - 2]);
+  for (std::size_t k = 1; k + 1 < n; ++k) {
+    const double h0 = x[k] - x[k - 1], h1 = x[k + 1] - x[k];
+    const double d0 = (y[k] - y[k - 1]) / h0, d1 = (y[k + 1] - y[k]) / h1;
+    const double w1 = 2 * h1 + h0, w2 = h1 + 2 * h0;
+    s[k] = (d0 * d1 <= 0.0) ? 0.0 : (w1 + w2) / (w1 / d0 + w2 / d1);
+  }
+  return s;
+}
+
+boost::math::interpolators::cubic_hermite<std::vector<double>> make_spline(
+    const std::vector<double>& ca, const std::vector<double>& d) {
+  if (ca.size() < 2 || ca.size() != d.size())
+    throw std::invalid_argument("model curve: need at least 2 (Ca, D_xy) points of equal count");
+  std::vector<double> x(ca.size());
+  for (std::size_t k = 0; k < ca.size(); ++k) {
+    if (!(ca[k] > 0.0) || !std::isfinite(d[k]) || (k > 0 && !(ca[k] > ca[k - 1])))
+      throw std::invalid_argument("model curve: Ca must be > 0 and strictly ascending, D finite");
+    x[k] = std::log(ca[k]);
+  }
+  std::vector<double> s = monotone_slopes(x, d);
+  std::vector<double> y = d;
+  return {std::move(x), std::move(y), std::move(s)};
+}
+
+/// Bisection-safe bracketing solve of f(x) = 0 on [a, b] (f(a) f(b) <= 0), TOMS 748.
+template <class F>
+double solve_on(F f, double a, double b) {
+  std::uintmax_t iterations = 200;
+  const auto tol = [](double lo, double hi) { return std::abs(hi - lo) <= kLogTolerance; };
+  const auto [lo, hi] = boost::math::tools::toms748_solve(f, a, b, tol, iterations);
+  return 0.5 * (lo + hi);
+}
+
+std::string number_text(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+ModelCurve::ModelCurve(std::vector<double> capillary_number, std::vector<double> D_xy,
+                       std::string source)
+    : ca_(std::move(capillary_number)), d_(std::move(D_xy)), source_(std::move(source)),
+      spline_(make_spline(ca_, d_)) {
+  increasing_ = std::adjacent_find(d_.begin(), d_.end(), std::greater_equal<>()) == d_.end();
+}
+
+double ModelCurve::operator()(double capillary_number) const {
+  if (!(capillary_number >= Ca_min() && capillary_number <= Ca_max()))
+    throw std::domain_error("Ca = " + number_text(capillary_number) + " outside the model curve");
+  return spline_(std::log(capillary_number));
+}
+
+std::optional<double> ModelCurve::inverse(double D_xy) const {
+  if (!increasing_) throw std::logic_error("model curve " + source_ + " is not increasing");
+  if (D_xy < d_.front() || D_xy > d_.back()) return std::nullopt;
+  const auto f = [&](double x) { return spline_(x) - D_xy; };
+  return std::exp(solve_on(f, std::log(Ca_min()), std::log(Ca_max())));
+}
+
+namespace {
+
+/// The objective of the fit as a function of g = log G_s [log µN/m].
+class LeastSquares {
+ public:
+  LeastSquares(const MeasuredCurve& curve, const ModelCurve& model, double length_um)
+      : curve_(curve), model_(model), length_um_(length_um) {}
+
+  double model_at(const CurvePoint& p, double g) const {
+    const double ca = capillary_number(p.shear_stress_Pa, std::exp(g), length_um_);
+    // The admissible range guarantees Ca inside; clamp the round-off at its ends.
+    return model_(std::clamp(ca, model_.Ca_min(), model_.Ca_max()));
+  }
+  /// χ² = Σ (EI_i - D_i)²/sd_i² with SDs, S = Σ (EI_i - D_i)² without.
+  double operator()(double g) const {
+    double sum = 0.0;
+    for (const CurvePoint& p : curve_.points) {
+      const double r = p.EI - model_at(p, g);
+      sum += p.EI_sd ? r * r / (*p.EI_sd * *p.EI_sd) : r * r;
+    }
+    return sum;
+  }
+
+ private:
+  const MeasuredCurve& curve_;
+  const ModelCurve& model_;
+  double length_um_;
+};
+
+/// [log G_lo, log G_hi]: every stress maps inside [Ca_min, Ca_max]; InputError if empty.
+std::pair<double, double> admissible_log_range(const MeasuredCurve& curve,
+                                               const ModelCurve& model, double length_um) {
+  const auto [lo, hi] = std::minmax_element(
+      curve.points.begin(), curve.points.end(),
+      [](const CurvePoint& a, const CurvePoint& b) { return a.shear_stress_Pa < b.shear_stress_Pa; });
+  const double g_lo = std::log(shear_modulus_uN_per_m(hi->shear_stress_Pa, model.Ca_max(), length_um));
+  const double g_hi = std::log(shear_modulus_uN_per_m(lo->shear_stress_Pa, model.Ca_min(), length_um));
+  if (g_lo <= g_hi) return {g_lo, g_hi};
+  // No G_s fits: with the lowest stress at Ca_min, name the first point beyond Ca_max.
+  for (const CurvePoint& p : curve.points) {
+    const double ca = capillary_number(p.shear_stress_Pa, std::exp(g_hi), length_um);
+    if (ca > model.Ca_max())
+      throw InputError(curve.source_path, "line " + std::to_string(p.line) + ", column shear_stress_Pa",
+                       number_text(p.shear_stress_Pa),
+                       "outside the model's range: the stresses span a factor " +
+                           number_text(hi->shear_stress_Pa / lo->shear_stress_Pa) +
+                           ", the model " + model.source() + " covers Ca " +
+                           number_text(model.Ca_min()) + " to " + number_text(model.Ca_max()) +
+                           " (a factor " + number_text(model.Ca_max() / model.Ca_min()) +
+                           "); with the lowest stress at Ca_min this point is at Ca = " +
+                           number_text(ca) + " (extend the sweep or drop the point)");
+  }
+  throw std::logic_error("admissible_log_range: no point outside");  // unreachable
+}
+
+/// Global minimum: a scan over the range, then Brent in the bracket of the best scan point.
+std::pair<double, double> minimise(const LeastSquares& f, double g_lo, double g_hi) {
+  if (g_hi - g_lo <= kLogTolerance) return {g_lo, f(g_lo)};
+  const double h = (g_hi - g_lo) / kScanPoints;
+  int best = 0;
+  double best_value = f(g_lo);
+  for (int k = 1; k <= kScanPoints; ++k) {
+    const double v = f(g_lo + k * h);
+    if (v < best_value) best = k, best_value = v;
+  }
+  const double a = g_lo + std::max(best - 1, 0) * h;
+  const double b = g_lo + std::min(best + 1, kScanPoints) * h;
+  const auto [g, v] = boost::math::tools::brent_find_minima(f, a, b, 40);
+  return v < best_value ? std::pair{g, v} : std::pair{g_lo + best * h, best_value};
+}
+
+/// One end of {g: f(g) <= threshold} between g_hat and `edge`; flags an end at the range edge.
+double interval_end(const LeastSquares& f, double threshold, double g_hat, double edge,
+                    bool& at_edge) {
+  const auto excess = [&](double g) { return f(g) - threshold; };
+  at_edge = excess(edge) <= 0.0;
+  if (at_edge) return edge;
+  return solve_on(excess, std::min(g_hat, edge), std::max(g_hat, edge));
+}
+
+/// The profile-likelihood threshold on the objective at the given confidence.
+double objective_threshold(double minimum, bool weighted, int n, double confidence) {
+  if (weighted) return minimum + quantile(boost::math::chi_squared(1.0), confidence);
+  const double dof = n - 1;
+  return minimum * (1.0 + quantile(boost::math::fisher_f(1.0, dof), confidence) / dof);
+}
+
+std::vector<PointResidual> residuals_at(const MeasuredCurve& curve, const LeastSquares& f,
+                                        double g, double length_um, double sigma_hat) {
+  std::vector<PointResidual> out;
+  for (const CurvePoint& p : curve.points) {
+    PointResidual r;
+    r.line = p.line;
+    r.shear_stress_Pa = p.shear_stress_Pa;
+    r.capillary_number = capillary_number(p.shear_stress_Pa, std::exp(g), length_um);
+    r.EI = p.EI;
+    r.D_model = f.model_at(p, g);
+    r.residual = r.EI - r.D_model;
+    r.normalised = r.residual / (p.EI_sd ? *p.EI_sd : sigma_hat);
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace
+
+FitResult fit_shear_modulus(const MeasuredCurve& curve, const ModelCurve& model, double length_um,
+                            double confidence) {
+  const int n = static_cast<int>(curve.points.size());
+  if (!curve.has_sd() && n < 2)
+    throw InputError(curve.source_path, "(file)", "", "a fit without EI_sd needs >= 2 points");
+  const auto [g_lo, g_hi] = admissible_log_range(curve, model, length_um);
+  const LeastSquares f(curve, model, length_um);
+  const auto [g_hat, f_min] = minimise(f, g_lo, g_hi);
+
+  FitResult fit;
+  fit.confidence = confidence;
+  fit.weighted = curve.has_sd();
+  fit.objective = f_min;
+  fit.degrees_of_freedom = n - 1;
+  fit.G_s_uN_per_m = std::exp(g_hat);
+  fit.range_low_uN_per_m = std::exp(g_lo);
+  fit.range_high_uN_per_m = std::exp(g_hi);
+  const double threshold = objective_threshold(f_min, fit.weighted, n, confidence);
+  fit.ci_low_uN_per_m = std::exp(interval_end(f, threshold, g_hat, g_lo, fit.ci_low_at_range_end));
+  fit.ci_high_uN_per_m =
+      std::exp(interval_end(f, threshold, g_hat, g_hi, fit.ci_high_at_range_end));
+  double ss = 0.0;
+  for (const CurvePoint& p : curve.points) {
+    const double r = p.EI - f.model_at(p, g_hat);
+    ss += r * r;
+  }
+  fit.sigma_hat = n > 1 ? std::sqrt(ss / (n - 1)) : kNaN;
+  fit.residuals = residuals_at(curve, f, g_hat, length_um, fit.sigma_hat);
+  return fit;
+}
+
+std::vector<std::optional<double>> fitted_curve(const FitResult& fit, const ModelCurve& model,
+                                                double length_um,
+                                                const std::vector<double>& shear_stress_Pa) {
+  std::vector<std::optional<double>> out;
+  for (const double s : shear_stress_Pa) {
+    const double ca = capillary_number(s, fit.G_s_uN_per_m, length_um);
+    if (ca >= model.Ca_min() && ca <= model.Ca_max())
+      out.emplace_back(model(ca));
+    else
+      out.emplace_back(std::nullopt);
+  }
+  return out;
+}
+
+namespace {
+
+/// G_s = l σ / Ca(D); an EI beyond the model's D range is clipped to the G_s of its end.
+double inverted_G_s(const ModelCurve& model, double D, double stress_Pa, double length_um,
+                    bool& clipped) {
+  const std::optional<double> ca = model.inverse(D);
+  clipped = !ca;
+  const double end = D > model.D_xy_values().back() ? model.Ca_max() : model.Ca_min();
+  return shear_modulus_uN_per_m(stress_Pa, ca ? *ca : end, length_um);
+}
+
+}  // namespace
+
+std::vector<PointInversion> invert_per_point(const MeasuredCurve& curve, const ModelCurve& model,
+                                             double length_um, double confidence) {
+  if (!model.increasing())
+    throw InputError(model.source(), "D_xy", "", "per-point inversion needs an increasing D_xy(Ca)");
+  const double z = quantile(boost::math::normal(), 0.5 * (1.0 + confidence));
+  std::vector<PointInversion> out;
+  for (const CurvePoint& p : curve.points) {
+    PointInversion q{p.line, p.shear_stress_Pa, p.EI, false, kNaN, kNaN, kNaN, kNaN, false, false};
+    if (const std::optional<double> ca = model.inverse(p.EI)) {
+      q.inside = true;
+      q.capillary_number = *ca;
+      q.G_s_uN_per_m = shear_modulus_uN_per_m(p.shear_stress_Pa, *ca, length_um);
+      if (p.EI_sd) {  // larger EI -> larger Ca -> smaller G_s
+        q.low_uN_per_m = inverted_G_s(model, p.EI + z * *p.EI_sd, p.shear_stress_Pa, length_um,
+                                      q.low_clipped);
+        q.high_uN_per_m = inverted_G_s(model, p.EI - z * *p.EI_sd, p.shear_stress_Pa, length_um,
+                                       q.high_clipped);
+      }
+    }
+    out.push_back(q);
+  }
+  return out;
+}
+
+}  // namespace vekta::instrument
