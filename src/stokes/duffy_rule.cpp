@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "spectral/quadrature.hpp"
@@ -41,6 +42,7 @@ Rule2D duffy_rule(double xi_c, double eta_c, int n_radial, int n_angular, double
   const Eigen::Vector2d c(xi_c, eta_c);
   const Eigen::Vector2d corner[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
   std::vector<double> xi, eta, w;
+  std::vector<RuleLine> lines;
   for (int k = 0; k < 4; ++k) {
     const Eigen::Vector2d a = corner[k], b = corner[(k + 1) % 4];
     const Eigen::Vector2d ca = a - c, ab = b - a;
@@ -48,24 +50,27 @@ Rule2D duffy_rule(double xi_c, double eta_c, int n_radial, int n_angular, double
     if (area < 1e-12) continue;  // c lies on this side: degenerate triangle
     std::vector<double> ts, wts;
     side_points(c, a, b, gt, ts, wts);
-    for (size_t it = 0; it < ts.size(); ++it) {
-      const Eigen::Vector2d edge_point = a + ts[it] * ab;
-      for (int is = 0; is < n_radial; ++is) {
-        const double s = 0.5 * (gs.nodes(is) + 1.0);
-        const double sigma = std::pow(s, grading);
-        const Eigen::Vector2d p = c + sigma * (edge_point - c);
-        // (1/2) maps the [-1,1] GL weight in s to [0,1]; 2|cAB| g s^{2g-1} is the Jacobian.
-        const double jac = 2.0 * area * grading * std::pow(s, 2.0 * grading - 1.0);
+    // Radial ring outer, so that each ring is one line of fixed eta (k = 0, 2) or xi (k = 1, 3).
+    for (int is = 0; is < n_radial; ++is) {
+      const double s = 0.5 * (gs.nodes(is) + 1.0);
+      const double sigma = std::pow(s, grading);
+      // (1/2) maps the [-1,1] GL weight in s to [0,1]; 2|cAB| g s^{2g-1} is the Jacobian.
+      const double jac = 2.0 * area * grading * std::pow(s, 2.0 * grading - 1.0);
+      lines.push_back({k % 2 == 0, static_cast<Eigen::Index>(w.size()), 0});
+      for (size_t it = 0; it < ts.size(); ++it) {
+        const Eigen::Vector2d p = c + sigma * (a + ts[it] * ab - c);
         xi.push_back(p(0));
         eta.push_back(p(1));
         w.push_back(0.5 * gs.weights(is) * wts[it] * jac);
       }
+      lines.back().end = static_cast<Eigen::Index>(w.size());
     }
   }
   Rule2D r;
   r.xi = Eigen::Map<Eigen::VectorXd>(xi.data(), static_cast<Eigen::Index>(xi.size()));
   r.eta = Eigen::Map<Eigen::VectorXd>(eta.data(), static_cast<Eigen::Index>(eta.size()));
   r.w = Eigen::Map<Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size()));
+  r.lines = std::move(lines);
   return r;
 }
 

@@ -10,12 +10,24 @@
 // Stokeslet, so the integrand is smooth in (s, t); the grading g > 1 clusters points near c so
 // that a target just off the square (a neighbour across an edge) is resolved as well.
 #include <Eigen/Core>
+#include <vector>
 
 namespace vekta::stokes {
 
-/// Points (xi, eta) and parametric weights of a 2-D rule on [-1,1]^2; shapes [P].
+/// Points [begin, end) of a rule that share one parametric coordinate: eta (eta_fixed) or xi.
+/// A Duffy triangle whose base is a side eta = ±1 maps the radial ring s to the line
+/// eta = eta_c + σ(s) (±1 - eta_c) (likewise xi for the sides xi = ±1), so interpolating a
+/// tensor-product field on a line costs N_B^2 once plus N_B per point instead of N_B^2 per point.
+struct RuleLine {
+  bool eta_fixed;
+  Eigen::Index begin, end;
+};
+
+/// Points (xi, eta) and parametric weights of a 2-D rule on [-1,1]^2; shapes [P]. Points are
+/// ordered line by line; `lines` partitions [0, P).
 struct Rule2D {
   Eigen::VectorXd xi, eta, w;
+  std::vector<RuleLine> lines;
   Eigen::Index size() const { return w.size(); }
 };
 

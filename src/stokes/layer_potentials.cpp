@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <algorithm>
 
 #include "spectral/lagrange.hpp"
 #include "stokes/duffy_rule.hpp"
@@ -15,14 +17,43 @@ int regular_order(const geometry::SurfaceMesh& mesh, const BieOptions& o) {
   return o.far_order > 0 ? o.far_order : mesh.n_b();
 }
 
-/// Tensor-product Lagrange rows at points (xi, eta): value, d/dxi, d/deta; each [P, N_B^2].
-Eigen::MatrixXd lagrange_rows(const spectral::LagrangeBasis& basis, const Rule2D& rule) {
-  const int nb = basis.size();
-  const Eigen::MatrixXd a = basis.interpolation_matrix(rule.xi), b = basis.interpolation_matrix(rule.eta);
-  Eigen::MatrixXd v(rule.size(), nb * nb);  // [P, N_B^2]: h_i(xi_p) h_j(eta_p)
-  for (int j = 0; j < nb; ++j)
-    for (int i = 0; i < nb; ++i) v.col(i + nb * j) = a.col(i).cwiseProduct(b.col(j));
-  return v;
+constexpr int kMaxNb = 16;  // line buffers: N_B <= 16 and K <= 3
+
+/// Contract the fixed direction of a line: eta-fixed lines G(k, i) = Σ_j hf_j F(k, i + N_B j),
+/// xi-fixed lines G(k, j) = Σ_i hf_i F(k, i + N_B j). fe column-major [K, N_B^2]; g [N_B][K].
+void line_contract(bool eta_fixed, const double* hf, const double* fe, int nb, int k, double* g) {
+  const int row = nb * k;
+  std::fill(g, g + row, 0.0);
+  if (eta_fixed) {
+    for (int j = 0; j < nb; ++j) {
+      const double h = hf[j];
+      const double* f = fe + j * row;
+#pragma omp simd
+      for (int q = 0; q < row; ++q) g[q] += h * f[q];
+    }
+    return;
+  }
+  for (int i = 0; i < nb; ++i) {
+    const double h = hf[i];
+    for (int j = 0; j < nb; ++j)
+      for (int c = 0; c < k; ++c) g[j * k + c] += h * fe[(i + nb * j) * k + c];
+  }
+}
+
+/// out[c * stride + p] = Σ_m ht[m * rows + p] g(c, m) for the points p in [0, len) of a line;
+/// ht points at the line's first column of a row-major [N_B, rows] table.
+void line_points(const double* ht, Eigen::Index rows, Eigen::Index len, const double* g, int nb, int k,
+                 double* out, Eigen::Index stride) {
+  for (int c = 0; c < k; ++c) {
+    double* o = out + c * stride;
+    for (Eigen::Index p = 0; p < len; ++p) o[p] = 0.0;
+    for (int m = 0; m < nb; ++m) {
+      const double gm = g[m * k + c];
+      const double* h = ht + m * rows;
+#pragma omp simd
+      for (Eigen::Index p = 0; p < len; ++p) o[p] += h[p] * gm;
+    }
+  }
 }
 
 RowMatrix to_rows(const Eigen::MatrixXd& m) { return RowMatrix(m); }
@@ -36,41 +67,78 @@ Soa3 soa(const RowMatrix& m, Eigen::Index offset = 0) {
 QuadratureTables::QuadratureTables(const geometry::SurfaceMesh& mesh, const BieOptions& options)
     : mesh_(&mesh), options_(options), regular_(mesh, regular_order(mesh, options)) {
   const int nb = mesh.n_b(), nn = nb * nb;
+  if (nb > kMaxNb) throw std::invalid_argument("QuadratureTables: N_B > 16");
   const spectral::LagrangeBasis basis(mesh.gll().nodes);
   std::vector<Rule2D> rules;
   offset_.assign(1, 0);
+  line_offset_.assign(1, 0);
   for (int j = 0; j < nb; ++j)
     for (int i = 0; i < nb; ++i) {
       rules.push_back(duffy_rule(mesh.gll().nodes(i), mesh.gll().nodes(j), options.singular_radial,
                                  options.singular_angular, options.singular_grading));
       offset_.push_back(offset_.back() + rules.back().size());
+      line_offset_.push_back(line_offset_.back() + rules.back().lines.size());
     }
-  interp_.resize(offset_.back(), nn);
-  weight_.resize(offset_.back());
+  const Eigen::Index rows = offset_.back();
+  Eigen::VectorXd fixed(static_cast<Eigen::Index>(line_offset_.back())), varying(rows);
+  weight_.resize(rows);
   for (int c = 0; c < nn; ++c) {
     const Rule2D& r = rules[static_cast<size_t>(c)];
-    interp_.middleRows(offset_[static_cast<size_t>(c)], r.size()) = lagrange_rows(basis, r);
-    weight_.segment(offset_[static_cast<size_t>(c)], r.size()) = r.w;
+    const Eigen::Index r0 = offset_[static_cast<size_t>(c)];
+    weight_.segment(r0, r.size()) = r.w;
+    for (const RuleLine& l : r.lines) {
+      const Eigen::Index ln = static_cast<Eigen::Index>(lines_.size());
+      fixed(ln) = l.eta_fixed ? r.eta(l.begin) : r.xi(l.begin);  // shared by the whole line
+      for (Eigen::Index p = l.begin; p < l.end; ++p) varying(r0 + p) = l.eta_fixed ? r.xi(p) : r.eta(p);
+      lines_.push_back({l.eta_fixed, r0 + l.begin, r0 + l.end});
+    }
+  }
+  line_h_ = basis.interpolation_matrix(fixed);
+  line_dh_ = basis.derivative_matrix(fixed);
+  point_h_ = basis.interpolation_matrix(varying).transpose();
+  point_dh_ = basis.derivative_matrix(varying).transpose();
+}
+
+void QuadratureTables::interpolate(int c, const double* fe, int k, double* out, Eigen::Index stride) const {
+  const int nb = mesh_->n_b();
+  const Eigen::Index rows = duffy_rows(), r0 = duffy_offset(c);
+  double g[kMaxNb * 3];
+  for (size_t l = line_offset_[static_cast<size_t>(c)]; l < line_offset_[static_cast<size_t>(c) + 1]; ++l) {
+    const RuleLine& line = lines_[l];
+    line_contract(line.eta_fixed, line_h_.row(static_cast<Eigen::Index>(l)).data(), fe, nb, k, g);
+    line_points(point_h_.data() + line.begin, rows, line.end - line.begin, g, nb, k, out + (line.begin - r0), stride);
   }
 }
 
-RowMatrix QuadratureTables::at_duffy_points(const Eigen::MatrixXd& table,
-                                            const Eigen::MatrixXd& field) const {
-  const Eigen::Index k = field.rows(), ne = mesh_->n_elements(), nn = mesh_->nodes_per_element();
-  const Eigen::Index rows = table.rows();
-  Eigen::MatrixXd b(nn, k * ne);  // [N_B^2, k N_E]: column e k + c holds component c of element e
-  for (Eigen::Index e = 0; e < ne; ++e)
-    b.middleCols(e * k, k) = field.middleCols(e * nn, nn).transpose();
-  Eigen::MatrixXd prod(rows, k * ne);  // [R, k N_E]
-  const Eigen::Index block = 256;
-#pragma omp parallel for schedule(static)
-  for (Eigen::Index r0 = 0; r0 < rows; r0 += block) {
-    const Eigen::Index len = std::min(block, rows - r0);
-    prod.middleRows(r0, len).noalias() = table.middleRows(r0, len) * b;
+void QuadratureTables::interpolate_geometry(int c, const double* xe, double* out, Eigen::Index stride) const {
+  const int nb = mesh_->n_b();
+  const Eigen::Index rows = duffy_rows(), r0 = duffy_offset(c);
+  double g[kMaxNb * 3], dg[kMaxNb * 3];
+  for (size_t l = line_offset_[static_cast<size_t>(c)]; l < line_offset_[static_cast<size_t>(c) + 1]; ++l) {
+    const RuleLine& line = lines_[l];
+    const Eigen::Index li = static_cast<Eigen::Index>(l), len = line.end - line.begin;
+    line_contract(line.eta_fixed, line_h_.row(li).data(), xe, nb, 3, g);
+    line_contract(line.eta_fixed, line_dh_.row(li).data(), xe, nb, 3, dg);
+    double* o = out + (line.begin - r0);
+    // along the line: d/d(varying) = h'(varying)·G; across: d/d(fixed) = h(varying)·G'
+    double* along = o + (line.eta_fixed ? 3 : 6) * stride;
+    double* across = o + (line.eta_fixed ? 6 : 3) * stride;
+    line_points(point_h_.data() + line.begin, rows, len, g, nb, 3, o, stride);
+    line_points(point_dh_.data() + line.begin, rows, len, g, nb, 3, along, stride);
+    line_points(point_h_.data() + line.begin, rows, len, dg, nb, 3, across, stride);
   }
+}
+
+RowMatrix QuadratureTables::at_duffy_points(const Eigen::MatrixXd& field) const {
+  const int k = static_cast<int>(field.rows()), ne = mesh_->n_elements(), nn = mesh_->nodes_per_element();
+  const Eigen::Index rows = duffy_rows();
   RowMatrix out(k, ne * rows);
-  for (Eigen::Index e = 0; e < ne; ++e)
-    for (Eigen::Index c = 0; c < k; ++c) out.row(c).segment(e * rows, rows) = prod.col(e * k + c).transpose();
+  // One task per (centre, element), centre-major so that a rule's tables stay in cache.
+#pragma omp parallel for schedule(static)
+  for (int task = 0; task < nn * ne; ++task) {
+    const int c = task / ne, e = task % ne;
+    interpolate(c, field.col(Eigen::Index{e} * nn).data(), k, out.data() + e * rows + duffy_offset(c), ne * rows);
+  }
   return out;
 }
 
@@ -88,21 +156,32 @@ LayerPotentials::LayerPotentials(const QuadratureTables& tables, const Eigen::Ma
   wq_ = cross.colwise().norm().transpose().cwiseProduct(reg.parametric_weights());
   mq_ = to_rows(cross * reg.parametric_weights().asDiagonal());
   xq_ = to_rows(reg.values(x));
-  // Duffy points: x, t1 and t2 interpolated from the nodes in one product. The nodal
-  // tangents are derivatives of the degree N_B-1 interpolant, so interpolating them is exact.
-  const geometry::SurfaceMesh& mesh = tables.mesh();
-  Eigen::MatrixXd xt(9, x.cols());  // [9, N]: x, t1, t2
-  xt << x, mesh.d_xi(x), mesh.d_eta(x);
-  const RowMatrix xtd = tables.at_duffy_points(tables.duffy_interp(), xt);
-  const Eigen::Index nd = xtd.cols();
+  // Duffy points: x, x_xi, x_eta line by line from the nodal positions.
+  const int nn = tables.mesh().nodes_per_element();
+  const Eigen::Index nd = Eigen::Index{n_elements_} * duffy_rows_;
+  RowMatrix xtd(9, nd);  // [9, N_E R]: x, x_xi, x_eta
+#pragma omp parallel for schedule(static)
+  for (int task = 0; task < nn * n_elements_; ++task) {
+    const int c = task / n_elements_, e = task % n_elements_;
+    tables.interpolate_geometry(c, x.col(Eigen::Index{e} * nn).data(),
+                                xtd.data() + e * duffy_rows_ + tables.duffy_offset(c), nd);
+  }
   xd_ = xtd.topRows(3);
   md_.resize(3, nd);
   wd_.resize(nd);
-  for (Eigen::Index q = 0; q < nd; ++q) {
-    const Eigen::Vector3d c = Eigen::Vector3d(xtd.block<3, 1>(3, q)).cross(Eigen::Vector3d(xtd.block<3, 1>(6, q)));
-    const double w = tables.duffy_weights()(q % duffy_rows_);
-    md_.col(q) = c * w;
-    wd_(q) = c.norm() * w;
+  const double* a1[3] = {xtd.row(3).data(), xtd.row(4).data(), xtd.row(5).data()};
+  const double* a2[3] = {xtd.row(6).data(), xtd.row(7).data(), xtd.row(8).data()};
+  const Eigen::VectorXd& w = tables.duffy_weights();
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index q = 0; q < nd; ++q) {  // n dS = (x_xi × x_eta) w, dS = |x_xi × x_eta| w
+    const double wq = w(q % duffy_rows_);
+    const double cx = a1[1][q] * a2[2][q] - a1[2][q] * a2[1][q];
+    const double cy = a1[2][q] * a2[0][q] - a1[0][q] * a2[2][q];
+    const double cz = a1[0][q] * a2[1][q] - a1[1][q] * a2[0][q];
+    md_(0, q) = cx * wq;
+    md_(1, q) = cy * wq;
+    md_(2, q) = cz * wq;
+    wd_(q) = std::sqrt(cx * cx + cy * cy + cz * cz) * wq;
   }
   classify_targets();
 }
@@ -179,7 +258,7 @@ Eigen::Vector3d LayerPotentials::far_stresslet(int t, const RowMatrix& u, const 
 
 Eigen::Matrix3Xd LayerPotentials::single_layer(const Eigen::Matrix3Xd& f) const {
   const RowMatrix gq = to_rows(tables_->regular().values(f) * wq_.asDiagonal());
-  RowMatrix gd = tables_->at_duffy_points(tables_->duffy_interp(), f);
+  RowMatrix gd = tables_->at_duffy_points(f);
   for (int c = 0; c < 3; ++c) gd.row(c) = gd.row(c).cwiseProduct(wd_.transpose());
   const int n = static_cast<int>(x_->cols());
   Eigen::Matrix3Xd out(3, n);
@@ -200,7 +279,7 @@ Eigen::Matrix3Xd LayerPotentials::single_layer(const Eigen::Matrix3Xd& f) const 
 
 Eigen::Matrix3Xd LayerPotentials::double_layer(const Eigen::Matrix3Xd& u) const {
   const RowMatrix uq = to_rows(tables_->regular().values(u));
-  const RowMatrix ud = tables_->at_duffy_points(tables_->duffy_interp(), u);
+  const RowMatrix ud = tables_->at_duffy_points(u);
   const int n = static_cast<int>(x_->cols());
   Eigen::Matrix3Xd out(3, n);
 #pragma omp parallel for schedule(static)

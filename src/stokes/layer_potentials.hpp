@@ -5,7 +5,7 @@
 //     (c is x0 itself, or a coincident copy, when x0 lies on e: the singular self element);
 //   - the regular Gauss-Legendre rule otherwise (the far field, an N-body sum).
 // The Duffy rules depend only on the node c within its element, so their interpolation weights
-// are precomputed once per (N_B, rule) and applied per geometry as one dense product.
+// are precomputed once per (N_B, rule) and applied per geometry line by line (QuadratureTables).
 //
 // Layouts: surface fields [k, N] as SurfaceMesh; point clouds are row-major [3, P] so that
 // each component is contiguous (structure of arrays).
@@ -14,6 +14,7 @@
 
 #include "geometry/surface_mesh.hpp"
 #include "geometry/surface_quadrature.hpp"
+#include "stokes/duffy_rule.hpp"
 #include "stokes/kernels.hpp"
 #include "stokes/options.hpp"
 
@@ -22,6 +23,10 @@ namespace vekta::stokes {
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 /// The parametric rules and their interpolation weights: fixed for a (mesh, options) pair.
+/// The Duffy rule about centre node c has its points on lines of fixed eta or xi (RuleLine),
+/// so a field is interpolated line by line: G_i = Σ_j h_j(eta_line) F_ij once per line
+/// ([K, N_B] per line), then f(p) = Σ_i h_i(xi_p) G_i per point (and likewise for xi lines).
+/// Tables are O(R N_B) (R = Duffy points of all centres), not the dense O(R N_B^2).
 class QuadratureTables {
  public:
   QuadratureTables(const geometry::SurfaceMesh& mesh, const BieOptions& options);
@@ -35,20 +40,30 @@ class QuadratureTables {
   /// node c = i + N_B j of an element.
   Eigen::Index duffy_offset(int c) const { return offset_[static_cast<size_t>(c)]; }
   Eigen::Index duffy_rows() const { return offset_.back(); }
-  /// Field values at every Duffy point of every element: [k, N] -> row-major [k, N_E R];
-  /// point r of element e is column e R + r.
-  RowMatrix at_duffy_points(const Eigen::MatrixXd& table, const Eigen::MatrixXd& field) const;
-
-  const Eigen::MatrixXd& duffy_interp() const { return interp_; }  // [R, N_B^2]
   const Eigen::VectorXd& duffy_weights() const { return weight_; }  // [R]
+
+  /// Values of K nodal fields of one element at the points of the rule about centre c.
+  /// fe: column-major [K, N_B^2] (the element's columns of a [K, N] field);
+  /// out: component k of rule point p at out[k * stride + p].
+  void interpolate(int c, const double* fe, int k, double* out, Eigen::Index stride) const;
+  /// x, x_xi, x_eta of one element at the points of the rule about centre c:
+  /// xe column-major [3, N_B^2]; component k of quantity d (0 x, 1 x_xi, 2 x_eta) at
+  /// out[(3 d + k) * stride + p].
+  void interpolate_geometry(int c, const double* xe, double* out, Eigen::Index stride) const;
+  /// Field values at every Duffy point of every element: [K, N] -> row-major [K, N_E R];
+  /// point r of element e is column e R + r.
+  RowMatrix at_duffy_points(const Eigen::MatrixXd& field) const;
 
  private:
   const geometry::SurfaceMesh* mesh_;
   BieOptions options_;
   geometry::SurfaceQuadrature regular_;
-  std::vector<Eigen::Index> offset_;
-  Eigen::MatrixXd interp_;
-  Eigen::VectorXd weight_;
+  std::vector<Eigen::Index> offset_;  // [N_B^2 + 1]: first row of the rule about centre c
+  std::vector<size_t> line_offset_;   // [N_B^2 + 1]: first line of the rule about centre c
+  std::vector<RuleLine> lines_;       // rows are global table rows
+  RowMatrix line_h_, line_dh_;        // [L, N_B]: h_m, h_m' at the fixed coordinate of each line
+  RowMatrix point_h_, point_dh_;      // [N_B, R]: h_m, h_m' at the varying coordinate of each point
+  Eigen::VectorXd weight_;            // [R]
 };
 
 /// One Duffy-integrated (element, centre node) pair of a target.
