@@ -21,3 +21,13 @@ inline constexpr double kCoverageLow = 0.90;
 inline constexpr double kCoverageHigh = 0.99;
 
 }  // namespace vekta::tol
+
+namespace vekta::tol {
+
+/// Diffraction EI of an exact ellipse (n = 256, 0.1 µm pixels, semi-axes 1.5-5 µm, 4x4
+/// supersampled coverage, padding 4, contour at 0.5 of the peak) against (a-b)/(a+b):
+/// measured worst 1.7e-3 (bilinear interpolation of the pattern and pixelisation; 7.7e-4 at
+/// padding 8, 5x slower).
+inline constexpr double kDiffractionEI = 3e-3;
+
+}  // namespace vekta::tol
