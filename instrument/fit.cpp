@@ -225,6 +225,7 @@ FitResult fit_shear_modulus(const MeasuredCurve& curve, const ModelCurve& model,
     ss += r * r;
   }
   fit.sigma_hat = n > 1 ? std::sqrt(ss / (n - 1)) : kNaN;
+  fit.reduced_chi2 = fit.weighted && n > 1 ? f_min / (n - 1) : kNaN;
   fit.residuals = residuals_at(curve, f, g_hat, length_um, fit.sigma_hat);
   return fit;
 }

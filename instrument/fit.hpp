@@ -62,6 +62,9 @@ struct FitResult {
   double objective = 0.0;       // χ² = Σ r²/sd² (weighted) or S = Σ r² (unweighted)
   int degrees_of_freedom = 0;   // n - 1
   double sigma_hat = 0.0;       // sqrt(Σ r²/(n-1)): the residual SD (both cases)
+  /// χ²/(n-1) of a weighted fit (NaN unweighted). Far above 1, the model does not describe the
+  /// data within their SDs, and the Δχ² interval is then too narrow to mean much.
+  double reduced_chi2 = 0.0;
   std::vector<PointResidual> residuals;  // in CSV order
 };
 

@@ -112,6 +112,7 @@ TEST(Fit, NoisyCurveIsFittedBackWithinItsInterval) {
   const FitResult fit =
       fit_shear_modulus(synthetic_curve(saturating_D, 0.005, true, rng), model, kLength_um);
   EXPECT_TRUE(fit.weighted);
+  EXPECT_NEAR(fit.reduced_chi2, 8.634 / 8, 1e-3);  // measured χ² = 8.634 for this seed
   EXPECT_LE(fit.ci_low_uN_per_m, kTrueGs);
   EXPECT_GE(fit.ci_high_uN_per_m, kTrueGs);
   EXPECT_NEAR(fit.G_s_uN_per_m / kTrueGs, 1.0, 0.05);
