@@ -20,7 +20,7 @@ BieResult BoundaryIntegralSolver::solve(const Eigen::Matrix3Xd& x, const Eigen::
   if (x.cols() != n || load.cols() != n || (guess && guess->cols() != n))
     throw std::invalid_argument("BoundaryIntegralSolver: fields must have one column per node");
   constexpr double pi = std::numbers::pi;
-  const LayerPotentials layers(tables_, x);
+  const LayerPotentials layers(tables_, x, lambda != 1.0);
   // rhs = 2 u∞ - (1/(4π Ca)) ∮ S·Δf dS
   Eigen::Matrix3Xd rhs = 2.0 * flow.at(x);
   if (!load.isZero(0.0)) rhs -= layers.single_layer(load) / (4.0 * pi * capillary_number);

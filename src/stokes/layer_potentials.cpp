@@ -46,8 +46,10 @@ void line_points(const double* ht, Eigen::Index rows, Eigen::Index len, const do
                  double* out, Eigen::Index stride) {
   for (int c = 0; c < k; ++c) {
     double* o = out + c * stride;
-    for (Eigen::Index p = 0; p < len; ++p) o[p] = 0.0;
-    for (int m = 0; m < nb; ++m) {
+    const double g0 = g[c];
+#pragma omp simd
+    for (Eigen::Index p = 0; p < len; ++p) o[p] = ht[p] * g0;
+    for (int m = 1; m < nb; ++m) {
       const double gm = g[m * k + c];
       const double* h = ht + m * rows;
 #pragma omp simd
@@ -129,20 +131,8 @@ void QuadratureTables::interpolate_geometry(int c, const double* xe, double* out
   }
 }
 
-RowMatrix QuadratureTables::at_duffy_points(const Eigen::MatrixXd& field) const {
-  const int k = static_cast<int>(field.rows()), ne = mesh_->n_elements(), nn = mesh_->nodes_per_element();
-  const Eigen::Index rows = duffy_rows();
-  RowMatrix out(k, ne * rows);
-  // One task per (centre, element), centre-major so that a rule's tables stay in cache.
-#pragma omp parallel for schedule(static)
-  for (int task = 0; task < nn * ne; ++task) {
-    const int c = task / ne, e = task % ne;
-    interpolate(c, field.col(Eigen::Index{e} * nn).data(), k, out.data() + e * rows + duffy_offset(c), ne * rows);
-  }
-  return out;
-}
-
-LayerPotentials::LayerPotentials(const QuadratureTables& tables, const Eigen::Matrix3Xd& x)
+LayerPotentials::LayerPotentials(const QuadratureTables& tables, const Eigen::Matrix3Xd& x,
+                                 bool store_duffy_geometry)
     : tables_(&tables),
       x_(&x),
       n_elements_(tables.mesh().n_elements()),
@@ -156,34 +146,67 @@ LayerPotentials::LayerPotentials(const QuadratureTables& tables, const Eigen::Ma
   wq_ = cross.colwise().norm().transpose().cwiseProduct(reg.parametric_weights());
   mq_ = to_rows(cross * reg.parametric_weights().asDiagonal());
   xq_ = to_rows(reg.values(x));
-  // Duffy points: x, x_xi, x_eta line by line from the nodal positions.
-  const int nn = tables.mesh().nodes_per_element();
-  const Eigen::Index nd = Eigen::Index{n_elements_} * duffy_rows_;
-  RowMatrix xtd(9, nd);  // [9, N_E R]: x, x_xi, x_eta
-#pragma omp parallel for schedule(static)
-  for (int task = 0; task < nn * n_elements_; ++task) {
-    const int c = task / n_elements_, e = task % n_elements_;
-    tables.interpolate_geometry(c, x.col(Eigen::Index{e} * nn).data(),
-                                xtd.data() + e * duffy_rows_ + tables.duffy_offset(c), nd);
-  }
-  xd_ = xtd.topRows(3);
-  md_.resize(3, nd);
-  wd_.resize(nd);
-  const double* a1[3] = {xtd.row(3).data(), xtd.row(4).data(), xtd.row(5).data()};
-  const double* a2[3] = {xtd.row(6).data(), xtd.row(7).data(), xtd.row(8).data()};
-  const Eigen::VectorXd& w = tables.duffy_weights();
-#pragma omp parallel for schedule(static)
-  for (Eigen::Index q = 0; q < nd; ++q) {  // n dS = (x_xi × x_eta) w, dS = |x_xi × x_eta| w
-    const double wq = w(q % duffy_rows_);
-    const double cx = a1[1][q] * a2[2][q] - a1[2][q] * a2[1][q];
-    const double cy = a1[2][q] * a2[0][q] - a1[0][q] * a2[2][q];
-    const double cz = a1[0][q] * a2[1][q] - a1[1][q] * a2[0][q];
-    md_(0, q) = cx * wq;
-    md_(1, q) = cy * wq;
-    md_(2, q) = cz * wq;
-    wd_(q) = std::sqrt(cx * cx + cy * cy + cz * cz) * wq;
-  }
   classify_targets();
+  index_instances();
+  if (!store_duffy_geometry) return;
+  const int nn = tables.mesh().nodes_per_element();
+  const Eigen::Index nd = Eigen::Index{n_elements_} * duffy_rows_, len = max_rule();
+  xd_.resize(7, nd);
+#pragma omp parallel
+  {
+    RowMatrix buf(9, len);
+#pragma omp for schedule(static)
+    for (int task = 0; task < nn * n_elements_; ++task) {
+      const int c = task / n_elements_, e = task % n_elements_;
+      const Eigen::Index q0 = e * duffy_rows_ + tables.duffy_offset(c);
+      const Eigen::Index n = tables.duffy_offset(c + 1) - tables.duffy_offset(c);
+      duffy_geometry(c, e, buf.data(), len);
+      for (int r = 0; r < 7; ++r) xd_.row(r).segment(q0, n) = buf.row(r).head(n);
+    }
+  }
+}
+
+Eigen::Index LayerPotentials::max_rule() const {
+  Eigen::Index m = 0;
+  for (int c = 0; c < tables_->mesh().nodes_per_element(); ++c)
+    m = std::max(m, tables_->duffy_offset(c + 1) - tables_->duffy_offset(c));
+  return m;
+}
+
+void LayerPotentials::duffy_geometry(int c, int e, double* buf, Eigen::Index stride) const {
+  const int nn = tables_->mesh().nodes_per_element();
+  tables_->interpolate_geometry(c, x_->col(Eigen::Index{e} * nn).data(), buf, stride);
+  const Eigen::Index n = tables_->duffy_offset(c + 1) - tables_->duffy_offset(c);
+  const double* w = tables_->duffy_weights().data() + tables_->duffy_offset(c);
+  double* b = buf;
+  const Eigen::Index s = stride;
+#pragma omp simd
+  for (Eigen::Index q = 0; q < n; ++q) {  // n dS = (x_xi × x_eta) w, dS = |x_xi × x_eta| w
+    const double ax = b[3 * s + q], ay = b[4 * s + q], az = b[5 * s + q];
+    const double bx = b[6 * s + q], by = b[7 * s + q], bz = b[8 * s + q];
+    const double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
+    b[3 * s + q] = cx * w[q];
+    b[4 * s + q] = cy * w[q];
+    b[5 * s + q] = cz * w[q];
+    b[6 * s + q] = std::sqrt(cx * cx + cy * cy + cz * cz) * w[q];
+  }
+}
+
+void LayerPotentials::index_instances() {
+  // Counting sort of the pairs by instance c N_E + e; within an instance, pair order.
+  const int ni = tables_->mesh().nodes_per_element() * n_elements_;
+  inst_begin_.assign(static_cast<size_t>(ni) + 1, 0);
+  pair_target_.resize(pairs_.size());
+  for (size_t t = 0; t + 1 < pair_begin_.size(); ++t)
+    for (int k = pair_begin_[t]; k < pair_begin_[t + 1]; ++k) pair_target_[static_cast<size_t>(k)] = static_cast<int>(t);
+  for (const NearPair& p : pairs_) ++inst_begin_[static_cast<size_t>(p.centre * n_elements_ + p.element) + 1];
+  for (int i = 0; i < ni; ++i) inst_begin_[static_cast<size_t>(i) + 1] += inst_begin_[static_cast<size_t>(i)];
+  std::vector<int> fill(inst_begin_.begin(), inst_begin_.end() - 1);
+  inst_pairs_.resize(pairs_.size());
+  for (size_t k = 0; k < pairs_.size(); ++k) {
+    const NearPair& p = pairs_[k];
+    inst_pairs_[static_cast<size_t>(fill[static_cast<size_t>(p.centre * n_elements_ + p.element)]++)] = static_cast<int>(k);
+  }
 }
 
 void LayerPotentials::classify_targets() {
@@ -258,40 +281,72 @@ Eigen::Vector3d LayerPotentials::far_stresslet(int t, const RowMatrix& u, const 
 
 Eigen::Matrix3Xd LayerPotentials::single_layer(const Eigen::Matrix3Xd& f) const {
   const RowMatrix gq = to_rows(tables_->regular().values(f) * wq_.asDiagonal());
-  RowMatrix gd = tables_->at_duffy_points(f);
-  for (int c = 0; c < 3; ++c) gd.row(c) = gd.row(c).cwiseProduct(wd_.transpose());
-  const int n = static_cast<int>(x_->cols());
+  const int nn = tables_->mesh().nodes_per_element(), n = static_cast<int>(x_->cols());
+  const Eigen::Index len = max_rule();
+  Eigen::Matrix3Xd near(3, static_cast<Eigen::Index>(pairs_.size()));  // Duffy part of each pair
+#pragma omp parallel
+  {
+    RowMatrix buf(12, len);  // x, n dS, dS (rows 0-6, scratch to 8), Δf dS (9-11)
+#pragma omp for schedule(static)
+    for (int task = 0; task < nn * n_elements_; ++task) {
+      const int c = task / n_elements_, e = task % n_elements_;
+      if (inst_begin_[static_cast<size_t>(task)] == inst_begin_[static_cast<size_t>(task) + 1]) continue;
+      const Eigen::Index q0 = e * duffy_rows_ + tables_->duffy_offset(c);
+      const Eigen::Index m = tables_->duffy_offset(c + 1) - tables_->duffy_offset(c);
+      if (xd_.size() > 0) {
+        for (int r = 0; r < 7; ++r) buf.row(r).head(m) = xd_.row(r).segment(q0, m);
+      } else {
+        duffy_geometry(c, e, buf.data(), len);
+      }
+      tables_->interpolate(c, f.col(Eigen::Index{e} * nn).data(), 3, buf.row(9).data(), len);
+      for (int r = 9; r < 12; ++r) buf.row(r).head(m) = buf.row(r).head(m).cwiseProduct(buf.row(6).head(m));
+      for (int k = inst_begin_[static_cast<size_t>(task)]; k < inst_begin_[static_cast<size_t>(task) + 1]; ++k) {
+        const int pk = inst_pairs_[static_cast<size_t>(k)];
+        near.col(pk) = stokeslet_sum(soa(buf, 0), {{buf.row(9).data(), buf.row(10).data(), buf.row(11).data()}}, m,
+                                     x_->col(pair_target_[static_cast<size_t>(pk)]));
+      }
+    }
+  }
   Eigen::Matrix3Xd out(3, n);
 #pragma omp parallel for schedule(static)
   for (int t = 0; t < n; ++t) {
     Eigen::Vector3d acc = far_stokeslet(t, gq);
-    const Eigen::Vector3d x0 = x_->col(t);
-    for (int k = pair_begin_[static_cast<size_t>(t)]; k < pair_begin_[static_cast<size_t>(t) + 1]; ++k) {
-      const NearPair& p = pairs_[static_cast<size_t>(k)];
-      const Eigen::Index q0 = p.element * duffy_rows_ + tables_->duffy_offset(p.centre);
-      const Eigen::Index len = tables_->duffy_offset(p.centre + 1) - tables_->duffy_offset(p.centre);
-      acc += stokeslet_sum(soa(xd_, q0), soa(gd, q0), len, x0);
-    }
+    for (int k = pair_begin_[static_cast<size_t>(t)]; k < pair_begin_[static_cast<size_t>(t) + 1]; ++k) acc += near.col(k);
     out.col(t) = acc;
   }
   return out;
 }
 
 Eigen::Matrix3Xd LayerPotentials::double_layer(const Eigen::Matrix3Xd& u) const {
+  if (xd_.size() == 0) throw std::logic_error("LayerPotentials::double_layer needs stored Duffy geometry");
   const RowMatrix uq = to_rows(tables_->regular().values(u));
-  const RowMatrix ud = tables_->at_duffy_points(u);
-  const int n = static_cast<int>(x_->cols());
+  const int nn = tables_->mesh().nodes_per_element(), n = static_cast<int>(x_->cols());
+  const Eigen::Index len = max_rule(), nd = xd_.cols();
+  Eigen::Matrix3Xd near(3, static_cast<Eigen::Index>(pairs_.size()));
+#pragma omp parallel
+  {
+    RowMatrix buf(3, len);  // u at the rule points
+#pragma omp for schedule(static)
+    for (int task = 0; task < nn * n_elements_; ++task) {
+      const int c = task / n_elements_, e = task % n_elements_;
+      if (inst_begin_[static_cast<size_t>(task)] == inst_begin_[static_cast<size_t>(task) + 1]) continue;
+      const Eigen::Index q0 = e * duffy_rows_ + tables_->duffy_offset(c);
+      const Eigen::Index m = tables_->duffy_offset(c + 1) - tables_->duffy_offset(c);
+      tables_->interpolate(c, u.col(Eigen::Index{e} * nn).data(), 3, buf.data(), len);
+      const double* xd = xd_.data() + q0;
+      const Soa3 xs{{xd, xd + nd, xd + 2 * nd}}, ms{{xd + 3 * nd, xd + 4 * nd, xd + 5 * nd}};
+      for (int k = inst_begin_[static_cast<size_t>(task)]; k < inst_begin_[static_cast<size_t>(task) + 1]; ++k) {
+        const int pk = inst_pairs_[static_cast<size_t>(k)], t = pair_target_[static_cast<size_t>(pk)];
+        near.col(pk) = stresslet_sum(xs, ms, soa(buf, 0), m, x_->col(t), u.col(t));
+      }
+    }
+  }
   Eigen::Matrix3Xd out(3, n);
 #pragma omp parallel for schedule(static)
   for (int t = 0; t < n; ++t) {
-    const Eigen::Vector3d x0 = x_->col(t), u0 = u.col(t);
+    const Eigen::Vector3d u0 = u.col(t);
     Eigen::Vector3d acc = far_stresslet(t, uq, u0);
-    for (int k = pair_begin_[static_cast<size_t>(t)]; k < pair_begin_[static_cast<size_t>(t) + 1]; ++k) {
-      const NearPair& p = pairs_[static_cast<size_t>(k)];
-      const Eigen::Index q0 = p.element * duffy_rows_ + tables_->duffy_offset(p.centre);
-      const Eigen::Index len = tables_->duffy_offset(p.centre + 1) - tables_->duffy_offset(p.centre);
-      acc += stresslet_sum(soa(xd_, q0), soa(md_, q0), soa(ud, q0), len, x0, u0);
-    }
+    for (int k = pair_begin_[static_cast<size_t>(t)]; k < pair_begin_[static_cast<size_t>(t) + 1]; ++k) acc += near.col(k);
     // PV∮ u·T·n dS = ∮ (u - u0)·T·n dS + u0 · PV∮ T·n dS, PV∮ T·n dS = -4π I [Pozrikidis1992 eq. 2.3.19]
     out.col(t) = acc - 4.0 * std::numbers::pi * u0;
   }

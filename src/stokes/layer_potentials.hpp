@@ -50,9 +50,6 @@ class QuadratureTables {
   /// xe column-major [3, N_B^2]; component k of quantity d (0 x, 1 x_xi, 2 x_eta) at
   /// out[(3 d + k) * stride + p].
   void interpolate_geometry(int c, const double* xe, double* out, Eigen::Index stride) const;
-  /// Field values at every Duffy point of every element: [K, N] -> row-major [K, N_E R];
-  /// point r of element e is column e R + r.
-  RowMatrix at_duffy_points(const Eigen::MatrixXd& field) const;
 
  private:
   const geometry::SurfaceMesh* mesh_;
@@ -75,7 +72,10 @@ struct NearPair {
 /// The layer potentials of one surface geometry x (node positions, shape [3, N]).
 class LayerPotentials {
  public:
-  LayerPotentials(const QuadratureTables& tables, const Eigen::Matrix3Xd& x);
+  /// store_duffy_geometry: keep x and n dS at all Duffy points ([7, N_E R] doubles) for repeated
+  /// double-layer applications; otherwise each single layer recomputes them per (element, centre)
+  /// in a cache-resident buffer (one λ = 1 evaluation needs no stored Duffy geometry).
+  LayerPotentials(const QuadratureTables& tables, const Eigen::Matrix3Xd& x, bool store_duffy_geometry = true);
 
   /// ∮ S(x, x0) · f(x) dS(x) at every node x0; f shape [3, N] -> [3, N].
   Eigen::Matrix3Xd single_layer(const Eigen::Matrix3Xd& f) const;
@@ -90,6 +90,11 @@ class LayerPotentials {
 
  private:
   void classify_targets();
+  void index_instances();
+  /// x (rows 0-2), n dS (rows 3-5) and dS (row 6) at the points of the rule about centre c of
+  /// element e, into buf [>= 7, stride] (buf needs 9 rows of scratch).
+  void duffy_geometry(int c, int e, double* buf, Eigen::Index stride) const;
+  Eigen::Index max_rule() const;
   Eigen::Vector3d far_stokeslet(int t, const RowMatrix& g) const;
   Eigen::Vector3d far_stresslet(int t, const RowMatrix& u, const Eigen::Vector3d& u0) const;
 
@@ -99,12 +104,13 @@ class LayerPotentials {
   Eigen::Index duffy_rows_;
   RowMatrix xq_, mq_;   // regular points: position and n dS, [3, N_E M^2]
   Eigen::VectorXd wq_;  // regular dS, [N_E M^2]
-  RowMatrix xd_, md_;   // Duffy points: position and n dS, [3, N_E R]
-  Eigen::VectorXd wd_;  // Duffy dS, [N_E R]
+  RowMatrix xd_;  // if stored: Duffy points' x (rows 0-2), n dS (3-5), dS (6), [7, N_E R]
   Eigen::Matrix3Xd centroid_;  // element centroids, [3, N_E]
   Eigen::VectorXd radius_, size_;  // max node distance from centroid; sqrt(area), [N_E]
   std::vector<int> pair_begin_;    // [N + 1]
   std::vector<NearPair> pairs_;    // sorted by element within a target
+  // Instances (centre c, element e), index c N_E + e: the pairs that use each, [N_E N_B^2 + 1]
+  std::vector<int> inst_begin_, inst_pairs_, pair_target_;
 };
 
 }  // namespace vekta::stokes
