@@ -19,24 +19,18 @@ int regular_order(const geometry::SurfaceMesh& mesh, const BieOptions& o) {
 
 constexpr int kMaxNb = 16;  // line buffers: N_B <= 16 and K <= 3
 
-/// Contract the fixed direction of a line: eta-fixed lines G(k, i) = Σ_j hf_j F(k, i + N_B j),
-/// xi-fixed lines G(k, j) = Σ_i hf_i F(k, i + N_B j). fe column-major [K, N_B^2]; g [N_B][K].
-void line_contract(bool eta_fixed, const double* hf, const double* fe, int nb, int k, double* g) {
+/// Contract the fixed direction of a line: G(k, m) = Σ_l hf_l F(k, m + N_B l). fe is the
+/// element's column-major [K, N_B^2] block, node i + N_B j for eta-fixed lines (m = i, l = j)
+/// and the node-transposed copy (node j + N_B i) for xi-fixed lines; g [N_B][K].
+void line_contract(const double* hf, const double* fe, int nb, int k, double* g) {
   const int row = nb * k;
-  std::fill(g, g + row, 0.0);
-  if (eta_fixed) {
-    for (int j = 0; j < nb; ++j) {
-      const double h = hf[j];
-      const double* f = fe + j * row;
 #pragma omp simd
-      for (int q = 0; q < row; ++q) g[q] += h * f[q];
-    }
-    return;
-  }
-  for (int i = 0; i < nb; ++i) {
-    const double h = hf[i];
-    for (int j = 0; j < nb; ++j)
-      for (int c = 0; c < k; ++c) g[j * k + c] += h * fe[(i + nb * j) * k + c];
+  for (int q = 0; q < row; ++q) g[q] = hf[0] * fe[q];
+  for (int l = 1; l < nb; ++l) {
+    const double h = hf[l];
+    const double* f = fe + l * row;
+#pragma omp simd
+    for (int q = 0; q < row; ++q) g[q] += h * f[q];
   }
 }
 
@@ -44,21 +38,46 @@ void line_contract(bool eta_fixed, const double* hf, const double* fe, int nb, i
 /// ht points at the line's first column of a row-major [N_B, rows] table.
 void line_points(const double* ht, Eigen::Index rows, Eigen::Index len, const double* g, int nb, int k,
                  double* out, Eigen::Index stride) {
+#if defined(__AVX512F__)
+  for (Eigen::Index p = 0; p < len; p += 8) {  // 8 points x K components in registers
+    const __mmask8 mask = tail_mask(len, p);
+    __m512d acc[3];
+    for (int c = 0; c < k; ++c) acc[c] = _mm512_setzero_pd();
+    for (int m = 0; m < nb; ++m) {
+      const __m512d h = _mm512_maskz_loadu_pd(mask, ht + m * rows + p);
+      for (int c = 0; c < k; ++c) acc[c] = _mm512_fmadd_pd(h, _mm512_set1_pd(g[m * k + c]), acc[c]);
+    }
+    for (int c = 0; c < k; ++c) _mm512_mask_storeu_pd(out + c * stride + p, mask, acc[c]);
+  }
+#else
   for (int c = 0; c < k; ++c) {
     double* o = out + c * stride;
     const double g0 = g[c];
-#pragma omp simd
     for (Eigen::Index p = 0; p < len; ++p) o[p] = ht[p] * g0;
     for (int m = 1; m < nb; ++m) {
       const double gm = g[m * k + c];
       const double* h = ht + m * rows;
-#pragma omp simd
       for (Eigen::Index p = 0; p < len; ++p) o[p] += h[p] * gm;
     }
   }
+#endif
 }
 
 RowMatrix to_rows(const Eigen::MatrixXd& m) { return RowMatrix(m); }
+
+}  // namespace
+
+/// The node-transposed copy of a field [K, N]: element column i + N_B j moved to j + N_B i.
+Eigen::MatrixXd transpose_nodes(const Eigen::MatrixXd& field, int n_b) {
+  Eigen::MatrixXd out(field.rows(), field.cols());
+  const Eigen::Index nn = Eigen::Index{n_b} * n_b;
+  for (Eigen::Index e = 0; e < field.cols() / nn; ++e)
+    for (int j = 0; j < n_b; ++j)
+      for (int i = 0; i < n_b; ++i) out.col(e * nn + j + n_b * i) = field.col(e * nn + i + n_b * j);
+  return out;
+}
+
+namespace {
 
 Soa3 soa(const RowMatrix& m, Eigen::Index offset = 0) {
   return {{m.row(0).data() + offset, m.row(1).data() + offset, m.row(2).data() + offset}};
@@ -101,26 +120,28 @@ QuadratureTables::QuadratureTables(const geometry::SurfaceMesh& mesh, const BieO
   point_dh_ = basis.derivative_matrix(varying).transpose();
 }
 
-void QuadratureTables::interpolate(int c, const double* fe, int k, double* out, Eigen::Index stride) const {
+void QuadratureTables::interpolate(int c, const double* fe, const double* fe_t, int k, double* out,
+                                   Eigen::Index stride) const {
   const int nb = mesh_->n_b();
   const Eigen::Index rows = duffy_rows(), r0 = duffy_offset(c);
   double g[kMaxNb * 3];
   for (size_t l = line_offset_[static_cast<size_t>(c)]; l < line_offset_[static_cast<size_t>(c) + 1]; ++l) {
     const RuleLine& line = lines_[l];
-    line_contract(line.eta_fixed, line_h_.row(static_cast<Eigen::Index>(l)).data(), fe, nb, k, g);
+    line_contract(line_h_.row(static_cast<Eigen::Index>(l)).data(), line.eta_fixed ? fe : fe_t, nb, k, g);
     line_points(point_h_.data() + line.begin, rows, line.end - line.begin, g, nb, k, out + (line.begin - r0), stride);
   }
 }
 
-void QuadratureTables::interpolate_geometry(int c, const double* xe, double* out, Eigen::Index stride) const {
+void QuadratureTables::interpolate_geometry(int c, const double* xe, const double* xe_t, double* out,
+                                            Eigen::Index stride) const {
   const int nb = mesh_->n_b();
   const Eigen::Index rows = duffy_rows(), r0 = duffy_offset(c);
   double g[kMaxNb * 3], dg[kMaxNb * 3];
   for (size_t l = line_offset_[static_cast<size_t>(c)]; l < line_offset_[static_cast<size_t>(c) + 1]; ++l) {
     const RuleLine& line = lines_[l];
     const Eigen::Index li = static_cast<Eigen::Index>(l), len = line.end - line.begin;
-    line_contract(line.eta_fixed, line_h_.row(li).data(), xe, nb, 3, g);
-    line_contract(line.eta_fixed, line_dh_.row(li).data(), xe, nb, 3, dg);
+    line_contract(line_h_.row(li).data(), line.eta_fixed ? xe : xe_t, nb, 3, g);
+    line_contract(line_dh_.row(li).data(), line.eta_fixed ? xe : xe_t, nb, 3, dg);
     double* o = out + (line.begin - r0);
     // along the line: d/d(varying) = h'(varying)·G; across: d/d(fixed) = h(varying)·G'
     double* along = o + (line.eta_fixed ? 3 : 6) * stride;
@@ -146,6 +167,7 @@ LayerPotentials::LayerPotentials(const QuadratureTables& tables, const Eigen::Ma
   wq_ = cross.colwise().norm().transpose().cwiseProduct(reg.parametric_weights());
   mq_ = to_rows(cross * reg.parametric_weights().asDiagonal());
   xq_ = to_rows(reg.values(x));
+  x_t_ = transpose_nodes(x, tables.mesh().n_b());
   classify_targets();
   index_instances();
   if (!store_duffy_geometry) return;
@@ -175,7 +197,8 @@ Eigen::Index LayerPotentials::max_rule() const {
 
 void LayerPotentials::duffy_geometry(int c, int e, double* buf, Eigen::Index stride) const {
   const int nn = tables_->mesh().nodes_per_element();
-  tables_->interpolate_geometry(c, x_->col(Eigen::Index{e} * nn).data(), buf, stride);
+  tables_->interpolate_geometry(c, x_->col(Eigen::Index{e} * nn).data(), x_t_.col(Eigen::Index{e} * nn).data(), buf,
+                                stride);
   const Eigen::Index n = tables_->duffy_offset(c + 1) - tables_->duffy_offset(c);
   const double* w = tables_->duffy_weights().data() + tables_->duffy_offset(c);
   double* b = buf;
@@ -284,6 +307,7 @@ Eigen::Matrix3Xd LayerPotentials::single_layer(const Eigen::Matrix3Xd& f) const 
   const int nn = tables_->mesh().nodes_per_element(), n = static_cast<int>(x_->cols());
   const Eigen::Index len = max_rule();
   Eigen::Matrix3Xd near(3, static_cast<Eigen::Index>(pairs_.size()));  // Duffy part of each pair
+  const Eigen::MatrixXd f_t = transpose_nodes(f, tables_->mesh().n_b());
 #pragma omp parallel
   {
     RowMatrix buf(12, len);  // x, n dS, dS (rows 0-6, scratch to 8), Δf dS (9-11)
@@ -298,7 +322,8 @@ Eigen::Matrix3Xd LayerPotentials::single_layer(const Eigen::Matrix3Xd& f) const 
       } else {
         duffy_geometry(c, e, buf.data(), len);
       }
-      tables_->interpolate(c, f.col(Eigen::Index{e} * nn).data(), 3, buf.row(9).data(), len);
+      tables_->interpolate(c, f.col(Eigen::Index{e} * nn).data(), f_t.col(Eigen::Index{e} * nn).data(), 3,
+                           buf.row(9).data(), len);
       for (int r = 9; r < 12; ++r) buf.row(r).head(m) = buf.row(r).head(m).cwiseProduct(buf.row(6).head(m));
       for (int k = inst_begin_[static_cast<size_t>(task)]; k < inst_begin_[static_cast<size_t>(task) + 1]; ++k) {
         const int pk = inst_pairs_[static_cast<size_t>(k)];
@@ -323,6 +348,7 @@ Eigen::Matrix3Xd LayerPotentials::double_layer(const Eigen::Matrix3Xd& u) const 
   const int nn = tables_->mesh().nodes_per_element(), n = static_cast<int>(x_->cols());
   const Eigen::Index len = max_rule(), nd = xd_.cols();
   Eigen::Matrix3Xd near(3, static_cast<Eigen::Index>(pairs_.size()));
+  const Eigen::MatrixXd u_t = transpose_nodes(u, tables_->mesh().n_b());
 #pragma omp parallel
   {
     RowMatrix buf(3, len);  // u at the rule points
@@ -332,7 +358,8 @@ Eigen::Matrix3Xd LayerPotentials::double_layer(const Eigen::Matrix3Xd& u) const 
       if (inst_begin_[static_cast<size_t>(task)] == inst_begin_[static_cast<size_t>(task) + 1]) continue;
       const Eigen::Index q0 = e * duffy_rows_ + tables_->duffy_offset(c);
       const Eigen::Index m = tables_->duffy_offset(c + 1) - tables_->duffy_offset(c);
-      tables_->interpolate(c, u.col(Eigen::Index{e} * nn).data(), 3, buf.data(), len);
+      tables_->interpolate(c, u.col(Eigen::Index{e} * nn).data(), u_t.col(Eigen::Index{e} * nn).data(), 3,
+                           buf.data(), len);
       const double* xd = xd_.data() + q0;
       const Soa3 xs{{xd, xd + nd, xd + 2 * nd}}, ms{{xd + 3 * nd, xd + 4 * nd, xd + 5 * nd}};
       for (int k = inst_begin_[static_cast<size_t>(task)]; k < inst_begin_[static_cast<size_t>(task) + 1]; ++k) {

@@ -43,13 +43,14 @@ class QuadratureTables {
   const Eigen::VectorXd& duffy_weights() const { return weight_; }  // [R]
 
   /// Values of K nodal fields of one element at the points of the rule about centre c.
-  /// fe: column-major [K, N_B^2] (the element's columns of a [K, N] field);
+  /// fe: column-major [K, N_B^2] (the element's columns of a [K, N] field), fe_t: the same
+  /// columns of transpose_nodes(field) (used by the lines of fixed xi);
   /// out: component k of rule point p at out[k * stride + p].
-  void interpolate(int c, const double* fe, int k, double* out, Eigen::Index stride) const;
+  void interpolate(int c, const double* fe, const double* fe_t, int k, double* out, Eigen::Index stride) const;
   /// x, x_xi, x_eta of one element at the points of the rule about centre c:
-  /// xe column-major [3, N_B^2]; component k of quantity d (0 x, 1 x_xi, 2 x_eta) at
+  /// xe, xe_t column-major [3, N_B^2] (as fe, fe_t); component k of quantity d (0 x, 1 x_xi, 2 x_eta) at
   /// out[(3 d + k) * stride + p].
-  void interpolate_geometry(int c, const double* xe, double* out, Eigen::Index stride) const;
+  void interpolate_geometry(int c, const double* xe, const double* xe_t, double* out, Eigen::Index stride) const;
 
  private:
   const geometry::SurfaceMesh* mesh_;
@@ -62,6 +63,9 @@ class QuadratureTables {
   RowMatrix point_h_, point_dh_;      // [N_B, R]: h_m, h_m' at the varying coordinate of each point
   Eigen::VectorXd weight_;            // [R]
 };
+
+/// The node-transposed copy of a field [K, N]: element column i + N_B j moved to j + N_B i.
+Eigen::MatrixXd transpose_nodes(const Eigen::MatrixXd& field, int n_b);
 
 /// One Duffy-integrated (element, centre node) pair of a target.
 struct NearPair {
@@ -100,6 +104,7 @@ class LayerPotentials {
 
   const QuadratureTables* tables_;
   const Eigen::Matrix3Xd* x_;
+  Eigen::MatrixXd x_t_;  // transpose_nodes(x), [3, N]
   int n_elements_, per_element_;
   Eigen::Index duffy_rows_;
   RowMatrix xq_, mq_;   // regular points: position and n dS, [3, N_E M^2]
