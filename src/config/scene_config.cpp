@@ -140,6 +140,7 @@ PrestressConfig read_prestress(io::TableReader r, geometry::ShapeKind shape) {
   p.mode = geometry::is_erythrocyte(shape) ? PrestressMode::adaptive : PrestressMode::off;
   p.mode = r.choice<PrestressMode>("mode", p.mode, prestress_mode_from_name);
   p.alpha = r.number("alpha", p.alpha, -0.5, 1.0);
+  p.max_dt = r.positive("max_dt", p.max_dt, 1.0);
   r.finish();
   return p;
 }
@@ -228,7 +229,8 @@ nlohmann::json to_json(const SceneConfig& s) {
                {"dt", s.time.dt},         {"tolerance", s.time.tolerance},
                {"stability", s.time.stability}, {"until", to_string(s.time.until)},
                {"steady_tolerance", s.time.steady_tolerance}};
-  j["prestress"] = {{"mode", to_string(s.prestress.mode)}, {"alpha", s.prestress.alpha}};
+  j["prestress"] = {{"mode", to_string(s.prestress.mode)}, {"alpha", s.prestress.alpha},
+                    {"max_dt", s.prestress.max_dt}};
   j["solver"] = {{"gmres_tolerance", s.solver.gmres_tolerance}, {"smoothing", s.solver.smoothing}};
   j["output"] = {{"frame_interval", s.output.frame_interval},
                  {"checkpoint_interval", s.output.checkpoint_interval}};

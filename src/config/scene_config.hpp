@@ -43,6 +43,9 @@ std::string to_string(PrestressMode m);
 struct PrestressConfig {
   PrestressMode mode = PrestressMode::off;  // default: adaptive for erythrocytes, off otherwise
   double alpha = 0.0;                       // the fixed value, or the controller's start
+  /// Adaptive: the largest step the PID loop (gains per 5e-4 step) is sampled at. With the
+  /// loop's time scale ~0.2 at Ca = 1.5, larger steps make the discrete loop overshoot.
+  double max_dt = 2e-3;
 };
 
 struct MeshConfig {

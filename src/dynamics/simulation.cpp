@@ -95,8 +95,8 @@ StepRecord Simulation::record(double t, double dt, const Eigen::Matrix3Xd& x, do
   r.alpha = alpha;
   r.gmres_iterations = gmres;
   r.centroid = d.centroid;
-  const Eigen::Vector3d m = x.col(marker_) - raw.centroid;
-  r.marker_angle = std::atan2(m.z(), m.x());
+  const Eigen::Vector3d arm = x.col(marker_) - raw.centroid;
+  r.marker_angle = std::atan2(arm.z(), arm.x());
   return r;
 }
 
@@ -132,7 +132,9 @@ void Simulation::advance(RunState& s, double dt_limit, double* gmres) {
   }
   // Adaptive: dt <= stability * Ca * dx_min (eq. 3.6), and the local error <= tolerance.
   const double ca = model_->parameters().capillary_number.at(s.t);
-  const double dt_stable = scene_.time.stability * std::max(ca, 1e-3) * min_node_spacing(mesh_, s.x);
+  double dt_stable = scene_.time.stability * std::max(ca, 1e-3) * min_node_spacing(mesh_, s.x);
+  if (scene_.prestress.mode == config::PrestressMode::adaptive)
+    dt_stable = std::min(dt_stable, scene_.prestress.max_dt);
   StepController control(scene_.time.tolerance, 1e-7, dt_stable, s.step_ratio);
   double dt = std::min({s.dt_next > 0 ? s.dt_next : scene_.time.dt, dt_stable, dt_limit});
   for (int attempt = 0; attempt < 30; ++attempt) {
