@@ -68,8 +68,11 @@ TEST(SmallDeformation, TaylorDeformationPerCaMatchesTheoryAndDeviationIsLinearIn
         c.C = law.C;
         c.flow = flow;
         c.ca = ca;
-        c.t_end = 1.0;
-        c.dt = 5e-4;
+        // Steady after a few relaxation times ~ Ca; the step is bounded by Ca dx_min (eq. 3.6).
+        c.t_end = 0.4;
+        c.nb = 8;
+        c.scheme = "adaptive";
+        c.dt = 1e-4;
         const dynamics::RunOutcome r = run(c);
         ASSERT_EQ(r.status, "complete") << r.failure;
         dev[k++] = r.final.D / ca / theory - 1.0;
@@ -92,7 +95,9 @@ TEST(SpectralConvergence, DeformationAtFixedTimeDecaysExponentiallyWithNB) {
   c.t_end = 0.15;
   c.dt = 5e-4;
   c.nb = 16;
-  const double reference = run(c).final.D;
+  const dynamics::RunOutcome ref = run(c);
+  ASSERT_EQ(ref.status, "complete") << ref.failure;
+  const double reference = ref.final.D;
   std::vector<double> n, err;
   for (int nb = 6; nb <= 14; nb += 2) {
     c.nb = nb;
