@@ -176,16 +176,7 @@ ProtocolConfig read_protocol(const toml::table& root, const std::string& label) 
 }  // namespace
 
 ProtocolConfig parse_protocol(const std::string& text, const std::string& label) {
-  toml::table root;
-  try {
-    root = toml::parse(text, label);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << "line " << e.source().begin.line << ", column " << e.source().begin.column;
-    throw InputError(label, os.str(), "",
-                     std::string("TOML syntax error: ") + std::string(e.description()));
-  }
-  ProtocolConfig p = read_protocol(root, label);
+  ProtocolConfig p = read_protocol(io::parse_toml_text(text, label), label);
   p.text = text;
   return p;
 }

@@ -189,16 +189,7 @@ SceneConfig read_scene(const toml::table& root, const std::string& label) {
 }  // namespace
 
 SceneConfig parse_scene(const std::string& text, const std::string& label) {
-  toml::table root;
-  try {
-    root = toml::parse(text, label);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << "line " << e.source().begin.line << ", column " << e.source().begin.column;
-    throw InputError(label, os.str(), "",
-                     std::string("TOML syntax error: ") + std::string(e.description()));
-  }
-  SceneConfig s = read_scene(root, label);
+  SceneConfig s = read_scene(io::parse_toml_text(text, label), label);
   s.text = text;
   return s;
 }

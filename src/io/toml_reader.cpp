@@ -156,13 +156,17 @@ toml::table parse_toml_file(const std::string& path, std::string* text_out) {
   ss << in.rdbuf();
   const std::string text = ss.str();
   if (text_out) *text_out = text;
+  return parse_toml_text(text, path);
+}
+
+toml::table parse_toml_text(const std::string& text, const std::string& label) {
   try {
-    return toml::parse(text, path);
+    return toml::parse(text, label);
   } catch (const toml::parse_error& e) {
     std::ostringstream os;
     os << "line " << e.source().begin.line << ", column " << e.source().begin.column;
-    throw InputError(path, os.str(), "", std::string("TOML syntax error: ") +
-                                             std::string(e.description()));
+    throw InputError(label, os.str(), "",
+                     std::string("TOML syntax error: ") + std::string(e.description()));
   }
 }
 

@@ -66,5 +66,7 @@ T TableReader::choice(const std::string& key, T fallback,
 
 /// Parse a TOML document from `path`; a syntax error is an InputError naming line and column.
 toml::table parse_toml_file(const std::string& path, std::string* text_out);
+/// Parse TOML text; `label` stands for the file name in error messages.
+toml::table parse_toml_text(const std::string& text, const std::string& label);
 
 }  // namespace vekta::io
