@@ -114,3 +114,17 @@ TEST(CapsuleRun, CheckpointResumeMatchesUninterruptedRun) {
   fs::remove(a);
   fs::remove(b);
 }
+
+// Results are deterministic for a fixed thread count: two identical runs agree bit for bit.
+TEST(CapsuleRun, RepeatedRunIsBitwiseIdentical) {
+  const std::string text = scene_text("shear", 0.5, 0.3, 0.004, 2e-3, 6, 6);
+  const fs::path a = temp_file("det_a"), b = temp_file("det_b");
+  const dynamics::RunOutcome ra = run(text, a), rb = run(text, b);
+  fs::remove(a);
+  fs::remove(b);
+  ASSERT_EQ(ra.status, "complete");
+  EXPECT_EQ(ra.final.D, rb.final.D);
+  EXPECT_EQ(ra.final.L, rb.final.L);
+  EXPECT_EQ(ra.final.tau_max, rb.final.tau_max);
+  EXPECT_EQ(ra.final.gmres_iterations, rb.final.gmres_iterations);
+}
