@@ -4,6 +4,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "cli/protocol.hpp"
 #include "cli/simulate.hpp"
 #include "io/errors.hpp"
 #ifdef VEKTA_HAVE_RENDER
@@ -27,6 +28,17 @@ int main(int argc, char** argv) {
   simulate->add_option("--resume", sim.resume_path, "Continue the run in this results file");
   sim.interrupted = &g_interrupted;
   std::signal(SIGINT, on_sigint);
+
+  cli::ProtocolOptions prot;
+  CLI::App* protocol = app.add_subcommand("protocol", "Run an instrument protocol (a sweep of cases)");
+  protocol->add_option("protocol", prot.protocol_path, "Protocol file (TOML)")->required();
+  protocol->add_option("-o,--output", prot.output_path, "Curve file (HDF5); cases go to OUTPUT.cases/");
+  protocol->add_flag("--json", prot.json, "Print a JSON summary on stdout");
+  protocol->add_flag("--quiet", prot.quiet, "No progress on stderr");
+  protocol->add_option("--threads", prot.threads, "Cases (ramps) run in parallel; 0: all cores");
+  protocol->add_option("--t-max", prot.t_max, "Upper bound on each case's time (units of 1/G)");
+  protocol->add_flag("--no-ramp", prot.no_ramp, "Start every stress from rest instead of the previous one");
+  prot.interrupted = &g_interrupted;
   simulate->add_option("-o,--output", sim.output_path, "Results file (HDF5)");
   simulate->add_flag("--json", sim.json, "Print a JSON summary on stdout");
   simulate->add_flag("--quiet", sim.quiet, "No progress on stderr");
@@ -49,6 +61,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*simulate) return cli::run_simulate(sim);
+    if (*protocol) return cli::run_protocol_command(prot);
 #ifdef VEKTA_HAVE_RENDER
     if (*render_cmd) return render::run_render(rend);
 #endif

@@ -38,9 +38,15 @@ struct RunOptions {
   bool resume = false;
   bool quiet = false;
   const std::atomic<bool>* interrupted = nullptr;  // set by SIGINT: checkpoint and stop
+  /// Start a fresh run from this shape (node positions [3, N]) and prestress instead of the
+  /// reference shape: continuation from a previous steady state (a LORCA ramp).
+  const Eigen::Matrix3Xd* initial_x = nullptr;
+  double initial_alpha = 0.0;
 };
 
 struct RunOutcome {
+  Eigen::Matrix3Xd final_x;      // the last good shape
+  double final_alpha = 0.0;      // and its prestress
   std::string status;       // "complete", "failed" or "interrupted"
   std::string failure;      // what failed and when (status "failed")
   StepRecord initial, final;

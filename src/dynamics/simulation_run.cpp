@@ -119,9 +119,9 @@ RunOutcome Simulation::run(const RunOptions& opt) {
   } else {
     h5.set_attribute("/", "status", "incomplete");
     write_run_header(h5, *this);
-    s.x = x_ref_;
+    s.x = opt.initial_x ? *opt.initial_x : x_ref_;
     s.u = Eigen::Matrix3Xd::Zero(3, mesh_.n_nodes());
-    s.prestress.alpha = prestressed ? scene_.prestress.alpha : 0.0;
+    s.prestress.alpha = prestressed ? (opt.initial_x ? opt.initial_alpha : scene_.prestress.alpha) : 0.0;
     s.dt_next = scene_.time.dt;
     const mechanics::MembraneState m0 = mechanics::compute_membrane_state(
         mesh_, model_->reference(), s.x, model_->parameters().law, s.prestress.alpha);
@@ -197,6 +197,8 @@ RunOutcome Simulation::run(const RunOptions& opt) {
   }
   h5.set_attribute("/", "status", out.status == "complete" ? "complete" : "incomplete");
   out.steps = s.step;
+  out.final_x = s.x;
+  out.final_alpha = s.prestress.alpha;
   out.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
   return out;
 }

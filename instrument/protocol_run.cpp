@@ -1,0 +1,175 @@
+#include "instrument/protocol_run.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "config/scene_config.hpp"
+#include "dynamics/simulation.hpp"
+#include "io/h5file.hpp"
+
+namespace vekta::instrument {
+namespace fs = std::filesystem;
+namespace {
+
+/// The scene of one case: an Evans-Fung cell, Skalak C = 1, tilted 20° in shear (§6.3),
+/// adaptive prestress, run until the period means of D_xy agree to half the tolerance.
+std::string case_scene(const Case& c, const ProtocolConfig& p, Resolution r, double t_max) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "# protocol " << p.name << ", case " << c.index << ": " << c.shear_stress_Pa
+     << " Pa, G_s = " << c.G_s_uN_per_m << " uN/m\n"
+     << "[cell]\nshape = \"" << (c.geometry == CellGeometry::normal ? "biconcave" : "biconcave_swollen")
+     << "\"\nlaw = \"skalak\"\nC = 1.0\ntilt_deg = 20.0\nlength_unit = \""
+     << units::to_string(p.model.length_unit) << "\"\n"
+     << "[flow]\ntype = \"shear\"\ncapillary_number = " << c.capillary_number
+     << "\nviscosity_ratio = " << c.viscosity_ratio << "\n"
+     << "[mesh]\nelements = " << r.elements << "\npoints = " << r.points << "\n"
+     << "[time]\nt_end = " << t_max << "\nscheme = \"adaptive\"\ntolerance = 1e-5\n"
+     << "until = \"steady\"\nsteady_tolerance = " << 0.5 * p.accuracy.D_xy_abs_tol << "\n"
+     << "[output]\nframe_interval = 1.0\ncheckpoint_interval = 2.0\n";
+  return os.str();
+}
+
+std::string case_file(const std::string& output, int index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "case_%03d.h5", index);
+  return (fs::path(output + ".cases") / name).string();
+}
+
+/// A case file that finished ("complete") and holds its steady-state analysis.
+bool finished(const std::string& path, analysis::SteadyState* st) {
+  if (!fs::exists(path)) return false;
+  const io::H5File h5(path, io::H5File::Mode::read_only);
+  if (!h5.exists("/steady/D_xy_mean") || h5.attribute("/", "status") != "complete") return false;
+  auto v = [&](const char* n) { return h5.read_doubles(std::string("/steady/") + n)[0]; };
+  st->D_xy_mean = v("D_xy_mean");
+  st->D_xy_range = v("D_xy_range");
+  st->D_xy_min = v("D_xy_min");
+  st->D_xy_max = v("D_xy_max");
+  st->D_xy_p05 = v("D_xy_p05");
+  st->D_xy_p95 = v("D_xy_p95");
+  st->L_mean = v("L_mean");
+  st->W_mean = v("W_mean");
+  st->S_mean = v("S_mean");
+  st->phi_mean_deg = v("phi_mean_deg");
+  st->period = v("period");
+  st->tank_treading_frequency = v("tank_treading_frequency");
+  st->converged = v("converged") != 0.0;
+  st->regime = h5.attribute("/steady", "regime");
+  return true;
+}
+
+CaseResult run_case(const Case& c, const ProtocolConfig& p, const ProtocolRunOptions& opt,
+                    const CaseResult* previous) {
+  CaseResult r;
+  r.c = c;
+  r.resolution = resolution_for(p.accuracy.D_xy_abs_tol);
+  r.run_file = case_file(opt.output_path, c.index);
+  if (finished(r.run_file, &r.steady)) {
+    r.status = "reused";
+    const io::H5File h5(r.run_file, io::H5File::Mode::read_only);
+    const std::vector<double> x = h5.read_doubles("/checkpoint/x");
+    r.final_x = Eigen::Map<const Eigen::Matrix3Xd>(x.data(), 3, static_cast<Eigen::Index>(x.size() / 3));
+    r.final_alpha = h5.read_doubles("/checkpoint/scalars")[4];
+    return r;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string text = case_scene(c, p, r.resolution, opt.t_max);
+  dynamics::Simulation sim(config::parse_scene(text, r.run_file + ":/scene/text"));
+  dynamics::RunOptions ro;
+  ro.output_path = r.run_file;
+  ro.quiet = true;
+  ro.interrupted = opt.interrupted;
+  ro.resume = fs::exists(r.run_file);
+  const bool continued = previous && previous->final_x.cols() == sim.mesh().n_nodes();
+  if (!ro.resume && continued) {
+    ro.initial_x = &previous->final_x;
+    ro.initial_alpha = previous->final_alpha;
+  }
+  const dynamics::RunOutcome out = sim.run(ro);
+  r.status = out.status;
+  r.failure = out.failure;
+  r.steady = out.steady;
+  if (out.status == "complete") {
+    r.final_x = out.final_x;
+    r.final_alpha = out.final_alpha;
+  }
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+void write_curve(const std::string& path, const ProtocolConfig& p, const std::vector<CaseResult>& rs) {
+  io::H5File h5(path, io::H5File::Mode::create);
+  h5.write_string("/protocol/text", p.text);
+  const hsize_t n = rs.size();
+  auto column = [&](const char* name, auto get) {
+    std::vector<double> v;
+    for (const CaseResult& r : rs) v.push_back(get(r));
+    h5.write_doubles(std::string("/curve/") + name, v.data(), {n});
+  };
+  column("shear_stress_Pa", [](const CaseResult& r) { return r.c.shear_stress_Pa; });
+  column("G_s_uN_per_m", [](const CaseResult& r) { return r.c.G_s_uN_per_m; });
+  column("capillary_number", [](const CaseResult& r) { return r.c.capillary_number; });
+  column("viscosity_ratio", [](const CaseResult& r) { return r.c.viscosity_ratio; });
+  column("swollen", [](const CaseResult& r) { return r.c.geometry == CellGeometry::swollen ? 1.0 : 0.0; });
+  column("D_xy_mean", [](const CaseResult& r) { return r.steady.D_xy_mean; });
+  column("D_xy_range", [](const CaseResult& r) { return r.steady.D_xy_range; });
+  column("D_xy_p05", [](const CaseResult& r) { return r.steady.D_xy_p05; });
+  column("D_xy_p95", [](const CaseResult& r) { return r.steady.D_xy_p95; });
+  column("period_s", [](const CaseResult& r) { return r.steady.period * r.c.time_unit_s; });
+  column("tank_treading_Hz", [](const CaseResult& r) {
+    return r.steady.tank_treading_frequency / (2.0 * 3.141592653589793 * r.c.time_unit_s);
+  });
+  column("converged", [](const CaseResult& r) { return r.steady.converged ? 1.0 : 0.0; });
+  column("mesh_points", [](const CaseResult& r) { return double(r.resolution.points); });
+  column("wall_seconds", [](const CaseResult& r) { return r.wall_seconds; });
+  bool all = true;
+  for (const CaseResult& r : rs) all = all && (r.status == "complete" || r.status == "reused");
+  h5.set_attribute("/", "status", all ? "complete" : "incomplete");
+}
+
+}  // namespace
+
+Resolution resolution_for(double tol) {
+  // A first rule, not yet calibrated by a convergence study of D_xy (issue 6): coarser meshes
+  // for looser tolerances of the time-averaged D_xy.
+  if (tol >= 0.02) return {10, 8};
+  if (tol >= 0.005) return {10, 10};
+  return {10, 12};
+}
+
+std::vector<CaseResult> run_protocol(const ProtocolConfig& p, const ProtocolRunOptions& opt) {
+  const std::vector<Case> cases = expand_cases(p);
+  fs::create_directories(opt.output_path + ".cases");
+  // Ramps: the cases of one (geometry, G_s) in ascending stress, run in order; ramps in parallel.
+  std::map<std::pair<int, double>, std::vector<size_t>> ramps;
+  for (size_t k = 0; k < cases.size(); ++k)
+    ramps[{static_cast<int>(cases[k].geometry), cases[k].G_s_uN_per_m}].push_back(k);
+  std::vector<std::vector<size_t>> order;
+  for (auto& [key, idx] : ramps) order.push_back(idx);
+  std::vector<CaseResult> results(cases.size());
+  const int threads = opt.threads > 0 ? opt.threads : omp_get_max_threads();
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (size_t g = 0; g < order.size(); ++g) {
+    const CaseResult* previous = nullptr;
+    for (size_t k : order[g]) {
+      results[k] = run_case(cases[k], p, opt, opt.ramp ? previous : nullptr);
+      if (!opt.quiet) {
+#pragma omp critical(vekta_protocol_progress)
+        std::fprintf(stderr, "  case %zu/%zu: %.3g Pa, Ca %.3g: %s, D_xy %.4f (%.0f s)\n", k + 1,
+                     cases.size(), cases[k].shear_stress_Pa, cases[k].capillary_number,
+                     results[k].status.c_str(), results[k].steady.D_xy_mean, results[k].wall_seconds);
+      }
+      previous = &results[k];
+    }
+  }
+  write_curve(opt.output_path, p, results);
+  return results;
+}
+
+}  // namespace vekta::instrument

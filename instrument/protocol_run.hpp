@@ -1,0 +1,46 @@
+#pragma once
+// Running an instrument protocol: the sweep over shear stresses x G_s x geometry, each case an
+// erythrocyte in shear run until its whole-period averages converge (product.md, Instruments).
+#include <Eigen/Core>
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "analysis/oscillation.hpp"
+#include "instrument/protocol_config.hpp"
+
+namespace vekta::instrument {
+
+struct ProtocolRunOptions {
+  std::string output_path = "curve.h5";
+  int threads = 0;          // cases run in parallel (ramps in parallel); 0: OpenMP default
+  bool quiet = false;
+  double t_max = 200.0;     // upper bound on each case's time, in units of 1/G
+  bool ramp = true;         // each stress starts from the previous stress's final shape
+  const std::atomic<bool>* interrupted = nullptr;
+};
+
+/// The mesh a case is run at, chosen from the protocol's D_xy tolerance (recorded per case).
+struct Resolution {
+  int elements, points;
+};
+Resolution resolution_for(double D_xy_abs_tol);
+
+struct CaseResult {
+  Case c;
+  Resolution resolution{10, 12};
+  std::string status;               // "complete", "failed", "interrupted", or "reused"
+  std::string failure;
+  analysis::SteadyState steady;
+  double wall_seconds = 0.0;
+  std::string run_file;             // the case's own results file
+  Eigen::Matrix3Xd final_x;         // last shape and prestress: where the next ramp step starts
+  double final_alpha = 0.0;
+};
+
+/// Runs (or, from an earlier partial run of the same file, reuses) every case of `protocol`,
+/// and writes the curve table to opt.output_path. Cases whose run file is complete are not
+/// redone; interrupted ones resume from their checkpoint.
+std::vector<CaseResult> run_protocol(const ProtocolConfig& protocol, const ProtocolRunOptions& opt);
+
+}  // namespace vekta::instrument

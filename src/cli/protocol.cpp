@@ -1,0 +1,64 @@
+#include "cli/protocol.hpp"
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "instrument/protocol_config.hpp"
+#include "instrument/protocol_run.hpp"
+#include "io/errors.hpp"
+
+namespace vekta::cli {
+
+int run_protocol_command(const ProtocolOptions& opt) {
+  const instrument::ProtocolConfig protocol = instrument::load_protocol(opt.protocol_path);
+  if (protocol.instrument != instrument::InstrumentKind::ektacytometer)
+    throw InputError(opt.protocol_path, "[protocol] instrument", "\"rheoscope\"",
+                     "the rheoscope sampling is not available in this build; use \"ektacytometer\"");
+  instrument::ProtocolRunOptions ro;
+  ro.output_path = opt.output_path;
+  ro.threads = opt.threads;
+  ro.quiet = opt.quiet || opt.json;
+  ro.t_max = opt.t_max;
+  ro.ramp = !opt.no_ramp;
+  ro.interrupted = opt.interrupted;
+  const std::vector<instrument::CaseResult> results = instrument::run_protocol(protocol, ro);
+
+  nlohmann::json cases = nlohmann::json::array();
+  bool failed = false, interrupted = false;
+  for (const instrument::CaseResult& r : results) {
+    failed = failed || r.status == "failed";
+    interrupted = interrupted || r.status == "interrupted";
+    const double tu = r.c.time_unit_s;
+    cases.push_back({{"shear_stress_Pa", r.c.shear_stress_Pa},
+                     {"G_s_uN_per_m", r.c.G_s_uN_per_m},
+                     {"geometry", instrument::to_string(r.c.geometry)},
+                     {"capillary_number", r.c.capillary_number},
+                     {"viscosity_ratio", r.c.viscosity_ratio},
+                     {"D_xy_mean", r.steady.D_xy_mean},
+                     {"D_xy_range", r.steady.D_xy_range},
+                     {"D_xy_p05", r.steady.D_xy_p05},
+                     {"D_xy_p95", r.steady.D_xy_p95},
+                     {"period_s", r.steady.period * tu},
+                     {"tank_treading_Hz", r.steady.tank_treading_frequency / (2.0 * 3.141592653589793 * tu)},
+                     {"regime", r.steady.regime},
+                     {"converged", r.steady.converged},
+                     {"status", r.status},
+                     {"failure", r.failure},
+                     {"mesh", {{"elements", r.resolution.elements}, {"points", r.resolution.points}}},
+                     {"wall_seconds", r.wall_seconds},
+                     {"run_file", r.run_file}});
+  }
+  const std::string status = failed ? "failed" : interrupted ? "interrupted" : "complete";
+  if (opt.json) {
+    std::cout << nlohmann::json{{"status", status}, {"output", opt.output_path}, {"cases", cases}}.dump(2)
+              << "\n";
+  } else if (!opt.quiet) {
+    std::cout << "vekta protocol " << protocol.name << ": " << results.size() << " cases, " << status
+              << "; curve in " << opt.output_path << "\n";
+  }
+  if (failed) return kExitNumerical;
+  if (interrupted) return kExitInterrupted;
+  return kExitOk;
+}
+
+}  // namespace vekta::cli

@@ -1,0 +1,21 @@
+#pragma once
+#include <atomic>
+#include <string>
+
+namespace vekta::cli {
+
+struct ProtocolOptions {
+  std::string protocol_path;
+  std::string output_path = "curve.h5";
+  bool json = false;
+  bool quiet = false;
+  int threads = 0;
+  double t_max = 200.0;
+  bool no_ramp = false;
+  const std::atomic<bool>* interrupted = nullptr;
+};
+
+/// `vekta protocol`: runs an instrument protocol; returns the exit code (3 if a case failed).
+int run_protocol_command(const ProtocolOptions& opt);
+
+}  // namespace vekta::cli

@@ -1,0 +1,78 @@
+// `vekta protocol` on the shipped demo protocol, capped to a few steps per case: the sweep
+// machinery (cases, ramp, curve table, reuse on a second run, exit codes), not the physics.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <sys/wait.h>
+
+#include "io/h5file.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+Result run(const std::string& args, const fs::path& dir) {
+  const fs::path out = dir / "out.txt", err = dir / "err.txt";
+  const int st = std::system((std::string(VEKTA_BINARY) + " " + args + " >" + out.string() +
+                              " 2>" + err.string() + " </dev/null").c_str());
+  auto slurp = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out), slurp(err)};
+}
+
+fs::path temp_dir() {
+  const fs::path d = fs::temp_directory_path() / ("vekta_protocol_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+}  // namespace
+
+TEST(ProtocolCli, DemoSweepWritesCurveAndReusesFinishedCases) {
+  const fs::path dir = temp_dir(), curve = dir / "demo.h5";
+  const std::string args = "protocol " + std::string(VEKTA_SOURCE_DIR) + "/protocols/demo.toml -o " +
+                           curve.string() + " --t-max 0.002 --json";
+  const Result first = run(args, dir);
+  ASSERT_EQ(first.code, 0) << first.err;
+  const nlohmann::json j = nlohmann::json::parse(first.out);
+  ASSERT_EQ(j["cases"].size(), 3u);
+  EXPECT_NEAR(j["cases"][2]["capillary_number"].get<double>(), 3.48, 0.01);  // 3 Pa, 2.43 µN/m
+  for (const auto& c : j["cases"]) {
+    EXPECT_EQ(c["status"], "complete");
+    EXPECT_FALSE(c["converged"].get<bool>());  // capped at t = 0.002: not steady, and says so
+  }
+  {
+    vekta::io::H5File h5(curve.string(), vekta::io::H5File::Mode::read_only);
+    std::vector<hsize_t> shape;
+    const std::vector<double> s = h5.read_doubles("/curve/shear_stress_Pa", &shape);
+    EXPECT_EQ(shape, (std::vector<hsize_t>{3}));
+    EXPECT_DOUBLE_EQ(s[0], 0.95);
+    EXPECT_EQ(h5.read_doubles("/curve/D_xy_mean").size(), 3u);
+  }
+  const Result second = run(args, dir);
+  ASSERT_EQ(second.code, 0) << second.err;
+  for (const auto& c : nlohmann::json::parse(second.out)["cases"]) EXPECT_EQ(c["status"], "reused");
+  fs::remove_all(dir);
+}
+
+TEST(ProtocolCli, BadProtocolExitsWithCodeTwo) {
+  const fs::path dir = temp_dir(), p = dir / "bad.toml";
+  std::ofstream(p) << "[sweep]\nshear_stress_Pa = [3.0, 1.0]\n";
+  const Result r = run("protocol " + p.string() + " -o " + (dir / "x.h5").string(), dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("shear_stress_Pa"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
