@@ -4,6 +4,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "cli/fit.hpp"
 #include "cli/protocol.hpp"
 #include "cli/simulate.hpp"
 #include "io/errors.hpp"
@@ -39,6 +40,14 @@ int main(int argc, char** argv) {
   protocol->add_option("--t-max", prot.t_max, "Upper bound on each case's time (units of 1/G)");
   protocol->add_flag("--no-ramp", prot.no_ramp, "Start every stress from rest instead of the previous one");
   prot.interrupted = &g_interrupted;
+
+  cli::FitOptions fit;
+  CLI::App* fit_cmd = app.add_subcommand("fit", "Fit G_s to a measured EI curve (CSV)");
+  fit_cmd->add_option("curve", fit.csv_path, "Measured curve: shear_stress_Pa,EI[,EI_sd]")->required();
+  fit_cmd->add_option("--model", fit.model_path, "Curve file (HDF5) or protocol (TOML)")->required();
+  fit_cmd->add_flag("--per-point", fit.per_point, "Also invert each point: G_s against stress");
+  fit_cmd->add_flag("--json", fit.json, "Print a JSON summary on stdout");
+  fit_cmd->add_flag("--quiet", fit.quiet, "No progress on stderr");
   simulate->add_option("-o,--output", sim.output_path, "Results file (HDF5)");
   simulate->add_flag("--json", sim.json, "Print a JSON summary on stdout");
   simulate->add_flag("--quiet", sim.quiet, "No progress on stderr");
@@ -62,6 +71,7 @@ int main(int argc, char** argv) {
   try {
     if (*simulate) return cli::run_simulate(sim);
     if (*protocol) return cli::run_protocol_command(prot);
+    if (*fit_cmd) return cli::run_fit_command(fit);
 #ifdef VEKTA_HAVE_RENDER
     if (*render_cmd) return render::run_render(rend);
 #endif

@@ -1,0 +1,90 @@
+// `vekta fit` against a curve file: here a synthetic model D(Ca) = 0.7 Ca / (Ca + 2) written in
+// the layout of `vekta protocol`, and data generated from it at a known G_s.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <sys/wait.h>
+
+#include "io/h5file.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double model_D(double ca) { return 0.7 * ca / (ca + 2.0); }
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+Result run(const std::string& args, const fs::path& dir) {
+  const fs::path out = dir / "out.txt", err = dir / "err.txt";
+  const int st = std::system((std::string(VEKTA_BINARY) + " " + args + " >" + out.string() +
+                              " 2>" + err.string() + " </dev/null").c_str());
+  auto slurp = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out), slurp(err)};
+}
+
+class FitCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("vekta_fit_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    vekta::io::H5File h5((dir_ / "model.h5").string(), vekta::io::H5File::Mode::create);
+    h5.write_string("/protocol/text", "[protocol]\nname = \"synthetic\"\n");  // defaults: a_eq, normal
+    std::vector<double> ca, d, one, zero;
+    for (int k = 0; k <= 30; ++k) {
+      ca.push_back(std::pow(10.0, -1.0 + 3.0 * k / 30.0));
+      d.push_back(model_D(ca.back()));
+      one.push_back(1.0);
+      zero.push_back(0.0);
+    }
+    const std::vector<hsize_t> n{ca.size()};
+    h5.write_doubles("/curve/capillary_number", ca.data(), n);
+    h5.write_doubles("/curve/D_xy_mean", d.data(), n);
+    h5.write_doubles("/curve/converged", one.data(), n);
+    h5.write_doubles("/curve/swollen", zero.data(), n);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(FitCli, RecoversKnownShearModulusFromNoiseFreeData) {
+  const double G_s = 3.0, a_eq = 2.82154;  // µN/m, µm
+  std::ofstream csv(dir_ / "data.csv");
+  csv << "# synthetic\nshear_stress_Pa,EI,EI_sd\n";
+  for (double s : {0.3, 0.53, 0.95, 1.69, 3.0, 5.33, 9.49, 16.87, 30.0})
+    csv << s << "," << model_D(a_eq * s / G_s) << ",0.005\n";
+  csv.close();
+  const Result r = run("fit " + (dir_ / "data.csv").string() + " --model " +
+                           (dir_ / "model.h5").string() + " --per-point --json", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["G_s_uN_per_m"].get<double>(), G_s, 1e-3 * G_s);
+  EXPECT_LT(j["ci95_uN_per_m"][0].get<double>(), G_s);
+  EXPECT_GT(j["ci95_uN_per_m"][1].get<double>(), G_s);
+  EXPECT_EQ(j["residuals"].size(), 9u);
+  ASSERT_EQ(j["per_point"].size(), 9u);
+  EXPECT_NEAR(j["per_point"][4]["G_s_uN_per_m"].get<double>(), G_s, 1e-3 * G_s);
+}
+
+TEST_F(FitCli, CsvWithoutEiColumnExitsWithCodeTwoNamingTheLine) {
+  std::ofstream(dir_ / "bad.csv") << "shear_stress_Pa,EL\n1.0,0.2\n";
+  const Result r = run("fit " + (dir_ / "bad.csv").string() + " --model " + (dir_ / "model.h5").string(), dir_);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("bad.csv"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("line 1"), std::string::npos) << r.err;
+}
