@@ -10,6 +10,9 @@
 
 #include "config/scene_config.hpp"
 #include "dynamics/simulation.hpp"
+#include "geometry/surface_mesh.hpp"
+#include "instrument/diffraction.hpp"
+#include "instrument/silhouette.hpp"
 #include "io/h5file.hpp"
 
 namespace vekta::instrument {
@@ -64,6 +67,30 @@ bool finished(const std::string& path, analysis::SteadyState* st) {
   return true;
 }
 
+/// The ektacytometer's reading: the diffraction patterns of the silhouettes of the frames in
+/// the last whole period (or the last frame), summed incoherently, and the EI of their
+/// half-peak contour. 256² pixels of 0.1 µm, 4x zero padding.
+double diffraction_ei_of_run(const std::string& run_file, const analysis::SteadyState& st) {
+  const io::H5File h5(run_file, io::H5File::Mode::read_only);
+  const auto ne = static_cast<int>(h5.read_doubles("/mesh/n_elements")[0]);
+  const auto nb = static_cast<int>(h5.read_doubles("/mesh/n_b")[0]);
+  const double unit_um = h5.read_doubles("/units/solver_unit_um")[0];
+  const geometry::SurfaceMesh mesh(geometry::Topology::with_elements(ne), nb);
+  const std::vector<double> t = h5.read_doubles("/frames/t");
+  const std::vector<double> x = h5.read_doubles("/frames/x");
+  const size_t per_frame = static_cast<size_t>(3 * mesh.n_nodes());
+  std::vector<Mask> masks;
+  for (size_t f = 0; f < t.size(); ++f) {
+    const bool in_period = st.period > 0 && t[f] >= st.t_start && t[f] <= st.t_start + st.period;
+    if (!in_period && f + 1 != t.size()) continue;
+    if (!in_period && !masks.empty()) continue;
+    const Eigen::Matrix3Xd xf =
+        unit_um * Eigen::Map<const Eigen::Matrix3Xd>(x.data() + f * per_frame, 3, mesh.n_nodes());
+    masks.push_back(silhouette_mask(xy_silhouette(mesh, xf), 256, 0.1));
+  }
+  return diffraction_ei(masks);
+}
+
 CaseResult run_case(const Case& c, const ProtocolConfig& p, const ProtocolRunOptions& opt,
                     const CaseResult* previous) {
   CaseResult r;
@@ -72,6 +99,7 @@ CaseResult run_case(const Case& c, const ProtocolConfig& p, const ProtocolRunOpt
   r.run_file = case_file(opt.output_path, c.index);
   if (finished(r.run_file, &r.steady)) {
     r.status = "reused";
+    r.EI_diffraction = diffraction_ei_of_run(r.run_file, r.steady);
     const io::H5File h5(r.run_file, io::H5File::Mode::read_only);
     const std::vector<double> x = h5.read_doubles("/checkpoint/x");
     r.final_x = Eigen::Map<const Eigen::Matrix3Xd>(x.data(), 3, static_cast<Eigen::Index>(x.size() / 3));
@@ -95,6 +123,7 @@ CaseResult run_case(const Case& c, const ProtocolConfig& p, const ProtocolRunOpt
   r.status = out.status;
   r.failure = out.failure;
   r.steady = out.steady;
+  if (out.status == "complete") r.EI_diffraction = diffraction_ei_of_run(r.run_file, r.steady);
   if (out.status == "complete") {
     r.final_x = out.final_x;
     r.final_alpha = out.final_alpha;
@@ -119,6 +148,7 @@ void write_curve(const std::string& path, const ProtocolConfig& p, const std::ve
   column("swollen", [](const CaseResult& r) { return r.c.geometry == CellGeometry::swollen ? 1.0 : 0.0; });
   column("D_xy_mean", [](const CaseResult& r) { return r.steady.D_xy_mean; });
   column("D_xy_range", [](const CaseResult& r) { return r.steady.D_xy_range; });
+  column("EI_diffraction", [](const CaseResult& r) { return r.EI_diffraction; });
   column("D_xy_p05", [](const CaseResult& r) { return r.steady.D_xy_p05; });
   column("D_xy_p95", [](const CaseResult& r) { return r.steady.D_xy_p95; });
   column("period_s", [](const CaseResult& r) { return r.steady.period * r.c.time_unit_s; });

@@ -32,6 +32,7 @@ struct CaseResult {
   std::string status;               // "complete", "failed", "interrupted", or "reused"
   std::string failure;
   analysis::SteadyState steady;
+  double EI_diffraction = 0.0;      // EI of the incoherent sum of the frames' diffraction patterns
   double wall_seconds = 0.0;
   std::string run_file;             // the case's own results file
   Eigen::Matrix3Xd final_x;         // last shape and prestress: where the next ramp step starts

@@ -36,6 +36,7 @@ int run_protocol_command(const ProtocolOptions& opt) {
                      {"viscosity_ratio", r.c.viscosity_ratio},
                      {"D_xy_mean", r.steady.D_xy_mean},
                      {"D_xy_range", r.steady.D_xy_range},
+                     {"EI_diffraction", r.EI_diffraction},
                      {"D_xy_p05", r.steady.D_xy_p05},
                      {"D_xy_p95", r.steady.D_xy_p95},
                      {"period_s", r.steady.period * tu},
