@@ -6,6 +6,58 @@
 
 namespace vekta::mechanics {
 
+namespace {
+
+/// Per element and η-line, the ξ-lines of f (shape [k, N]) times D: column i becomes
+/// Σ_q f_q D_qi, the transpose of mesh.d_xi (the adjoint of the spectral derivative).
+Eigen::MatrixXd d_xi_adjoint(const geometry::SurfaceMesh& mesh, const Eigen::MatrixXd& f) {
+  const int nb = mesh.n_b();
+  Eigen::MatrixXd out(f.rows(), f.cols());
+  for (int e = 0; e < mesh.n_elements(); ++e)
+    for (int j = 0; j < nb; ++j) {
+      const int c0 = mesh.node(e, 0, j);
+      out.middleCols(c0, nb).noalias() = f.middleCols(c0, nb) * mesh.diff();
+    }
+  return out;
+}
+
+/// The transpose of mesh.d_eta, per element on the block seen as [k N_B, N_B].
+Eigen::MatrixXd d_eta_adjoint(const geometry::SurfaceMesh& mesh, const Eigen::MatrixXd& f) {
+  const int nb = mesh.n_b();
+  const Eigen::Index block = f.rows() * nb;
+  Eigen::MatrixXd out(f.rows(), f.cols());
+  for (int e = 0; e < mesh.n_elements(); ++e) {
+    const Eigen::Index offset = static_cast<Eigen::Index>(mesh.node(e, 0, 0)) * f.rows();
+    Eigen::Map<const Eigen::MatrixXd> src(f.data() + offset, block, nb);
+    Eigen::Map<Eigen::MatrixXd> dst(out.data() + offset, block, nb);
+    dst.noalias() = src * mesh.diff();
+  }
+  return out;
+}
+
+/// Δf from virtual work (numerics.md §3 in weak form): with w_a = √a τ·t^a and the GLL
+/// weights W_q, the nodal force F_p = Σ_q W_q w_a(q) ∂_a h_p(q) = -∂E/∂x_p, summed over the
+/// copies of p (direct stiffness summation), divided by the summed lumped area Σ W_p √a_p.
+/// For a smooth τ this equals -(1/√a) ∂_a w_a to the quadrature error; unlike the per-element
+/// strong form it keeps the edge line force [τ·ν] that a tension jump across an edge exerts,
+/// so the discrete elastic operator is the Hessian of the discrete energy (symmetric): the
+/// strong form's missing edge term gave unstable modes at corners (Re λ = +2.7e3 at rest,
+/// (6,8), Ca = 0.01; weak form: none above the flow's own +1).
+Eigen::Matrix3Xd virtual_work_load(const geometry::SurfaceMesh& mesh, const Eigen::VectorXd& jac,
+                                   const Eigen::Matrix3Xd& w1, const Eigen::Matrix3Xd& w2) {
+  const Eigen::RowVectorXd weights = mesh.parametric_weights().transpose();
+  Eigen::MatrixXd F = d_xi_adjoint(mesh, w1.array().rowwise() * weights.array()) +
+                      d_eta_adjoint(mesh, w2.array().rowwise() * weights.array());
+  Eigen::MatrixXd area = weights.array() * jac.transpose().array();
+  mesh.average_coincident(F);  // mean F / mean area = summed F / summed area
+  mesh.average_coincident(area);
+  Eigen::Matrix3Xd load = F;
+  load.array().rowwise() /= area.row(0).array();
+  return load;
+}
+
+}  // namespace
+
 MembraneState compute_membrane_state(const geometry::SurfaceMesh& mesh,
                                      const ReferenceGeometry& ref, const Eigen::Matrix3Xd& x,
                                      const MembraneLaw& law, double alpha) {
@@ -37,9 +89,7 @@ MembraneState compute_membrane_state(const geometry::SurfaceMesh& mesh,
     w1.col(k) = g.jacobian(k) * (t * g.tc1.col(k));
     w2.col(k) = g.jacobian(k) * (t * g.tc2.col(k));
   }
-  // Δf = -(1/√a) (∂_ξ w_1 + ∂_η w_2)
-  s.load = -(mesh.d_xi(w1) + mesh.d_eta(w2));
-  s.load.array().rowwise() /= g.jacobian.transpose().array();
+  s.load = virtual_work_load(mesh, g.jacobian, w1, w2);
   return s;
 }
 

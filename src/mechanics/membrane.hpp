@@ -23,9 +23,10 @@ struct MembraneState {
 
 /// Δf = -∇s·τ at the nodes of `x` (shape [3, N]). Prestress `alpha` multiplies both principal
 /// stretches by (1 + alpha) (dissertation §6.2, after Lac et al.). The divergence uses the
-/// conservative identity ∇s·τ = (1/√a) ∂_a (√a τ^{ab} t_b) = (1/√a) ∂_a (√a τ·t^a)
-/// (numerics.md §3), one spectral differentiation per direction, element by element: the load
-/// is not averaged at coincident nodes (Smoother::smooth_load does that).
+/// conservative identity ∇s·τ = (1/√a) ∂_a (√a τ·t^a) (numerics.md §3) in weak form: the
+/// nodal virtual-work force Σ_q W_q √a τ·t^a ∂_a h_p, summed over coincident copies and
+/// divided by the lumped area, so the load is continuous (the same at every copy) and the
+/// discrete elastic operator is symmetric (membrane.cpp).
 MembraneState compute_membrane_state(const geometry::SurfaceMesh& mesh,
                                      const ReferenceGeometry& ref, const Eigen::Matrix3Xd& x,
                                      const MembraneLaw& law, double alpha);
