@@ -151,3 +151,40 @@ TEST(MembraneLoad, NetForceAndTorqueOfDeformedMembraneVanish) {
   EXPECT_EQ(hi.value, s.tension_max.maxCoeff());
   EXPECT_EQ((hi.position - x.col(hi.node)).norm(), 0.0);
 }
+
+namespace {
+
+/// Summed nodal force F = Σ_copies W_p √a_p Δf_p contracted with v (shape [3, N]): with the
+/// weak-form load, F = -∂E/∂x of the discrete energy, the same at every copy.
+double nodal_work(const SurfaceMesh& mesh, const ReferenceGeometry& ref, const Eigen::Matrix3Xd& x,
+                  const Eigen::Matrix3Xd& v) {
+  const MembraneState s = compute_membrane_state(mesh, ref, x, MembraneLaw(LawKind::skalak, 1.0), 0.0);
+  const SurfaceGeometry g = compute_first_order_geometry(mesh, x);
+  double w = 0.0;
+  for (int k = 0; k < mesh.n_nodes(); ++k)
+    w += mesh.parametric_weights()(k) * g.jacobian(k) * s.load.col(k).dot(v.col(k));
+  return w;
+}
+
+}  // namespace
+
+// The weak-form load is continuous across element edges and corners, and its linearization is
+// the Hessian of the discrete elastic energy: <v, dF[w]> = <w, dF[v]> for continuous v, w. The
+// per-element strong form breaks both at edges and corners (its Jacobian at rest had
+// eigenvalues +2.7e3 at the cube corners for (6,8), Ca = 0.01: the corner blow-up).
+TEST(MembraneLoad, WeakFormLoadIsContinuousAndItsStiffnessSymmetric) {
+  const SurfaceMesh mesh(Topology::with_elements(6), 8);
+  const ReferenceGeometry ref(mesh, sphere(mesh, 1.0));
+  const Eigen::Matrix3Xd x =
+      place_shape(mesh, ReferenceShape::ellipsoid(1.2, 0.9, 0.85), Eigen::Matrix3d::Identity());
+  const MembraneState s = compute_membrane_state(mesh, ref, x, MembraneLaw(LawKind::skalak, 1.0), 0.0);
+  EXPECT_EQ(mesh.coincident_mismatch(s.load), 0.0);
+  // Continuous perturbations: smooth functions of the position.
+  const Eigen::Matrix3Xd v = x.array().sin().matrix();
+  const Eigen::Matrix3Xd w = (x.array() * x.array().cos()).matrix().rowwise().reverse();
+  const double eps = 1e-5;  // central differences: O(eps^2) ~ 1e-10 relative
+  const double vkw = (nodal_work(mesh, ref, x + eps * w, v) - nodal_work(mesh, ref, x - eps * w, v)) / (2 * eps);
+  const double wkv = (nodal_work(mesh, ref, x + eps * v, w) - nodal_work(mesh, ref, x - eps * v, w)) / (2 * eps);
+  std::printf("<v, dF[w]> = %.12f, <w, dF[v]> = %.12f\n", vkw, wkv);
+  EXPECT_NEAR(vkw, wkv, 1e-7 * std::abs(vkw));
+}
