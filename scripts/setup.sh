@@ -18,6 +18,7 @@ packages=(
   libfreetype-dev fonts-dejavu-core   # text labels in images
   libopenmpi-dev openmpi-bin          # distributed sweeps
   nlohmann-json3-dev     # JSON summaries
+  gnuplot-nox            # vekta plot (pngcairo terminal)
   python3-h5py           # checks that results files are readable with h5py
 )
 

@@ -1,5 +1,7 @@
 #include "cli/fit.hpp"
 
+#include "cli/model_curve.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -16,44 +18,6 @@
 namespace vekta::cli {
 namespace fs = std::filesystem;
 namespace {
-
-struct Model {
-  instrument::ModelCurve curve;
-  double length_um;   // l of Ca = l σ / G_s
-  std::string file;   // the curve file it was read from
-};
-
-/// D_xy(Ca) from the converged cases of a curve file written by `vekta protocol`.
-Model read_model(const std::string& path) {
-  const io::H5File h5(path, io::H5File::Mode::read_only);
-  if (!h5.exists("/curve/capillary_number"))
-    throw InputError(path, "/curve", "", "not a curve file written by vekta protocol");
-  const instrument::ProtocolConfig p =
-      instrument::parse_protocol(h5.read_string("/protocol/text"), path + ":/protocol/text");
-  const std::vector<double> ca = h5.read_doubles("/curve/capillary_number");
-  const std::vector<double> d = h5.read_doubles("/curve/D_xy_mean");
-  const std::vector<double> ok = h5.read_doubles("/curve/converged");
-  const std::vector<double> swollen = h5.read_doubles("/curve/swollen");
-  std::vector<std::pair<double, double>> pts;
-  for (size_t k = 0; k < ca.size(); ++k)
-    if (ok[k] != 0.0 && swollen[k] == swollen[0]) pts.emplace_back(ca[k], d[k]);
-  std::sort(pts.begin(), pts.end());
-  pts.erase(std::unique(pts.begin(), pts.end(),
-                        [](const auto& a, const auto& b) { return a.first == b.first; }),
-            pts.end());
-  if (pts.size() < 2)
-    throw InputError(path, "/curve/converged", std::to_string(pts.size()) + " converged cases",
-                     "a model needs at least 2 converged cases; rerun the protocol with a larger --t-max");
-  std::vector<double> x, y;
-  for (const auto& [c, v] : pts) {
-    x.push_back(c);
-    y.push_back(v);
-  }
-  const auto geometry = swollen[0] != 0.0 ? instrument::CellGeometry::swollen
-                                          : instrument::CellGeometry::normal;
-  return {instrument::ModelCurve(x, y, path),
-          instrument::length_unit_um(geometry, p.model.length_unit), path};
-}
 
 /// The model file of `--model`: a curve file as given, or the cached sweep of a protocol.
 std::string model_file(const FitOptions& opt) {
@@ -79,7 +43,7 @@ nlohmann::json residuals_json(const instrument::FitResult& f) {
 
 int run_fit_command(const FitOptions& opt) {
   const instrument::MeasuredCurve data = instrument::read_curve_csv(opt.csv_path);
-  const Model model = read_model(model_file(opt));
+  const ModelFromFile model = read_model_curve(model_file(opt));
   const instrument::FitResult f = instrument::fit_shear_modulus(data, model.curve, model.length_um);
   std::vector<double> stresses;
   for (const auto& p : data.points) stresses.push_back(p.shear_stress_Pa);

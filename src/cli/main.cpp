@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/fit.hpp"
+#include "cli/plot.hpp"
 #include "cli/protocol.hpp"
 #include "cli/simulate.hpp"
 #include "io/errors.hpp"
@@ -48,6 +49,12 @@ int main(int argc, char** argv) {
   fit_cmd->add_flag("--per-point", fit.per_point, "Also invert each point: G_s against stress");
   fit_cmd->add_flag("--json", fit.json, "Print a JSON summary on stdout");
   fit_cmd->add_flag("--quiet", fit.quiet, "No progress on stderr");
+
+  cli::PlotOptions plot;
+  CLI::App* plot_cmd = app.add_subcommand("plot", "Plot an EI-against-shear-stress curve (gnuplot)");
+  plot_cmd->add_option("curve", plot.curve_path, "Curve file written by vekta protocol")->required();
+  plot_cmd->add_option("--data", plot.data_path, "Measured curve (CSV): points, error bars, fit");
+  plot_cmd->add_option("-o,--output", plot.output_path, "Output PNG");
   simulate->add_option("-o,--output", sim.output_path, "Results file (HDF5)");
   simulate->add_flag("--json", sim.json, "Print a JSON summary on stdout");
   simulate->add_flag("--quiet", sim.quiet, "No progress on stderr");
@@ -72,6 +79,7 @@ int main(int argc, char** argv) {
     if (*simulate) return cli::run_simulate(sim);
     if (*protocol) return cli::run_protocol_command(prot);
     if (*fit_cmd) return cli::run_fit_command(fit);
+    if (*plot_cmd) return cli::run_plot_command(plot);
 #ifdef VEKTA_HAVE_RENDER
     if (*render_cmd) return render::run_render(rend);
 #endif

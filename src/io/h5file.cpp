@@ -65,12 +65,28 @@ void H5File::write_string(const std::string& dataset, const std::string& value) 
 std::string H5File::read_string(const std::string& dataset) const {
   const hid_t ds = H5Dopen2(file_, dataset.c_str(), H5P_DEFAULT);
   if (ds < 0) h5_fail("no dataset " + dataset, path_);
-  const hid_t type = string_type();
-  char* ptr = nullptr;
-  const herr_t st = H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &ptr);
-  std::string out = (st >= 0 && ptr) ? std::string(ptr) : std::string();
-  if (ptr) H5free_memory(ptr);
-  H5Tclose(type);
+  const hid_t file_type = H5Dget_type(ds);
+  std::string out;
+  herr_t st;
+  if (H5Tis_variable_str(file_type) > 0) {
+    const hid_t type = string_type();
+    H5Tset_cset(type, H5Tget_cset(file_type));  // h5py writes bytes as ASCII, vekta as UTF-8
+    char* ptr = nullptr;
+    st = H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &ptr);
+    if (st >= 0 && ptr) out = ptr;
+    if (ptr) H5free_memory(ptr);
+    H5Tclose(type);
+  } else {  // a fixed-length string, as h5py writes for bytes
+    const size_t n = H5Tget_size(file_type);
+    std::vector<char> buf(n + 1, '\0');
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, n);
+    H5Tset_cset(type, H5Tget_cset(file_type));
+    st = H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data());
+    out = std::string(buf.data());
+    H5Tclose(type);
+  }
+  H5Tclose(file_type);
   H5Dclose(ds);
   if (st < 0) h5_fail("cannot read string " + dataset, path_);
   return out;

@@ -88,3 +88,31 @@ TEST_F(FitCli, CsvWithoutEiColumnExitsWithCodeTwoNamingTheLine) {
   EXPECT_NE(r.err.find("bad.csv"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("line 1"), std::string::npos) << r.err;
 }
+
+TEST_F(FitCli, PlotWritesAPngWithMeasuredPointsAndFit) {
+  {
+    vekta::io::H5File h5((dir_ / "model.h5").string(), vekta::io::H5File::Mode::read_write);
+    std::vector<double> s, d, lo, hi, ei;
+    for (int k = 0; k <= 30; ++k) {
+      const double ca = std::pow(10.0, -1.0 + 3.0 * k / 30.0);
+      s.push_back(ca * 2.43 / 2.82154);
+      d.push_back(model_D(ca));
+      lo.push_back(d.back() - 0.03);
+      hi.push_back(d.back() + 0.03);
+      ei.push_back(d.back() * 0.95);
+    }
+    const std::vector<hsize_t> n{s.size()};
+    h5.write_doubles("/curve/shear_stress_Pa", s.data(), n);
+    h5.write_doubles("/curve/D_xy_p05", lo.data(), n);
+    h5.write_doubles("/curve/D_xy_p95", hi.data(), n);
+    h5.write_doubles("/curve/EI_diffraction", ei.data(), n);
+  }
+  const Result r = run("plot " + (dir_ / "model.h5").string() + " --data " + std::string(VEKTA_SOURCE_DIR) +
+                           "/data/published/lorrca_healthy_blank_2024.csv -o " + (dir_ / "c.png").string(), dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream png(dir_ / "c.png", std::ios::binary);
+  char sig[8];
+  png.read(sig, 8);
+  EXPECT_EQ(std::string(sig + 1, 3), "PNG");
+  EXPECT_GT(fs::file_size(dir_ / "c.png"), 10000u);
+}

@@ -1,0 +1,42 @@
+#include "cli/model_curve.hpp"
+
+#include <algorithm>
+
+#include "instrument/protocol_config.hpp"
+#include "io/errors.hpp"
+#include "io/h5file.hpp"
+
+namespace vekta::cli {
+
+ModelFromFile read_model_curve(const std::string& path) {
+  const io::H5File h5(path, io::H5File::Mode::read_only);
+  if (!h5.exists("/curve/capillary_number"))
+    throw InputError(path, "/curve", "", "not a curve file written by vekta protocol");
+  const instrument::ProtocolConfig p =
+      instrument::parse_protocol(h5.read_string("/protocol/text"), path + ":/protocol/text");
+  const std::vector<double> ca = h5.read_doubles("/curve/capillary_number");
+  const std::vector<double> d = h5.read_doubles("/curve/D_xy_mean");
+  const std::vector<double> ok = h5.read_doubles("/curve/converged");
+  const std::vector<double> swollen = h5.read_doubles("/curve/swollen");
+  std::vector<std::pair<double, double>> pts;
+  for (size_t k = 0; k < ca.size(); ++k)
+    if (ok[k] != 0.0 && swollen[k] == swollen[0]) pts.emplace_back(ca[k], d[k]);
+  std::sort(pts.begin(), pts.end());
+  pts.erase(std::unique(pts.begin(), pts.end(),
+                        [](const auto& a, const auto& b) { return a.first == b.first; }),
+            pts.end());
+  if (pts.size() < 2)
+    throw InputError(path, "/curve/converged", std::to_string(pts.size()) + " converged cases",
+                     "a model needs at least 2 converged cases; rerun the protocol with a larger --t-max");
+  std::vector<double> x, y;
+  for (const auto& [c, v] : pts) {
+    x.push_back(c);
+    y.push_back(v);
+  }
+  const auto geometry = swollen[0] != 0.0 ? instrument::CellGeometry::swollen
+                                          : instrument::CellGeometry::normal;
+  return {instrument::ModelCurve(x, y, path),
+          instrument::length_unit_um(geometry, p.model.length_unit), path};
+}
+
+}  // namespace vekta::cli

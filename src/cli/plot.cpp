@@ -1,0 +1,80 @@
+#include "cli/plot.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "cli/model_curve.hpp"
+#include "instrument/curve_csv.hpp"
+#include "io/errors.hpp"
+#include "io/h5file.hpp"
+
+namespace vekta::cli {
+namespace fs = std::filesystem;
+namespace {
+
+/// Columns of the simulated curve: stress, D_xy mean, 5th and 95th percentiles, EI (diffraction).
+void write_model_table(const std::string& curve, const fs::path& out) {
+  const io::H5File h5(curve, io::H5File::Mode::read_only);
+  if (!h5.exists("/curve/shear_stress_Pa"))
+    throw InputError(curve, "/curve", "", "not a curve file written by vekta protocol");
+  const auto s = h5.read_doubles("/curve/shear_stress_Pa"), d = h5.read_doubles("/curve/D_xy_mean");
+  const auto lo = h5.read_doubles("/curve/D_xy_p05"), hi = h5.read_doubles("/curve/D_xy_p95");
+  const auto ei = h5.read_doubles("/curve/EI_diffraction"), ok = h5.read_doubles("/curve/converged");
+  std::ofstream f(out);
+  for (size_t k = 0; k < s.size(); ++k)
+    if (ok[k] != 0.0) f << s[k] << " " << d[k] << " " << lo[k] << " " << hi[k] << " " << ei[k] << "\n";
+}
+
+/// Measured points, and the model at the fitted G_s on a fine log grid of stresses.
+std::string write_data_and_fit(const PlotOptions& opt, const fs::path& dir) {
+  const instrument::MeasuredCurve data = instrument::read_curve_csv(opt.data_path);
+  std::ofstream pts(dir / "data.txt");
+  for (const auto& p : data.points) pts << p.shear_stress_Pa << " " << p.EI << " " << p.EI_sd.value_or(0.0) << "\n";
+  const ModelFromFile model = read_model_curve(opt.curve_path);
+  const instrument::FitResult fit = instrument::fit_shear_modulus(data, model.curve, model.length_um);
+  std::ofstream fc(dir / "fit.txt");
+  for (int k = 0; k <= 200; ++k) {
+    const double ca = model.curve.Ca_min() * std::pow(model.curve.Ca_max() / model.curve.Ca_min(), k / 200.0);
+    fc << ca * fit.G_s_uN_per_m / model.length_um << " " << model.curve(ca) << "\n";  // σ = Ca G_s / l
+  }
+  char label[160];
+  std::snprintf(label, sizeof label, "fit: G_s = %.3g uN/m [%.3g, %.3g]", fit.G_s_uN_per_m,
+                fit.ci_low_uN_per_m, fit.ci_high_uN_per_m);
+  return label;
+}
+
+}  // namespace
+
+int run_plot_command(const PlotOptions& opt) {
+  const fs::path dir = fs::temp_directory_path() / ("vekta_plot_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  write_model_table(opt.curve_path, dir / "model.txt");
+  std::string fit_label;
+  if (!opt.data_path.empty()) fit_label = write_data_and_fit(opt, dir);
+  std::ofstream gp(dir / "plot.gp");
+  gp << "set terminal pngcairo size " << opt.width << "," << opt.height << " font 'DejaVu Sans,12'\n"
+     << "set output '" << fs::absolute(opt.output_path).string() << "'\n"
+     << "set logscale x\nset xlabel 'wall shear stress (Pa)'\nset ylabel 'elongation index'\n"
+     << "set key left top\nset grid\n"
+     << "plot '" << (dir / "model.txt").string() << "' using 1:3:4 with filledcurves lc rgb '#c6dbef' title 'D_{xy} 5-95 %', \\\n"
+     << "     '' using 1:2 with linespoints lw 2 pt 7 lc rgb '#08519c' title 'D_{xy} time average', \\\n"
+     << "     '' using 1:5 with linespoints lw 1 pt 5 lc rgb '#2ca25f' title 'EI, simulated diffraction'";
+  if (!fit_label.empty())
+    gp << ", \\\n     '" << (dir / "fit.txt").string() << "' using 1:2 with lines lw 2 dt 2 lc rgb '#e6550d' title '"
+       << fit_label << "', \\\n     '" << (dir / "data.txt").string()
+       << "' using 1:2:3 with yerrorbars pt 9 ps 1.3 lc rgb 'black' title 'measured'";
+  gp << "\n";
+  gp.close();
+  const std::string cmd = "gnuplot '" + (dir / "plot.gp").string() + "' 2>" + (dir / "gnuplot.err").string();
+  const int rc = std::system(cmd.c_str());
+  fs::remove_all(dir);
+  if (rc != 0)
+    throw std::runtime_error("gnuplot failed (is the Debian package gnuplot-nox installed? "
+                             "bash scripts/setup.sh installs it)");
+  return kExitOk;
+}
+
+}  // namespace vekta::cli
