@@ -6,8 +6,41 @@
 #include "instrument/protocol_config.hpp"
 #include "instrument/protocol_run.hpp"
 #include "io/errors.hpp"
+#include "io/h5file.hpp"
+#ifdef VEKTA_HAVE_RENDER
+#include "render/render_command.hpp"
+#endif
 
 namespace vekta::cli {
+
+namespace {
+
+/// One image pair per case (product.md): the xy (instrument) view and the 3-D view coloured by
+/// the largest principal tension, at the frame nearest the time of maximum D_xy after t_start.
+void write_case_images(const instrument::CaseResult& r) {
+#ifdef VEKTA_HAVE_RENDER
+  const io::H5File h5(r.run_file, io::H5File::Mode::read_only);
+  const std::vector<double> t = h5.read_doubles("/timeseries/t"), d = h5.read_doubles("/timeseries/D_xy");
+  size_t best = 0;
+  for (size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= r.steady.t_start && d[k] > d[best]) best = k;
+  render::RenderOptions ro;
+  ro.input = r.run_file;
+  ro.time = t[best];
+  const std::string stem = r.run_file.substr(0, r.run_file.size() - 3);
+  ro.view = "xy";
+  ro.output = stem + "_xy.png";
+  render::run_render(ro);
+  ro.view = "3d";
+  ro.color = "tension_max";
+  ro.output = stem + "_3d.png";
+  render::run_render(ro);
+#else
+  throw InputError(r.run_file, "[output] images", "true", "this build has no renderer");
+#endif
+}
+
+}  // namespace
 
 int run_protocol_command(const ProtocolOptions& opt) {
   const instrument::ProtocolConfig protocol = instrument::load_protocol(opt.protocol_path);
@@ -22,6 +55,9 @@ int run_protocol_command(const ProtocolOptions& opt) {
   ro.ramp = !opt.no_ramp;
   ro.interrupted = opt.interrupted;
   const std::vector<instrument::CaseResult> results = instrument::run_protocol(protocol, ro);
+  if (protocol.output.images)
+    for (const instrument::CaseResult& r : results)
+      if (r.status == "complete" || r.status == "reused") write_case_images(r);
 
   nlohmann::json cases = nlohmann::json::array();
   bool failed = false, interrupted = false;

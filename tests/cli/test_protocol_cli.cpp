@@ -68,6 +68,17 @@ TEST(ProtocolCli, DemoSweepWritesCurveAndReusesFinishedCases) {
   fs::remove_all(dir);
 }
 
+TEST(ProtocolCli, ImagesPerCaseWhenAsked) {
+  const fs::path dir = temp_dir(), p = dir / "img.toml";
+  std::ofstream(p) << "[sweep]\nshear_stress_Pa = [1.69]\n[accuracy]\nD_xy_abs_tol = 0.05\n"
+                      "[output]\nimages = true\n";
+  const Result r = run("protocol " + p.string() + " -o " + (dir / "c.h5").string() + " --t-max 0.002", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_GT(fs::file_size(dir / "c.h5.cases" / "case_000_xy.png"), 1000u);
+  EXPECT_GT(fs::file_size(dir / "c.h5.cases" / "case_000_3d.png"), 1000u);
+  fs::remove_all(dir);
+}
+
 TEST(ProtocolCli, BadProtocolExitsWithCodeTwo) {
   const fs::path dir = temp_dir(), p = dir / "bad.toml";
   std::ofstream(p) << "[sweep]\nshear_stress_Pa = [3.0, 1.0]\n";
