@@ -64,7 +64,8 @@ TEST(ProtocolCli, DemoSweepWritesCurveAndReusesFinishedCases) {
   }
   const Result second = run(args, dir);
   ASSERT_EQ(second.code, 0) << second.err;
-  for (const auto& c : nlohmann::json::parse(second.out)["cases"]) EXPECT_EQ(c["status"], "reused");
+  const nlohmann::json again = nlohmann::json::parse(second.out);  // must outlive the loop
+  for (const auto& c : again["cases"]) EXPECT_EQ(c["status"], "reused");
   fs::remove_all(dir);
 }
 
