@@ -72,7 +72,11 @@ struct TimeConfig {
 
 struct SolverConfig {
   double gmres_tolerance = 1e-9;
-  bool smoothing = true;      // geometry and load smoothing (dissertation §3.3)
+  /// Geometry and load smoothing (dissertation §3.3). Off by default: with the weak-form load
+  /// the discrete elastic operator is stable without it, and the smoothing makes it unstable
+  /// (largest Re of the RHS Jacobian at a resting sphere, (6,8), Ca = 0.01: +1 without, +88
+  /// with load smoothing, +25 with geometry smoothing; docs/validation.md).
+  bool smoothing = false;
 };
 
 struct OutputConfig {

@@ -191,10 +191,8 @@ RunOutcome Simulation::run(const RunOptions& opt) {
   }
   progress.finish();
   write_checkpoint(h5, s);
-  if (records.size() >= 5) {
-    out.steady = analyse(records);
-    write_steady(h5, out.steady);
-  }
+  out.steady = analyse(records);  // "transient" when the run is too short to tell
+  write_steady(h5, out.steady);
   h5.set_attribute("/", "status", out.status == "complete" ? "complete" : "incomplete");
   out.steps = s.step;
   out.final_x = s.x;
