@@ -3,14 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
-#include <sys/wait.h>
 
 #include "io/h5file.hpp"
+#include "run_vekta.hpp"
 
 namespace fs = std::filesystem;
 
@@ -18,23 +16,8 @@ namespace {
 
 double model_D(double ca) { return 0.7 * ca / (ca + 2.0); }
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result run(const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "out.txt", err = dir / "err.txt";
-  const int st = std::system((std::string(VEKTA_BINARY) + " " + args + " >" + out.string() +
-                              " 2>" + err.string() + " </dev/null").c_str());
-  auto slurp = [](const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out), slurp(err)};
-}
+using Result = vekta::testing::RunResult;
+Result run(const std::string& args, const fs::path& dir) { return vekta::testing::run_vekta(args, dir); }
 
 class FitCli : public ::testing::Test {
  protected:

@@ -2,36 +2,19 @@
 // machinery (cases, ramp, curve table, reuse on a second run, exit codes), not the physics.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
-#include <sys/wait.h>
 
 #include "io/h5file.hpp"
+#include "run_vekta.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result run(const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "out.txt", err = dir / "err.txt";
-  const int st = std::system((std::string(VEKTA_BINARY) + " " + args + " >" + out.string() +
-                              " 2>" + err.string() + " </dev/null").c_str());
-  auto slurp = [](const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out), slurp(err)};
-}
+using Result = vekta::testing::RunResult;
+Result run(const std::string& args, const fs::path& dir) { return vekta::testing::run_vekta(args, dir); }
 
 fs::path temp_dir() {
   const fs::path d = fs::temp_directory_path() / ("vekta_protocol_" + std::to_string(::getpid()));

@@ -1,0 +1,31 @@
+#pragma once
+// Runs the real `vekta` binary (VEKTA_BINARY) as a user would, capturing exit code and output.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace vekta::testing {
+
+struct RunResult {
+  int code;
+  std::string out, err;
+};
+
+/// `vekta ARGS` with stdout/stderr captured in files under `dir` and no standard input.
+inline RunResult run_vekta(const std::string& args, const std::filesystem::path& dir) {
+  const std::filesystem::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const int st = std::system((std::string(VEKTA_BINARY) + " " + args + " >" + out.string() +
+                              " 2>" + err.string() + " </dev/null").c_str());
+  auto slurp = [](const std::filesystem::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out), slurp(err)};
+}
+
+}  // namespace vekta::testing
