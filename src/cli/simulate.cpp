@@ -4,6 +4,7 @@
 
 #include "analysis/shape_diagnostics.hpp"
 #include "config/scene_config.hpp"
+#include "dynamics/run_file.hpp"
 #include "dynamics/simulation.hpp"
 #include "geometry/build.hpp"
 #include "io/errors.hpp"
@@ -38,23 +39,13 @@ int run_static(const config::SceneConfig& scene, const SimulateOptions& opt) {
 
   io::H5File h5(opt.output_path, io::H5File::Mode::create);
   h5.set_attribute("/", "status", "incomplete");
-  h5.write_string("/scene/text", scene.text);
-  h5.write_string("/scene/resolved", config::to_json(scene).dump(2));
-  h5.write_doubles("/mesh/reference_nodes", x.data(),
-                   {static_cast<hsize_t>(mesh.n_elements()), static_cast<hsize_t>(mesh.n_b()),
-                    static_cast<hsize_t>(mesh.n_b()), 3});
-  h5.write_scalar("/mesh/n_elements", mesh.n_elements());
-  h5.write_scalar("/mesh/n_b", mesh.n_b());
-  h5.write_scalar("/mesh/length_to_R0", scales.to_R0());
+  dynamics::write_run_header(h5, scene, mesh, scales, x);
   const double t0 = 0.0;
   h5.write_doubles("/frames/t", &t0, {1});
   h5.write_doubles("/frames/x", x.data(),
                    {1, static_cast<hsize_t>(mesh.n_elements()), static_cast<hsize_t>(mesh.n_b()),
                     static_cast<hsize_t>(mesh.n_b()), 3});
   write_diagnostics(h5, "/diagnostics/initial", initial);
-  h5.write_scalar("/units/a_eq_um", scales.a_eq_um);
-  h5.write_scalar("/units/R0_um", scales.R0_um);
-  h5.write_scalar("/units/solver_unit_um", scales.unit_um);
   h5.set_attribute("/units", "length_unit", report_unit(scene.cell));
   h5.set_attribute("/", "status", "complete");
 

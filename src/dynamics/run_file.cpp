@@ -2,7 +2,6 @@
 
 #include <stdexcept>
 
-#include "geometry/build.hpp"
 
 namespace vekta::dynamics {
 namespace {
@@ -16,20 +15,18 @@ std::vector<hsize_t> node_field_shape(const geometry::SurfaceMesh& mesh, hsize_t
 
 }  // namespace
 
-void write_run_header(io::H5File& h5, const Simulation& sim) {
-  const geometry::SurfaceMesh& mesh = sim.mesh();
-  h5.write_string("/scene/text", sim.scene().text);
-  h5.write_string("/scene/resolved", config::to_json(sim.scene()).dump(2));
+void write_run_header(io::H5File& h5, const config::SceneConfig& scene,
+                      const geometry::SurfaceMesh& mesh, const units::LengthScales& scales,
+                      const Eigen::Matrix3Xd& x_ref) {
+  h5.write_string("/scene/text", scene.text);
+  h5.write_string("/scene/resolved", config::to_json(scene).dump(2));
   h5.write_scalar("/mesh/n_elements", mesh.n_elements());
   h5.write_scalar("/mesh/n_b", mesh.n_b());
-  h5.write_scalar("/mesh/length_to_R0", sim.report_factor());
-  const Eigen::Matrix3Xd x_ref =
-      geometry::place_shape(mesh, sim.shape(), geometry::tilt_in_shear_plane(sim.scene().cell.tilt_deg));
+  h5.write_scalar("/mesh/length_to_R0", scales.to_R0());
   h5.write_doubles("/mesh/reference_nodes", x_ref.data(), node_field_shape(mesh, 3));
-  const units::LengthScales& sc = sim.shape().scales();
-  h5.write_scalar("/units/a_eq_um", sc.a_eq_um);
-  h5.write_scalar("/units/R0_um", sc.R0_um);
-  h5.write_scalar("/units/solver_unit_um", sc.unit_um);
+  h5.write_scalar("/units/a_eq_um", scales.a_eq_um);
+  h5.write_scalar("/units/R0_um", scales.R0_um);
+  h5.write_scalar("/units/solver_unit_um", scales.unit_um);
 }
 
 void append_timeseries(io::H5File& h5, const StepRecord& r) {

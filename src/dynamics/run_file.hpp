@@ -9,8 +9,11 @@
 
 namespace vekta::dynamics {
 
-/// Scene, resolved configuration, mesh, reference nodes and units.
-void write_run_header(io::H5File& h5, const Simulation& sim);
+/// Scene, resolved configuration, mesh, reference nodes (shape [3, N], solver unit) and units:
+/// the part of the layout shared by static and dynamic runs.
+void write_run_header(io::H5File& h5, const config::SceneConfig& scene,
+                      const geometry::SurfaceMesh& mesh, const units::LengthScales& scales,
+                      const Eigen::Matrix3Xd& x_ref);
 /// One row of every /timeseries dataset.
 void append_timeseries(io::H5File& h5, const StepRecord& r);
 /// One shape frame: positions and per-node membrane fields.

@@ -118,7 +118,7 @@ RunOutcome Simulation::run(const RunOptions& opt) {
     out.initial = read_records(h5).front();
   } else {
     h5.set_attribute("/", "status", "incomplete");
-    write_run_header(h5, *this);
+    write_run_header(h5, scene_, mesh_, shape_.scales(), x_ref_);
     s.x = opt.initial_x ? *opt.initial_x : x_ref_;
     s.u = Eigen::Matrix3Xd::Zero(3, mesh_.n_nodes());
     s.prestress.alpha = prestressed ? (opt.initial_x ? opt.initial_alpha : scene_.prestress.alpha) : 0.0;

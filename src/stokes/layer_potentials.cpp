@@ -270,8 +270,9 @@ std::vector<NearPair> LayerPotentials::near_pairs(int t) const {
           pairs_.begin() + pair_begin_[static_cast<size_t>(t) + 1]};
 }
 
-Eigen::Vector3d LayerPotentials::far_stokeslet(int t, const RowMatrix& g) const {
-  const Eigen::Vector3d x0 = x_->col(t);
+template <class ElementSum>
+Eigen::Vector3d LayerPotentials::sum_far_elements(int t, ElementSum&& element_sum) const {
+  // The near pairs of target t are sorted by element: skip those, sum the regular rule elsewhere.
   Eigen::Vector3d acc = Eigen::Vector3d::Zero();
   int k = pair_begin_[static_cast<size_t>(t)];
   const int kend = pair_begin_[static_cast<size_t>(t) + 1];
@@ -280,26 +281,23 @@ Eigen::Vector3d LayerPotentials::far_stokeslet(int t, const RowMatrix& g) const 
       ++k;
       continue;
     }
-    const Eigen::Index q0 = Eigen::Index{e} * per_element_;
-    acc += stokeslet_sum(soa(xq_, q0), soa(g, q0), per_element_, x0);
+    acc += element_sum(Eigen::Index{e} * per_element_);
   }
   return acc;
 }
 
+Eigen::Vector3d LayerPotentials::far_stokeslet(int t, const RowMatrix& g) const {
+  const Eigen::Vector3d x0 = x_->col(t);
+  return sum_far_elements(t, [&](Eigen::Index q0) {
+    return stokeslet_sum(soa(xq_, q0), soa(g, q0), per_element_, x0);
+  });
+}
+
 Eigen::Vector3d LayerPotentials::far_stresslet(int t, const RowMatrix& u, const Eigen::Vector3d& u0) const {
   const Eigen::Vector3d x0 = x_->col(t);
-  Eigen::Vector3d acc = Eigen::Vector3d::Zero();
-  int k = pair_begin_[static_cast<size_t>(t)];
-  const int kend = pair_begin_[static_cast<size_t>(t) + 1];
-  for (int e = 0; e < n_elements_; ++e) {
-    if (k < kend && pairs_[static_cast<size_t>(k)].element == e) {
-      ++k;
-      continue;
-    }
-    const Eigen::Index q0 = Eigen::Index{e} * per_element_;
-    acc += stresslet_sum(soa(xq_, q0), soa(mq_, q0), soa(u, q0), per_element_, x0, u0);
-  }
-  return acc;
+  return sum_far_elements(t, [&](Eigen::Index q0) {
+    return stresslet_sum(soa(xq_, q0), soa(mq_, q0), soa(u, q0), per_element_, x0, u0);
+  });
 }
 
 Eigen::Matrix3Xd LayerPotentials::single_layer(const Eigen::Matrix3Xd& f) const {

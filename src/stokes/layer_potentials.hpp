@@ -99,6 +99,9 @@ class LayerPotentials {
   /// element e, into buf [>= 7, stride] (buf needs 9 rows of scratch).
   void duffy_geometry(int c, int e, double* buf, Eigen::Index stride) const;
   Eigen::Index max_rule() const;
+  /// Σ over the elements not near target t of element_sum(first quadrature point index).
+  template <class ElementSum>
+  Eigen::Vector3d sum_far_elements(int t, ElementSum&& element_sum) const;
   Eigen::Vector3d far_stokeslet(int t, const RowMatrix& g) const;
   Eigen::Vector3d far_stresslet(int t, const RowMatrix& u, const Eigen::Vector3d& u0) const;
 
