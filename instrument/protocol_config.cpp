@@ -97,6 +97,7 @@ SweepConfig read_sweep(io::TableReader r, const toml::table* table) {
   if (v.front() <= 0.0) r.fail("shear_stress_Pa", text(), "every stress must be > 0");
   for (std::size_t k = 1; k < v.size(); ++k)
     if (v[k] <= v[k - 1]) r.fail("shear_stress_Pa", text(), "must be strictly ascending");
+  s.chains = r.integer("chains", s.chains, 1, static_cast<int>(v.size()));
   r.finish();
   return s;
 }

@@ -31,6 +31,9 @@ struct ProtocolCellConfig {
 struct SweepConfig {
   /// Wall shear stresses, strictly ascending (the order of a ramp); the LORCA 9-point grid.
   std::vector<double> shear_stress_Pa{0.3, 0.53, 0.95, 1.69, 3.0, 5.33, 9.49, 16.87, 30.0};
+  /// Each (geometry, G_s) ramp is cut into this many contiguous chains, each starting from
+  /// rest and run in parallel with the others: more parallelism, one more start from rest each.
+  int chains = 1;
 };
 
 struct AccuracyConfig {

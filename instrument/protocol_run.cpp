@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -166,10 +167,12 @@ void write_curve(const std::string& path, const ProtocolConfig& p, const std::ve
 }  // namespace
 
 Resolution resolution_for(double tol) {
-  // A first rule, not yet calibrated by a convergence study of D_xy (issue 6): coarser meshes
-  // for looser tolerances of the time-averaged D_xy.
-  if (tol >= 0.02) return {10, 8};
-  if (tol >= 0.005) return {10, 10};
+  // Calibrated on the erythrocyte at Ca = 1.5, lambda = 0.1 over its transient (t <= 1.4, the
+  // largest shape change; docs/validation.md): |D_xy - D_xy(10,10)| was 1.6e-3 at (10,6) and
+  // 3.9e-4 at (10,8). Each mesh is used where its error is at most ~1/3 of the tolerance.
+  if (tol >= 0.005) return {10, 6};
+  if (tol >= 0.0015) return {10, 8};
+  if (tol >= 0.0005) return {10, 10};
   return {10, 12};
 }
 
@@ -181,11 +184,25 @@ std::vector<CaseResult> run_protocol(const ProtocolConfig& p, const ProtocolRunO
   for (size_t k = 0; k < cases.size(); ++k)
     ramps[{static_cast<int>(cases[k].geometry), cases[k].G_s_uN_per_m}].push_back(k);
   std::vector<std::vector<size_t>> order;
-  for (auto& [key, idx] : ramps) order.push_back(idx);
+  for (auto& [key, idx] : ramps) {
+    // [sweep] chains: contiguous pieces of nearly equal length, in ascending stress.
+    const size_t n = idx.size(), k = std::min<size_t>(static_cast<size_t>(p.sweep.chains), n);
+    for (size_t c = 0, first = 0; c < k; ++c) {
+      const size_t last = first + n / k + (c < n % k ? 1 : 0);
+      order.emplace_back(idx.begin() + static_cast<std::ptrdiff_t>(first), idx.begin() + static_cast<std::ptrdiff_t>(last));
+      first = last;
+    }
+  }
   std::vector<CaseResult> results(cases.size());
+  // Ramps run in parallel, one thread each; with fewer ramps than threads the outer region gets
+  // one thread per ramp, and a single ramp leaves the outer region inactive, so that the solver's
+  // own parallel loops use every thread (OpenMP runs nested regions on one thread).
   const int threads = opt.threads > 0 ? opt.threads : omp_get_max_threads();
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  const int outer = std::max(1, std::min(threads, static_cast<int>(order.size())));
+  const int inner = outer == 1 ? threads : 1;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(outer)
   for (size_t g = 0; g < order.size(); ++g) {
+    omp_set_num_threads(inner);
     const CaseResult* previous = nullptr;
     for (size_t k : order[g]) {
       results[k] = run_case(cases[k], p, opt, opt.ramp ? previous : nullptr);

@@ -110,5 +110,8 @@ namespace vekta::tol {
 /// Fitted exponential decay (decades per unit N_B, N_B = 4..9) of the Eshelby error at λ = 5:
 /// set below the measured rates (see tests/stokes/test_bie_convergence.cpp output) so that a
 /// loss of spectral accuracy (e.g. algebraic singular quadrature) fails.
+// Deflated vs plain BIE solution of one erythrocyte problem at (10,8): they differ by the
+// discrete flux error (measured 1e-4 level at lambda = 0.1, test_bie_deflation.cpp).
+inline constexpr double kStokesDeflationChange = 2e-3;
 inline constexpr double kStokesDecayRate = 0.5;
 }  // namespace vekta::tol

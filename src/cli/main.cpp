@@ -4,6 +4,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "cli/bench.hpp"
 #include "cli/fit.hpp"
 #include "cli/plot.hpp"
 #include "cli/protocol.hpp"
@@ -59,6 +60,14 @@ int main(int argc, char** argv) {
   simulate->add_flag("--json", sim.json, "Print a JSON summary on stdout");
   simulate->add_flag("--quiet", sim.quiet, "No progress on stderr");
 
+  cli::BenchOptions bench;
+  CLI::App* bench_cmd = app.add_subcommand("bench", "Speed against error: one scene at several resolutions");
+  bench_cmd->add_option("bench", bench.bench_path, "Bench file (TOML): scene, [reference], [[setting]]")->required();
+  bench_cmd->add_option("-o,--output", bench.csv_path, "Table (CSV); runs go to OUTPUT stem + .runs/");
+  bench_cmd->add_option("--png", bench.png_path, "Also plot error against wall time (PNG)");
+  bench_cmd->add_flag("--json", bench.json, "Print a JSON summary on stdout");
+  bench_cmd->add_flag("--quiet", bench.quiet, "No progress on stderr");
+
 #ifdef VEKTA_HAVE_RENDER
   render::RenderOptions rend;
   CLI::App* render_cmd = render::add_render_subcommand(app, rend);
@@ -80,6 +89,7 @@ int main(int argc, char** argv) {
     if (*protocol) return cli::run_protocol_command(prot);
     if (*fit_cmd) return cli::run_fit_command(fit);
     if (*plot_cmd) return cli::run_plot_command(plot);
+    if (*bench_cmd) return cli::run_bench_command(bench);
 #ifdef VEKTA_HAVE_RENDER
     if (*render_cmd) return render::run_render(rend);
 #endif

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "cli/gnuplot.hpp"
 #include "cli/model_curve.hpp"
 #include "instrument/curve_csv.hpp"
 #include "io/errors.hpp"
@@ -49,8 +50,7 @@ std::string write_data_and_fit(const PlotOptions& opt, const fs::path& dir) {
 }  // namespace
 
 int run_plot_command(const PlotOptions& opt) {
-  const fs::path dir = fs::temp_directory_path() / ("vekta_plot_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = plot_scratch_directory("plot");
   write_model_table(opt.curve_path, dir / "model.txt");
   std::string fit_label;
   if (!opt.data_path.empty()) fit_label = write_data_and_fit(opt, dir);
@@ -68,12 +68,7 @@ int run_plot_command(const PlotOptions& opt) {
        << "' using 1:2:3 with yerrorbars pt 9 ps 1.3 lc rgb 'black' title 'measured'";
   gp << "\n";
   gp.close();
-  const std::string cmd = "gnuplot '" + (dir / "plot.gp").string() + "' 2>" + (dir / "gnuplot.err").string();
-  const int rc = std::system(cmd.c_str());
-  fs::remove_all(dir);
-  if (rc != 0)
-    throw std::runtime_error("gnuplot failed (is the Debian package gnuplot-nox installed? "
-                             "bash scripts/setup.sh installs it)");
+  run_gnuplot(dir);
   return kExitOk;
 }
 

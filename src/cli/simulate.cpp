@@ -87,7 +87,7 @@ int run_dynamic(const config::SceneConfig& scene, const SimulateOptions& opt, bo
   dynamics::RunOptions ro;
   ro.output_path = resume ? opt.resume_path : opt.output_path;
   ro.resume = resume;
-  ro.quiet = opt.quiet || opt.json;
+  ro.quiet = opt.quiet;  // progress goes to stderr, so it does not disturb --json on stdout
   ro.interrupted = opt.interrupted;
   const dynamics::RunOutcome out = sim.run(ro);
   const std::string unit = report_unit(scene.cell);

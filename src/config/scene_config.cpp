@@ -140,7 +140,8 @@ PrestressConfig read_prestress(io::TableReader r, geometry::ShapeKind shape) {
   p.mode = geometry::is_erythrocyte(shape) ? PrestressMode::adaptive : PrestressMode::off;
   p.mode = r.choice<PrestressMode>("mode", p.mode, prestress_mode_from_name);
   p.alpha = r.number("alpha", p.alpha, -0.5, 1.0);
-  p.max_dt = r.positive("max_dt", p.max_dt, 1.0);
+  p.max_dt = r.number("max_dt", p.max_dt, 0.0, 1.0);
+  p.max_dt_per_sqrt_ca = r.positive("max_dt_per_sqrt_ca", p.max_dt_per_sqrt_ca, 1.0);
   r.finish();
   return p;
 }
@@ -149,6 +150,9 @@ SolverConfig read_solver(io::TableReader r) {
   SolverConfig s;
   s.gmres_tolerance = r.number("gmres_tolerance", s.gmres_tolerance, 1e-15, 1e-2);
   s.smoothing = r.boolean("smoothing", s.smoothing);
+  s.deflate = r.boolean("deflate", s.deflate);
+  s.singular_radial = r.integer("singular_radial", s.singular_radial, 2, 64);
+  s.singular_angular = r.integer("singular_angular", s.singular_angular, 2, 64);
   r.finish();
   return s;
 }
@@ -221,8 +225,12 @@ nlohmann::json to_json(const SceneConfig& s) {
                {"stability", s.time.stability}, {"until", to_string(s.time.until)},
                {"steady_tolerance", s.time.steady_tolerance}};
   j["prestress"] = {{"mode", to_string(s.prestress.mode)}, {"alpha", s.prestress.alpha},
-                    {"max_dt", s.prestress.max_dt}};
-  j["solver"] = {{"gmres_tolerance", s.solver.gmres_tolerance}, {"smoothing", s.solver.smoothing}};
+                    {"max_dt", s.prestress.max_dt},
+                    {"max_dt_per_sqrt_ca", s.prestress.max_dt_per_sqrt_ca}};
+  j["solver"] = {{"gmres_tolerance", s.solver.gmres_tolerance}, {"smoothing", s.solver.smoothing},
+                 {"deflate", s.solver.deflate},
+                 {"singular_radial", s.solver.singular_radial},
+                 {"singular_angular", s.solver.singular_angular}};
   j["output"] = {{"frame_interval", s.output.frame_interval},
                  {"checkpoint_interval", s.output.checkpoint_interval}};
   j["monitor"] = {{"volume_drift", s.monitor.volume_drift}, {"area_drift", s.monitor.area_drift}};

@@ -43,9 +43,13 @@ std::string to_string(PrestressMode m);
 struct PrestressConfig {
   PrestressMode mode = PrestressMode::off;  // default: adaptive for erythrocytes, off otherwise
   double alpha = 0.0;                       // the fixed value, or the controller's start
-  /// Adaptive: the largest step the PID loop (gains per 5e-4 step) is sampled at. With the
-  /// loop's time scale ~0.2 at Ca = 1.5, larger steps make the discrete loop overshoot.
-  double max_dt = 2e-3;
+  /// Adaptive: the largest step the PID loop (gains per 5e-4 step) is sampled at; 0 means
+  /// max_dt_per_sqrt_ca * sqrt(Ca). Measured at Ca = 1.5, lambda = 0.1, (10,8), tolerance 1e-5
+  /// (docs/validation.md): 5e-3 and 1e-2 agree (D_xy to 6e-7 at t = 3), 2e-2 is unstable (alpha
+  /// swings by +-0.3). The loop gain per step grows like dt^2 / tau_area with the area
+  /// relaxation time tau_area ~ Ca (1 + lambda), so the stable step grows like sqrt(Ca).
+  double max_dt = 0.0;
+  double max_dt_per_sqrt_ca = 7e-3;  // 8.6e-3 at Ca = 1.5: 0.6 of the measured limit
 };
 
 struct MeshConfig {
@@ -72,6 +76,8 @@ struct TimeConfig {
 
 struct SolverConfig {
   double gmres_tolerance = 1e-9;
+  bool deflate = true;  // Wielandt deflation of the flux mode (stokes/options.hpp)
+  int singular_radial = 10, singular_angular = 6;  // Duffy rule points (stokes/options.hpp)
   /// Geometry and load smoothing (dissertation §3.3). Off by default: with the weak-form load
   /// the discrete elastic operator is stable without it, and the smoothing makes it unstable
   /// (largest Re of the RHS Jacobian at a resting sphere, (6,8), Ca = 0.01: +1 without, +88

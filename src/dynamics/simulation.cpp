@@ -22,6 +22,9 @@ ModelParameters model_parameters(const config::SceneConfig& s) {
                                                : CaSchedule(s.flow.ca_schedule),
                     s.solver.smoothing, stokes::BieOptions{}};
   p.bie.gmres_tolerance = s.solver.gmres_tolerance;
+  p.bie.deflate_flux = s.solver.deflate;
+  p.bie.singular_radial = s.solver.singular_radial;
+  p.bie.singular_angular = s.solver.singular_angular;
   return p;
 }
 
@@ -133,8 +136,10 @@ void Simulation::advance(RunState& s, double dt_limit, double* gmres) {
   // Adaptive: dt <= stability * Ca * dx_min (eq. 3.6), and the local error <= tolerance.
   const double ca = model_->parameters().capillary_number.at(s.t);
   double dt_stable = scene_.time.stability * std::max(ca, 1e-3) * min_node_spacing(mesh_, s.x);
-  if (scene_.prestress.mode == config::PrestressMode::adaptive)
-    dt_stable = std::min(dt_stable, scene_.prestress.max_dt);
+  if (scene_.prestress.mode == config::PrestressMode::adaptive) {
+    const config::PrestressConfig& p = scene_.prestress;
+    dt_stable = std::min(dt_stable, p.max_dt > 0 ? p.max_dt : p.max_dt_per_sqrt_ca * std::sqrt(std::max(ca, 1e-3)));
+  }
   StepController control(scene_.time.tolerance, 1e-7, dt_stable, s.step_ratio);
   double dt = std::min({s.dt_next > 0 ? s.dt_next : scene_.time.dt, dt_stable, dt_limit});
   for (int attempt = 0; attempt < 30; ++attempt) {

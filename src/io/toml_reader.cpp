@@ -29,6 +29,19 @@ bool TableReader::has(const std::string& key) const {
   return table_ && table_->contains(key);
 }
 
+std::vector<const toml::table*> TableReader::tables(const std::string& key) {
+  std::vector<const toml::table*> out;
+  const toml::node* node = find(key);
+  if (!node) return out;
+  const auto* arr = node->as_array();
+  if (!arr) fail(key, toml_value_text(*node), "expected an array of tables ([[" + key + "]] blocks)");
+  for (const toml::node& e : *arr) {
+    if (!e.as_table()) fail(key, toml_value_text(e), "expected a table in the array");
+    out.push_back(e.as_table());
+  }
+  return out;
+}
+
 const toml::node* TableReader::find(const std::string& key) {
   read_.insert(key);
   if (!table_) return nullptr;

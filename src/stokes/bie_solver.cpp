@@ -4,6 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "geometry/surface_geometry.hpp"
 #include "stokes/gmres.hpp"
 
 namespace vekta::stokes {
@@ -30,10 +31,24 @@ BieResult BoundaryIntegralSolver::solve(const Eigen::Matrix3Xd& x, const Eigen::
     result.u = 0.5 * rhs;
   } else {
     // (1+λ) u - ((1-λ)/(4π)) PV∮ u·T·n dS = rhs
+    // Wielandt deflation [Pozrikidis1992 §4.7]: with K = (1/4π) PV∮ ·T·n dS, the flux
+    // functional ⟨n, u⟩ = ∮ u·n dS is a left eigenvector of K with eigenvalue 1, so the
+    // operator has the eigenvalue 2λ (singular as λ → 0), which slows GMRES at λ < 1. With
+    // K' = K − v ⟨n, ·⟩ / ⟨n, v⟩ (v the node normals) that eigenvalue becomes 1 + λ and the rest
+    // of the spectrum is unchanged. The exact solution has zero flux (incompressible interior),
+    // so it solves both forms; the discrete flux error is divided by 1 + λ instead of 2λ.
     const double a = 1.0 + lambda, b = (1.0 - lambda) / (4.0 * pi);
-    const LinearOperator op = [&](const Eigen::VectorXd& v, Eigen::VectorXd& y) {
-      const Eigen::Map<const Eigen::Matrix3Xd> u(v.data(), 3, n);
-      Eigen::Map<Eigen::Matrix3Xd>(y.data(), 3, n) = a * u - b * layers.double_layer(u);
+    Eigen::Matrix3Xd v;
+    double v_flux = 0.0;
+    if (tables_.options().deflate_flux) {
+      v = geometry::compute_first_order_geometry(*mesh_, x).n;
+      v_flux = layers.normal_flux(v);
+    }
+    const LinearOperator op = [&](const Eigen::VectorXd& w, Eigen::VectorXd& y) {
+      const Eigen::Map<const Eigen::Matrix3Xd> u(w.data(), 3, n);
+      Eigen::Map<Eigen::Matrix3Xd> out(y.data(), 3, n);
+      out = a * u - b * layers.double_layer(u);
+      if (v_flux != 0.0) out += ((1.0 - lambda) * layers.normal_flux(u) / v_flux) * v;
     };
     Eigen::VectorXd sol = guess ? Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(guess->data(), 3 * n))
                                 : Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(flow.at(x).data(), 3 * n));

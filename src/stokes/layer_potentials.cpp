@@ -378,4 +378,9 @@ Eigen::Matrix3Xd LayerPotentials::double_layer(const Eigen::Matrix3Xd& u) const 
   return out;
 }
 
+double LayerPotentials::normal_flux(const Eigen::Matrix3Xd& u) const {
+  const Eigen::MatrixXd uq = tables_->regular().values(u);
+  return (uq.array() * mq_.array()).sum();
+}
+
 }  // namespace vekta::stokes

@@ -91,6 +91,10 @@ class LayerPotentials {
   std::vector<NearPair> near_pairs(int t) const;
   /// Surface area by the regular rule.
   double area() const { return wq_.sum(); }
+  /// The flux ∮ u·n dS of a nodal field u [3, N], by the regular rule.
+  double normal_flux(const Eigen::Matrix3Xd& u) const;
+  /// n dS at the regular points, [3, N_E M^2] (row k: component k).
+  const RowMatrix& normal_weights() const { return mq_; }
 
  private:
   void classify_targets();

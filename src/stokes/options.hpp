@@ -16,6 +16,9 @@ struct BieOptions {
   /// An element whose nearest node lies within near_distance * sqrt(element area) of the target
   /// is integrated with the Duffy rule about that node instead of the regular rule.
   double near_distance = 0.6;
+  /// Wielandt deflation of the double layer's flux mode (eigenvalue 2λ of the operator,
+  /// moved to 1 + λ; bie_solver.cpp). It leaves the exact solution unchanged.
+  bool deflate_flux = true;
   double gmres_tolerance = 1e-10;
   int gmres_restart = 40;
   int gmres_max_iterations = 300;

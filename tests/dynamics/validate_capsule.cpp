@@ -23,17 +23,10 @@ struct Capsule {
   double lambda = 1.0, ca = 0.1, t_end = 1.0, dt = 1e-3;
   int ne = 6, nb = 10;
   std::string scheme = "rk4";
+  int singular_radial = 10, singular_angular = 6;  // Duffy rule (stokes/options.hpp)
 };
 
-dynamics::RunOutcome run(const Capsule& c) {
-  const std::string text =
-      "[cell]\nshape = \"sphere\"\nlaw = \"" + c.law + "\"\nC = " + std::to_string(c.C) +
-      "\ntilt_deg = 0.0\n[flow]\ntype = \"" + c.flow + "\"\ncapillary_number = " +
-      std::to_string(c.ca) + "\nviscosity_ratio = " + std::to_string(c.lambda) +
-      "\n[mesh]\nelements = " + std::to_string(c.ne) + "\npoints = " + std::to_string(c.nb) +
-      "\n[time]\nt_end = " + std::to_string(c.t_end) + "\ndt = " + std::to_string(c.dt) +
-      "\nscheme = \"" + c.scheme + "\"\ntolerance = 1e-6\n[output]\nframe_interval = 1000.0\n"
-      "checkpoint_interval = 1000.0\n";
+dynamics::RunOutcome run_text(const std::string& text) {
   const fs::path out = fs::temp_directory_path() / ("vekta_validate_" + std::to_string(::getpid()) + ".h5");
   dynamics::Simulation sim(config::parse_scene(text, "validate.toml"));
   dynamics::RunOptions opt;
@@ -44,6 +37,19 @@ dynamics::RunOutcome run(const Capsule& c) {
   return r;
 }
 
+dynamics::RunOutcome run(const Capsule& c) {
+  const std::string text =
+      "[cell]\nshape = \"sphere\"\nlaw = \"" + c.law + "\"\nC = " + std::to_string(c.C) +
+      "\ntilt_deg = 0.0\n[flow]\ntype = \"" + c.flow + "\"\ncapillary_number = " +
+      std::to_string(c.ca) + "\nviscosity_ratio = " + std::to_string(c.lambda) +
+      "\n[mesh]\nelements = " + std::to_string(c.ne) + "\npoints = " + std::to_string(c.nb) +
+      "\n[time]\nt_end = " + std::to_string(c.t_end) + "\ndt = " + std::to_string(c.dt) +
+      "\nscheme = \"" + c.scheme + "\"\ntolerance = 1e-6\n[solver]\nsingular_radial = " +
+      std::to_string(c.singular_radial) + "\nsingular_angular = " + std::to_string(c.singular_angular) +
+      "\n[output]\nframe_interval = 1000.0\ncheckpoint_interval = 1000.0\n";
+  return run_text(text);
+}
+
 /// Leading-order steady Taylor deformation per unit Ca in simple shear (validation.md §D):
 /// (5/4)(2+3C)/(1+2C) for Skalak, 25/12 for neo-Hookean [BarthesBiesel1981].
 double small_deformation_slope(const std::string& law, double C) {
@@ -52,6 +58,11 @@ double small_deformation_slope(const std::string& law, double C) {
 
 }  // namespace
 
+// validation.md §D. The membrane relaxes on a time ~Ca (units of 1/G), so each run lasts
+// t = 60 Ca (the step ~Ca dx_min keeps the cost per run fixed). The relative deviation from the
+// leading-order theory is dev(Ca) = a + b Ca + O(Ca²): `a` is the discretization error (the
+// Ca → 0 limit), b Ca the physical next order. Three capillary numbers in ratio 2 separate
+// them: linear in Ca means (dev(4c) - dev(2c)) / (dev(2c) - dev(c)) = 2.
 TEST(SmallDeformation, TaylorDeformationPerCaMatchesTheoryAndDeviationIsLinearInCa) {
   struct Law {
     std::string name;
@@ -60,33 +71,40 @@ TEST(SmallDeformation, TaylorDeformationPerCaMatchesTheoryAndDeviationIsLinearIn
   for (const Law& law : {Law{"neo_hookean", 1.0}, Law{"skalak", 1.0}, Law{"skalak", 10.0}})
     for (const std::string flow : {"shear", "extensional"}) {
       const double theory = small_deformation_slope(law.name, law.C) * (flow == "shear" ? 1 : 2);
-      double dev[2];
-      int k = 0;
-      for (double ca : {0.01, 0.02}) {
+      const double cas[3] = {0.01, 0.02, 0.04};
+      double dev[3];
+      for (int k = 0; k < 3; ++k) {
         Capsule c;
         c.law = law.name;
         c.C = law.C;
         c.flow = flow;
-        c.ca = ca;
-        // Steady after a few relaxation times ~ Ca; the step is bounded by Ca dx_min (eq. 3.6).
-        c.t_end = 0.4;
+        c.ca = cas[k];
+        c.t_end = 60.0 * cas[k];
         c.nb = 8;
         c.scheme = "adaptive";
         c.dt = 1e-4;
         const dynamics::RunOutcome r = run(c);
         ASSERT_EQ(r.status, "complete") << r.failure;
-        dev[k++] = r.final.D / ca / theory - 1.0;
-        std::printf("%s C=%g %s Ca=%.2f: D/Ca = %.5f, theory %.5f, relative deviation %+.4f\n",
-                    law.name.c_str(), law.C, flow.c_str(), ca, r.final.D / ca, theory, dev[k - 1]);
+        dev[k] = r.final.D / cas[k] / theory - 1.0;
+        std::printf("%s C=%g %s Ca=%.2f (t=%.1f): D/Ca = %.5f, theory %.5f, relative deviation %+.5f\n",
+                    law.name.c_str(), law.C, flow.c_str(), cas[k], c.t_end, r.final.D / cas[k], theory,
+                    dev[k]);
       }
-      EXPECT_LT(std::abs(dev[0]), 0.03);
-      // O(Ca) deviation: doubling Ca roughly doubles it.
-      EXPECT_GT(std::abs(dev[1] / dev[0]), 1.4);
-      EXPECT_LT(std::abs(dev[1] / dev[0]), 2.8);
+      const double ratio = (dev[2] - dev[1]) / (dev[1] - dev[0]);
+      const double offset = 2.0 * dev[0] - dev[1];  // the linear fit through Ca = 0.01, 0.02 at Ca = 0
+      std::printf("  -> second/first difference ratio %.3f (2 if linear), Ca -> 0 offset %+.5f\n", ratio,
+                  offset);
+      EXPECT_LT(std::abs(dev[0]), 0.03);  // D/Ca within 3 % of theory at Ca = 0.01
+      EXPECT_LT(std::abs(dev[1]), 0.03);
+      EXPECT_GT(ratio, 1.6);
+      EXPECT_LT(ratio, 2.5);
+      EXPECT_LT(std::abs(offset), 0.01);  // the discretization part of the deviation, N_B = 8
     }
 }
 
-// Dissertation Fig. 3.7: Skalak C = 1, planar extension, Ca = 0.35, t = 0.15, N_E = 6.
+// Dissertation Fig. 3.7: Skalak C = 1, planar extension, Ca = 0.35, t = 0.15, N_E = 6. The
+// reference is N_B = 16 with a doubled Duffy rule (20 x 12 points); the error of D is measured
+// with the default rule (10 x 6) and with the doubled one, to show what limits the decay.
 TEST(SpectralConvergence, DeformationAtFixedTimeDecaysExponentiallyWithNB) {
   Capsule c;
   c.law = "skalak";
@@ -95,23 +113,32 @@ TEST(SpectralConvergence, DeformationAtFixedTimeDecaysExponentiallyWithNB) {
   c.t_end = 0.15;
   c.dt = 5e-4;
   c.nb = 16;
+  c.singular_radial = 20;
+  c.singular_angular = 12;
   const dynamics::RunOutcome ref = run(c);
   ASSERT_EQ(ref.status, "complete") << ref.failure;
   const double reference = ref.final.D;
-  std::vector<double> n, err;
-  for (int nb = 6; nb <= 14; nb += 2) {
-    c.nb = nb;
-    const dynamics::RunOutcome r = run(c);
-    ASSERT_EQ(r.status, "complete") << r.failure;
-    n.push_back(nb);
-    err.push_back(std::abs(r.final.D / reference - 1.0));
-    std::printf("N_B = %d: D(0.15) = %.10f, relative error %.3e\n", nb, r.final.D, err.back());
-  }
-  const double rate = vekta::testing::fitted_decay_rate(n, err, 1e-11);
-  std::printf("reference D(0.15) = %.10f (N_B = 16); fitted rate %.3f decades per N_B\n", reference,
-              rate);
+  std::printf("reference D(0.15) = %.10f (N_B = 16, Duffy 20 x 12)\n", reference);
   EXPECT_NEAR(reference, 0.14, 0.01);  // dissertation: D ≈ 0.14
-  EXPECT_GT(rate, 0.3);
+  for (const int radial : {10, 20}) {
+    c.singular_radial = radial;
+    c.singular_angular = radial == 10 ? 6 : 12;
+    std::vector<double> n, err;
+    for (int nb = 6; nb <= 14; nb += 2) {
+      c.nb = nb;
+      const dynamics::RunOutcome r = run(c);
+      ASSERT_EQ(r.status, "complete") << r.failure;
+      n.push_back(nb);
+      err.push_back(std::abs(r.final.D / reference - 1.0));
+      std::printf("Duffy %d x %d, N_B = %d: D(0.15) = %.10f, relative error %.3e\n", c.singular_radial,
+                  c.singular_angular, nb, r.final.D, err.back());
+    }
+    // Decay from N_B = 6 to 8 (before any floor), and every N_B >= 8 within 1e-5.
+    EXPECT_GT(std::log10(err[0] / err[1]), 1.0);
+    for (size_t k = 1; k < err.size(); ++k) EXPECT_LT(err[k], 1e-5);
+    std::printf("Duffy %d x %d: fitted rate %.3f decades per N_B over N_B = 6..14\n", c.singular_radial,
+                c.singular_angular, vekta::testing::fitted_decay_rate(n, err, 1e-11));
+  }
 }
 
 // validation.md §E: steady D of a neo-Hookean capsule in shear, λ = 1.
@@ -132,4 +159,26 @@ TEST(NeoHookeanShear, SteadyDeformationMatchesPublishedNumerics) {
     EXPECT_GT(r.final.D, t.lo);
     EXPECT_LT(r.final.D, t.hi);
   }
+}
+
+// Issue 4: with no flow a capsule stays put over 10^4 steps. The prestressed sphere (alpha =
+// 0.05, a uniform isotropic tension) is the non-trivial case: its load is a uniform normal
+// traction, whose exact velocity is zero; the discrete one is the BIE error (~2e-6 at N_B = 8),
+// so the shape may creep by at most ~t |u| but no mode may grow.
+TEST(QuiescentCapsule, PrestressedSphereStaysPutOverTenThousandSteps) {
+  const std::string text =
+      "[cell]\nshape = \"sphere\"\nlaw = \"skalak\"\nC = 1.0\n[flow]\ntype = \"quiescent\"\n"
+      "capillary_number = 0.1\nviscosity_ratio = 1.0\n[prestress]\nmode = \"fixed\"\nalpha = 0.05\n"
+      "[mesh]\nelements = 6\npoints = 8\n[time]\nt_end = 10.0\ndt = 1e-3\nscheme = \"rk4\"\n"
+      "[output]\nframe_interval = 1000.0\ncheckpoint_interval = 1000.0\n";
+  const dynamics::RunOutcome r = run_text(text);
+  ASSERT_EQ(r.status, "complete") << r.failure;
+  std::printf("quiescent prestressed sphere: %ld steps, |dL| %.2e, |dS| %.2e, volume error %.2e, centroid %.2e, %.0f s\n",
+              r.steps, std::abs(r.final.L - r.initial.L), std::abs(r.final.S - r.initial.S),
+              r.final.volume_error, r.final.centroid.norm(), r.wall_seconds);
+  EXPECT_GE(r.steps, 10000);
+  EXPECT_LT(std::abs(r.final.L - r.initial.L), 1e-5);
+  EXPECT_LT(std::abs(r.final.S - r.initial.S), 1e-5);
+  EXPECT_LT(std::abs(r.final.volume_error), 1e-5);
+  EXPECT_LT(r.final.centroid.norm(), 1e-8);
 }

@@ -1,0 +1,278 @@
+#include "cli/bench.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "cli/gnuplot.hpp"
+#include "config/scene_config.hpp"
+#include "dynamics/simulation.hpp"
+#include "io/errors.hpp"
+#include "io/toml_reader.hpp"
+
+namespace vekta::cli {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// One resolution and time-stepping choice, applied on top of the bench's scene.
+struct Setting {
+  std::string label;
+  int elements = 10, points = 12;
+  config::TimeScheme scheme = config::TimeScheme::rk4;
+  double dt = 5e-4;         // RK4 step (adaptive: the first step)
+  double tolerance = 1e-6;  // adaptive local error
+  long measure_steps = 0;   // > 0: time this many RK4 steps only and extrapolate
+};
+
+struct BenchConfig {
+  std::string name;
+  config::SceneConfig scene;
+  Setting reference;
+  std::vector<Setting> settings;
+};
+
+Setting read_setting(io::TableReader r, const std::string& fallback_label, bool allow_subset) {
+  Setting s;
+  s.elements = r.integer("elements", s.elements, 6, 14);
+  if (s.elements != 6 && s.elements != 10 && s.elements != 14)
+    r.fail("elements", std::to_string(s.elements), "expected 6, 10 or 14");
+  s.points = r.integer("points", s.points, 3, 32);
+  s.scheme = r.choice<config::TimeScheme>("scheme", s.scheme, config::time_scheme_from_name);
+  s.dt = r.positive("dt", s.dt, 1.0);
+  s.tolerance = r.positive("tolerance", s.tolerance, 1e-2);
+  if (allow_subset) s.measure_steps = r.integer("measure_steps", 0, 0, 100000000);
+  if (s.measure_steps > 0 && s.scheme != config::TimeScheme::rk4)
+    r.fail("measure_steps", std::to_string(s.measure_steps), "only a fixed-step (rk4) setting can be extrapolated");
+  std::ostringstream label;
+  label << "(" << s.elements << "," << s.points << ") " << config::to_string(s.scheme) << " ";
+  if (s.scheme == config::TimeScheme::rk4)
+    label << "dt " << s.dt;
+  else
+    label << "tol " << s.tolerance;
+  s.label = r.string("label", fallback_label.empty() ? label.str() : fallback_label);
+  r.finish();
+  return s;
+}
+
+BenchConfig load_bench(const std::string& path) {
+  std::string text;
+  const toml::table root = io::parse_toml_file(path, &text);
+  io::TableReader top(path, "", &root);
+  BenchConfig b;
+  io::TableReader bench(path, "bench", top.subtable("bench"));
+  b.name = bench.string("name", fs::path(path).stem().string());
+  const std::string scene = bench.string("scene", "");
+  if (scene.empty()) bench.fail("scene", "(missing)", "the scene file to benchmark is required");
+  const double t_end = bench.number("t_end", 0.0, 0.0, 1e6);  // 0: the scene's
+  bench.finish();
+  const fs::path scene_path = fs::path(path).parent_path() / scene;
+  if (!fs::exists(scene_path)) bench.fail("scene", scene, "no such file: " + scene_path.string());
+  b.scene = config::load_scene(scene_path.string());
+  if (t_end > 0) b.scene.time.t_end = t_end;
+  if (b.scene.time.t_end <= 0) bench.fail("scene", scene, "the scene must be dynamic ([time] t_end > 0)");
+  b.reference = read_setting(io::TableReader(path, "reference", top.subtable("reference")), "reference", false);
+  const std::vector<const toml::table*> settings = top.tables("setting");
+  if (settings.empty()) top.fail("setting", "(missing)", "at least one [[setting]] block is required");
+  for (size_t k = 0; k < settings.size(); ++k)
+    b.settings.push_back(read_setting(io::TableReader(path, "setting[" + std::to_string(k) + "]", settings[k]), "", true));
+  top.finish();
+  return b;
+}
+
+/// The dissertation's setting (§3.4, §6.3): N_E = 10, N_B = 12, RK4 with Δt = 5e-4.
+bool is_dissertation_setting(const Setting& s) {
+  return s.elements == 10 && s.points == 12 && s.scheme == config::TimeScheme::rk4 &&
+         std::abs(s.dt - 5e-4) < 1e-12;
+}
+
+struct Row {
+  Setting setting;
+  std::string status, failure;
+  double t_reached = 0;
+  long steps = 0, steps_full = 0;
+  double wall = 0, wall_per_step = 0;
+  bool extrapolated = false;
+  double D = kNaN, D_xy = kNaN, D_xy_mean = kNaN, period = kNaN;
+  double err_D = kNaN, err_D_xy_mean = kNaN, err_period = kNaN;
+};
+
+Row run_setting(const BenchConfig& b, const Setting& s, const fs::path& dir, bool quiet) {
+  config::SceneConfig scene = b.scene;
+  scene.mesh.elements = s.elements;
+  scene.mesh.points = s.points;
+  scene.time.scheme = s.scheme;
+  scene.time.dt = s.dt;
+  scene.time.tolerance = s.tolerance;
+  Row row;
+  row.setting = s;
+  const double t_end = scene.time.t_end;
+  if (s.measure_steps > 0) {
+    row.steps_full = std::lround(std::ceil(t_end / s.dt - 1e-9));
+    if (s.measure_steps < row.steps_full) {
+      scene.time.t_end = static_cast<double>(s.measure_steps) * s.dt;
+      row.extrapolated = true;
+    }
+  }
+  // The results file keeps the scene as run: the base text plus the bench's overrides.
+  std::ostringstream note;
+  note << scene.text << "\n# vekta bench " << b.name << ", setting \"" << s.label << "\": [mesh] elements = "
+       << s.elements << ", points = " << s.points << "; [time] scheme = " << config::to_string(s.scheme)
+       << ", dt = " << s.dt << ", tolerance = " << s.tolerance << ", t_end = " << scene.time.t_end << "\n";
+  scene.text = note.str();
+  std::string file = s.label;
+  for (char& c : file)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-') c = '_';
+  dynamics::Simulation sim(scene);
+  dynamics::RunOptions ro;
+  ro.output_path = (dir / (file + ".h5")).string();
+  ro.quiet = quiet;
+  if (!quiet) std::fprintf(stderr, "vekta bench: %s\n", s.label.c_str());
+  const dynamics::RunOutcome out = sim.run(ro);
+  row.status = out.status;
+  row.failure = out.failure;
+  row.t_reached = out.final.t;
+  row.steps = out.steps;
+  row.wall = out.wall_seconds;
+  row.wall_per_step = out.steps > 0 ? out.wall_seconds / static_cast<double>(out.steps) : kNaN;
+  if (row.extrapolated) {
+    row.wall = row.wall_per_step * static_cast<double>(row.steps_full);
+    return row;  // no error: the run did not reach t_end
+  }
+  if (out.status != "complete") return row;
+  row.D = out.final.D;
+  row.D_xy = out.final.D_xy;
+  if (out.steady.converged && out.steady.period > 0) {
+    row.D_xy_mean = out.steady.D_xy_mean;
+    row.period = out.steady.period;
+  }
+  return row;
+}
+
+std::string csv_number(double v) {
+  if (std::isnan(v)) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+void write_csv(const std::string& path, const BenchConfig& b, const Row& ref, const std::vector<Row>& rows) {
+  std::ofstream f(path);
+  if (!f) throw InputError(path, "-o", path, "cannot write the CSV file");
+  f << "# vekta bench " << b.name << ": errors against the reference " << ref.setting.label
+    << " (D(t_end) = " << csv_number(ref.D) << ", t_end = " << b.scene.time.t_end << ")\n"
+    << "label,elements,points,nodes,scheme,dt,tolerance,status,steps,wall_s,wall_per_step_s,"
+       "extrapolated,D,err_D,D_xy_mean,err_D_xy_mean,period,err_period,dissertation_setting\n";
+  for (const Row& r : rows) {
+    const Setting& s = r.setting;
+    f << '"' << s.label << "\"," << s.elements << "," << s.points << "," << s.elements * s.points * s.points << ","
+      << config::to_string(s.scheme) << "," << csv_number(s.dt) << "," << csv_number(s.tolerance) << ","
+      << r.status << "," << (r.extrapolated ? r.steps_full : r.steps) << "," << csv_number(r.wall) << ","
+      << csv_number(r.wall_per_step) << "," << (r.extrapolated ? 1 : 0) << "," << csv_number(r.D) << ","
+      << csv_number(r.err_D) << "," << csv_number(r.D_xy_mean) << "," << csv_number(r.err_D_xy_mean) << ","
+      << csv_number(r.period) << "," << csv_number(r.err_period) << "," << (is_dissertation_setting(s) ? 1 : 0)
+      << "\n";
+  }
+}
+
+/// Error of D against wall time, log-log, one labelled point per setting (gnuplot-nox).
+void write_png(const std::string& png, const BenchConfig& b, const std::vector<Row>& rows) {
+  const fs::path dir = plot_scratch_directory("bench");
+  std::ofstream d(dir / "rows.txt");
+  double extrap_err = kNaN;
+  for (const Row& r : rows)
+    if (!std::isnan(r.err_D) && r.err_D > 0) d << r.wall << " " << r.err_D << " \"" << r.setting.label << "\"\n";
+  for (const Row& r : rows) {
+    if (!r.extrapolated) continue;
+    // An extrapolated setting is drawn on the time axis only, at the error of the same mesh
+    // when another setting measured it.
+    for (const Row& o : rows)
+      if (!o.extrapolated && o.setting.elements == r.setting.elements && o.setting.points == r.setting.points &&
+          !std::isnan(o.err_D))
+        extrap_err = o.err_D;
+    std::ofstream e(dir / "extrapolated.txt", std::ios::app);
+    e << r.wall << " " << (std::isnan(extrap_err) ? 1e-1 : extrap_err) << " \"" << r.setting.label
+      << " (wall extrapolated)\"\n";
+  }
+  std::ofstream gp(dir / "plot.gp");
+  gp << "set terminal pngcairo size 1000,700 font 'DejaVu Sans,11'\n"
+     << "set output '" << fs::absolute(png).string() << "'\n"
+     << "set logscale xy\nset format y '10^{%L}'\nset grid\nset key off\n"
+     << "set xlabel 'wall time (s)'\nset ylabel '|D - D_{ref}| at t_{end}'\n"
+     << "set title 'vekta bench " << b.name << "'\n"
+     << "plot '" << (dir / "rows.txt").string() << "' using 1:2 with points pt 7 ps 1.5 lc rgb '#08519c', \\\n"
+     << "     '' using 1:2:3 with labels offset 1,0.6 left font ',9'";
+  if (fs::exists(dir / "extrapolated.txt"))
+    gp << ", \\\n     '" << (dir / "extrapolated.txt").string() << "' using 1:2 with points pt 6 ps 2 lc rgb '#e6550d', \\\n"
+       << "     '' using 1:2:3 with labels offset 1,-0.8 left font ',9' tc rgb '#e6550d'";
+  gp << "\n";
+  gp.close();
+  run_gnuplot(dir);
+}
+
+}  // namespace
+
+int run_bench_command(const BenchOptions& opt) {
+  const BenchConfig b = load_bench(opt.bench_path);
+  const fs::path dir = fs::path(opt.csv_path).replace_extension(".runs");
+  fs::create_directories(dir);
+  const Row ref = run_setting(b, b.reference, dir, opt.quiet);
+  if (ref.status != "complete")
+    throw NumericalError(ref.t_reached, "bench reference " + ref.setting.label,
+                         ref.status + (ref.failure.empty() ? "" : ": " + ref.failure),
+                         "choose a finer or more stable reference");
+  std::vector<Row> rows;
+  for (const Setting& s : b.settings) {
+    Row r = run_setting(b, s, dir, opt.quiet);
+    r.err_D = std::abs(r.D - ref.D);
+    r.err_D_xy_mean = std::abs(r.D_xy_mean - ref.D_xy_mean);
+    r.err_period = std::abs(r.period - ref.period);
+    rows.push_back(r);
+  }
+  write_csv(opt.csv_path, b, ref, rows);
+  if (!opt.png_path.empty()) write_png(opt.png_path, b, rows);
+
+  const Row* diss = nullptr;
+  for (const Row& r : rows)
+    if (is_dissertation_setting(r.setting)) diss = &r;
+  nlohmann::json j;
+  j["bench"] = b.name;
+  j["csv"] = opt.csv_path;
+  j["reference"] = {{"label", ref.setting.label}, {"D", ref.D}, {"wall_s", ref.wall}, {"steps", ref.steps}};
+  auto num = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
+  for (const Row& r : rows)
+    j["settings"].push_back({{"label", r.setting.label},
+                             {"status", r.status},
+                             {"wall_s", num(r.wall)},
+                             {"extrapolated", r.extrapolated},
+                             {"steps", r.extrapolated ? r.steps_full : r.steps},
+                             {"D", num(r.D)},
+                             {"err_D", num(r.err_D)},
+                             {"err_D_xy_mean", num(r.err_D_xy_mean)},
+                             {"err_period", num(r.err_period)},
+                             {"wall_ratio_to_dissertation", diss ? num(r.wall / diss->wall) : nullptr},
+                             {"dissertation_setting", is_dissertation_setting(r.setting)}});
+  if (opt.json) {
+    std::cout << j.dump(2) << "\n";
+  } else if (!opt.quiet) {
+    std::printf("vekta bench %s: reference %s, D(t_end) = %.8f (%.1f s)\n", b.name.c_str(),
+                ref.setting.label.c_str(), ref.D, ref.wall);
+    std::printf("  %-28s %10s %10s %12s %s\n", "setting", "wall (s)", "ratio", "|D - D_ref|", "");
+    for (const Row& r : rows)
+      std::printf("  %-28s %10.1f %10.3g %12.3e %s%s\n", r.setting.label.c_str(), r.wall,
+                  diss ? r.wall / diss->wall : kNaN, r.err_D, r.extrapolated ? "wall extrapolated " : "",
+                  is_dissertation_setting(r.setting) ? "[dissertation]" : "");
+    std::printf("  wrote %s\n", opt.csv_path.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace vekta::cli
