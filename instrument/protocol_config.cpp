@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "instrument/rheoscope.hpp"
 #include "io/errors.hpp"
 #include "io/toml_reader.hpp"
 
@@ -115,6 +116,12 @@ RheoscopeConfig read_rheoscope(io::TableReader r, const ProtocolCellConfig& cell
   c.seed = r.integer("seed", c.seed, 0, 2147483647);
   c.G_s_cv = r.number("G_s_cv", c.G_s_cv, 0.0, 2.0);
   c.swollen_fraction = r.number("swollen_fraction", c.swollen_fraction, 0.0, 1.0);
+  c.G_s_nodes = r.integer("G_s_nodes", c.G_s_nodes, 1, 50);
+  if (c.G_s_cv > 0.0 && cell.G_s_uN_per_m.size() != 1) {
+    std::ostringstream cv;
+    cv << c.G_s_cv;
+    r.fail("G_s_cv", cv.str(), "a G_s population needs exactly one (mean) value in [cell] G_s_uN_per_m");
+  }
   const auto has = [&](CellGeometry g) {
     return std::find(cell.geometries.begin(), cell.geometries.end(), g) != cell.geometries.end();
   };
@@ -190,10 +197,16 @@ ProtocolConfig load_protocol(const std::string& path) {
   return p;
 }
 
+std::vector<double> simulated_G_s(const ProtocolConfig& protocol) {
+  const auto& r = protocol.rheoscope;
+  if (!r || r->G_s_cv == 0.0) return protocol.cell.G_s_uN_per_m;
+  return lognormal_nodes(protocol.cell.G_s_uN_per_m.front(), r->G_s_cv, r->G_s_nodes);
+}
+
 std::vector<Case> expand_cases(const ProtocolConfig& protocol) {
   std::vector<Case> cases;
   for (const CellGeometry geometry : protocol.cell.geometries) {
-    for (const double gs : protocol.cell.G_s_uN_per_m) {
+    for (const double gs : simulated_G_s(protocol)) {
       for (const double sigma : protocol.sweep.shear_stress_Pa) {
         PhysicalCase phys{sigma, protocol.medium.viscosity_mPa_s, protocol.cell.viscosity_ratio,
                           gs, geometry, protocol.model.length_unit};

@@ -44,6 +44,7 @@ struct RheoscopeConfig {
   int cells = 200;                // cells sampled at random phases (per G_s value)
   int seed = 1;                   // random seed of the sampling
   double G_s_cv = 0.0;            // coefficient of variation of a lognormal G_s (0: none)
+  int G_s_nodes = 5;              // equal-probability G_s values simulated when G_s_cv > 0
   double swollen_fraction = 0.0;  // fraction of swollen cells in the population
 };
 
@@ -86,6 +87,10 @@ struct Case {
   double time_unit_s = 0.0;     // 1/G
   double length_unit_um = 0.0;  // l
 };
+
+/// The G_s values simulated: [cell] G_s_uN_per_m, or, for a rheoscope population with
+/// G_s_cv > 0, the equal-probability lognormal nodes about its single mean value.
+std::vector<double> simulated_G_s(const ProtocolConfig& protocol);
 
 /// The cases geometry × G_s × shear stress, with the stress innermost and ascending (so a ramp
 /// can continue each case from the previous one's steady state).

@@ -13,6 +13,7 @@
 #include "dynamics/simulation.hpp"
 #include "geometry/surface_mesh.hpp"
 #include "instrument/diffraction.hpp"
+#include "instrument/rheoscope.hpp"
 #include "instrument/silhouette.hpp"
 #include "io/h5file.hpp"
 
@@ -35,7 +36,7 @@ std::string case_scene(const Case& c, const ProtocolConfig& p, Resolution r, dou
      << "[mesh]\nelements = " << r.elements << "\npoints = " << r.points << "\n"
      << "[time]\nt_end = " << t_max << "\nscheme = \"adaptive\"\ntolerance = 1e-5\n"
      << "until = \"steady\"\nsteady_tolerance = " << 0.5 * p.accuracy.D_xy_abs_tol << "\n"
-     << "[output]\nframe_interval = 1.0\ncheckpoint_interval = 2.0\n";
+     << "[output]\nframe_interval = 0.25\ncheckpoint_interval = 2.0\n";
   return os.str();
 }
 
@@ -68,10 +69,9 @@ bool finished(const std::string& path, analysis::SteadyState* st) {
   return true;
 }
 
-/// The ektacytometer's reading: the diffraction patterns of the silhouettes of the frames in
-/// the last whole period (or the last frame), summed incoherently, and the EI of their
-/// half-peak contour. 256² pixels of 0.1 µm, 4x zero padding.
-double diffraction_ei_of_run(const std::string& run_file, const analysis::SteadyState& st) {
+/// The silhouettes of the frames that sample the last whole period (frames are equally spaced
+/// in time), or of the last frame when the run found no period: 256² pixels of 0.1 µm.
+std::vector<Mask> period_masks(const std::string& run_file, const analysis::SteadyState& st) {
   const io::H5File h5(run_file, io::H5File::Mode::read_only);
   const auto ne = static_cast<int>(h5.read_doubles("/mesh/n_elements")[0]);
   const auto nb = static_cast<int>(h5.read_doubles("/mesh/n_b")[0]);
@@ -80,16 +80,26 @@ double diffraction_ei_of_run(const std::string& run_file, const analysis::Steady
   const std::vector<double> t = h5.read_doubles("/frames/t");
   const std::vector<double> x = h5.read_doubles("/frames/x");
   const size_t per_frame = static_cast<size_t>(3 * mesh.n_nodes());
-  std::vector<Mask> masks;
-  for (size_t f = 0; f < t.size(); ++f) {
-    const bool in_period = st.period > 0 && t[f] >= st.t_start && t[f] <= st.t_start + st.period;
-    if (!in_period && f + 1 != t.size()) continue;
-    if (!in_period && !masks.empty()) continue;
+  auto mask_of = [&](size_t f) {
     const Eigen::Matrix3Xd xf =
         unit_um * Eigen::Map<const Eigen::Matrix3Xd>(x.data() + f * per_frame, 3, mesh.n_nodes());
-    masks.push_back(silhouette_mask(xy_silhouette(mesh, xf), 256, 0.1));
-  }
-  return diffraction_ei(masks);
+    return silhouette_mask(xy_silhouette(mesh, xf), 256, 0.1);
+  };
+  std::vector<Mask> masks;
+  for (size_t f = 0; f < t.size(); ++f)
+    if (st.period > 0 && t[f] >= st.t_start && t[f] < st.t_start + st.period) masks.push_back(mask_of(f));
+  if (masks.empty() && !t.empty()) masks.push_back(mask_of(t.size() - 1));
+  return masks;
+}
+
+/// The instruments' readings of a finished case: the ektacytometer's EI (the incoherent sum of
+/// the period frames' diffraction patterns, half-peak contour) and, per frame, the D_xy of the
+/// silhouette's ellipse that a rheoscope would see.
+void read_instruments(CaseResult& r) {
+  const std::vector<Mask> masks = period_masks(r.run_file, r.steady);
+  r.EI_diffraction = diffraction_ei(masks);
+  r.frame_D_xy.clear();
+  for (const Mask& m : masks) r.frame_D_xy.push_back(silhouette_deformation(m));
 }
 
 CaseResult run_case(const Case& c, const ProtocolConfig& p, const ProtocolRunOptions& opt,
@@ -100,7 +110,7 @@ CaseResult run_case(const Case& c, const ProtocolConfig& p, const ProtocolRunOpt
   r.run_file = case_file(opt.output_path, c.index);
   if (finished(r.run_file, &r.steady)) {
     r.status = "reused";
-    r.EI_diffraction = diffraction_ei_of_run(r.run_file, r.steady);
+    read_instruments(r);
     const io::H5File h5(r.run_file, io::H5File::Mode::read_only);
     const std::vector<double> x = h5.read_doubles("/checkpoint/x");
     r.final_x = Eigen::Map<const Eigen::Matrix3Xd>(x.data(), 3, static_cast<Eigen::Index>(x.size() / 3));
@@ -112,7 +122,7 @@ CaseResult run_case(const Case& c, const ProtocolConfig& p, const ProtocolRunOpt
   dynamics::Simulation sim(config::parse_scene(text, r.run_file + ":/scene/text"));
   dynamics::RunOptions ro;
   ro.output_path = r.run_file;
-  ro.quiet = true;
+  ro.quiet = !opt.case_progress;
   ro.interrupted = opt.interrupted;
   ro.resume = fs::exists(r.run_file);
   const bool continued = previous && previous->final_x.cols() == sim.mesh().n_nodes();
@@ -124,8 +134,8 @@ CaseResult run_case(const Case& c, const ProtocolConfig& p, const ProtocolRunOpt
   r.status = out.status;
   r.failure = out.failure;
   r.steady = out.steady;
-  if (out.status == "complete") r.EI_diffraction = diffraction_ei_of_run(r.run_file, r.steady);
   if (out.status == "complete") {
+    read_instruments(r);
     r.final_x = out.final_x;
     r.final_alpha = out.final_alpha;
   }
@@ -159,12 +169,58 @@ void write_curve(const std::string& path, const ProtocolConfig& p, const std::ve
   column("converged", [](const CaseResult& r) { return r.steady.converged ? 1.0 : 0.0; });
   column("mesh_points", [](const CaseResult& r) { return double(r.resolution.points); });
   column("wall_seconds", [](const CaseResult& r) { return r.wall_seconds; });
+  if (p.instrument == InstrumentKind::rheoscope) {
+    const std::vector<RheoscopeReading> readings = rheoscope_readings(p, rs);
+    const hsize_t m = readings.size();
+    auto rcol = [&](const char* name, auto get) {
+      std::vector<double> v;
+      for (const RheoscopeReading& r : readings) v.push_back(get(r.distribution));
+      h5.write_doubles(std::string("/rheoscope/") + name, v.data(), {m});
+    };
+    std::vector<double> sig;
+    for (const RheoscopeReading& r : readings) sig.push_back(r.shear_stress_Pa);
+    h5.write_doubles("/rheoscope/shear_stress_Pa", sig.data(), {m});
+    rcol("cells", [](const RheoscopeDistribution& d) { return double(d.cells); });
+    rcol("D_xy_mean", [](const RheoscopeDistribution& d) { return d.mean; });
+    rcol("D_xy_sd", [](const RheoscopeDistribution& d) { return d.sd; });
+    rcol("D_xy_p025", [](const RheoscopeDistribution& d) { return d.p025; });
+    rcol("D_xy_p975", [](const RheoscopeDistribution& d) { return d.p975; });
+    for (size_t k = 0; k < readings.size(); ++k) {
+      const RheoscopeDistribution& d = readings[k].distribution;
+      char group[48];
+      std::snprintf(group, sizeof group, "/rheoscope/stress_%03zu/", k);
+      const std::vector<double> counts(d.counts.begin(), d.counts.end());
+      h5.write_doubles(std::string(group) + "bin_edges", d.bin_edges.data(), {d.bin_edges.size()});
+      h5.write_doubles(std::string(group) + "counts", counts.data(), {counts.size()});
+      h5.write_doubles(std::string(group) + "samples", d.samples.data(), {d.samples.size()});
+    }
+  }
   bool all = true;
   for (const CaseResult& r : rs) all = all && (r.status == "complete" || r.status == "reused");
   h5.set_attribute("/", "status", all ? "complete" : "incomplete");
 }
 
 }  // namespace
+
+std::vector<RheoscopeReading> rheoscope_readings(const ProtocolConfig& p,
+                                                 const std::vector<CaseResult>& rs) {
+  std::vector<RheoscopeReading> out;
+  if (!p.rheoscope) return out;
+  const std::vector<double>& stresses = p.sweep.shear_stress_Pa;
+  for (size_t k = 0; k < stresses.size(); ++k) {
+    std::vector<RheoscopeStratum> strata;
+    bool all = true;
+    for (const CaseResult& r : rs) {
+      if (r.c.shear_stress_Pa != stresses[k]) continue;  // the same number from the same list
+      all = all && (r.status == "complete" || r.status == "reused") && !r.frame_D_xy.empty();
+      strata.push_back({r.c.geometry == CellGeometry::swollen, r.frame_D_xy});
+    }
+    if (!all || strata.empty()) continue;
+    out.push_back({stresses[k], sample_rheoscope(strata, p.rheoscope->cells, p.rheoscope->swollen_fraction,
+                                                 static_cast<std::uint64_t>(p.rheoscope->seed) + k)});
+  }
+  return out;
+}
 
 Resolution resolution_for(double tol) {
   // Calibrated on the erythrocyte at Ca = 1.5, lambda = 0.1 over its transient (t <= 1.4, the
@@ -200,17 +256,40 @@ std::vector<CaseResult> run_protocol(const ProtocolConfig& p, const ProtocolRunO
   const int threads = opt.threads > 0 ? opt.threads : omp_get_max_threads();
   const int outer = std::max(1, std::min(threads, static_cast<int>(order.size())));
   const int inner = outer == 1 ? threads : 1;
+  ProtocolRunOptions case_opt = opt;
+  case_opt.case_progress = !opt.quiet && outer == 1;  // one case at a time: its own progress line
+  const auto start = std::chrono::steady_clock::now();
+  size_t done = 0;
+  double run_seconds = 0.0;  // wall time of the cases run (not reused) so far
+  size_t run_cases = 0;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(outer)
   for (size_t g = 0; g < order.size(); ++g) {
     omp_set_num_threads(inner);
     const CaseResult* previous = nullptr;
     for (size_t k : order[g]) {
-      results[k] = run_case(cases[k], p, opt, opt.ramp ? previous : nullptr);
-      if (!opt.quiet) {
+      results[k] = run_case(cases[k], p, case_opt, opt.ramp ? previous : nullptr);
 #pragma omp critical(vekta_protocol_progress)
-        std::fprintf(stderr, "  case %zu/%zu: %.3g Pa, Ca %.3g: %s, D_xy %.4f (%.0f s)\n", k + 1,
-                     cases.size(), cases[k].shear_stress_Pa, cases[k].capillary_number,
-                     results[k].status.c_str(), results[k].steady.D_xy_mean, results[k].wall_seconds);
+      {
+        ++done;
+        if (results[k].status != "reused") {
+          run_seconds += results[k].wall_seconds;
+          ++run_cases;
+        }
+        if (!opt.quiet) {
+          const double elapsed =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          // ETA: the mean wall time of the cases run so far, for the cases left, over the ramps
+          // running at once (a ramp's later cases start from a steady state and are usually
+          // shorter than its first, so this errs long).
+          const double eta = run_cases ? run_seconds / static_cast<double>(run_cases) *
+                                             static_cast<double>(cases.size() - done) / outer
+                                       : 0.0;
+          std::fprintf(stderr, "%s  case %zu/%zu (%zu done): %.3g Pa, G_s %.3g uN/m, Ca %.3g: %s, D_xy %.4f (%.0f s); "
+                       "elapsed %.1f min, ETA %.1f min\n",
+                       case_opt.case_progress ? "\n" : "", k + 1, cases.size(), done, cases[k].shear_stress_Pa,
+                       cases[k].G_s_uN_per_m, cases[k].capillary_number, results[k].status.c_str(),
+                       results[k].steady.D_xy_mean, results[k].wall_seconds, elapsed / 60.0, eta / 60.0);
+        }
       }
       previous = &results[k];
     }

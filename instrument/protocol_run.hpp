@@ -8,6 +8,7 @@
 
 #include "analysis/oscillation.hpp"
 #include "instrument/protocol_config.hpp"
+#include "instrument/rheoscope.hpp"
 
 namespace vekta::instrument {
 
@@ -15,6 +16,7 @@ struct ProtocolRunOptions {
   std::string output_path = "curve.h5";
   int threads = 0;          // cases run in parallel (ramps in parallel); 0: OpenMP default
   bool quiet = false;
+  bool case_progress = false;  // set by run_protocol: the running case's own progress line
   double t_max = 200.0;     // upper bound on each case's time, in units of 1/G
   bool ramp = true;         // each stress starts from the previous stress's final shape
   const std::atomic<bool>* interrupted = nullptr;
@@ -33,11 +35,24 @@ struct CaseResult {
   std::string failure;
   analysis::SteadyState steady;
   double EI_diffraction = 0.0;      // EI of the incoherent sum of the frames' diffraction patterns
+  std::vector<double> frame_D_xy;   // silhouette-ellipse D_xy of the frames of the last period
   double wall_seconds = 0.0;
   std::string run_file;             // the case's own results file
   Eigen::Matrix3Xd final_x;         // last shape and prestress: where the next ramp step starts
   double final_alpha = 0.0;
 };
+
+/// The rheoscope's reading at one stress: the D_xy distribution of the sampled population.
+struct RheoscopeReading {
+  double shear_stress_Pa = 0.0;
+  RheoscopeDistribution distribution;
+};
+
+/// The readings of a rheoscope protocol at each stress whose cases all finished: the cases of
+/// the stress are the strata (geometry x G_s node), sampled with the [rheoscope] cells,
+/// swollen_fraction and seed (seed + stress index, so each stress draws its own cells).
+std::vector<RheoscopeReading> rheoscope_readings(const ProtocolConfig& protocol,
+                                                 const std::vector<CaseResult>& results);
 
 /// Runs (or, from an earlier partial run of the same file, reuses) every case of `protocol`,
 /// and writes the curve table to opt.output_path. Cases whose run file is complete are not

@@ -26,7 +26,7 @@ VEKTA = os.path.join(ROOT, "build", "vekta")
 CAPSULES = os.path.join(ROOT, "protocols", "capsules")
 
 # The mesh of every hard case, and the two time-stepping settings.
-MESH = {"elements": 6, "points": 12}
+MESH = {"elements": 6, "points": 10}
 FIXED = {"scheme": '"rk4"', "dt": "2e-3"}
 ADAPTIVE = {"scheme": '"adaptive"', "tolerance": "1e-6"}
 

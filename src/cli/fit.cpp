@@ -42,7 +42,22 @@ nlohmann::json residuals_json(const instrument::FitResult& f) {
 }  // namespace
 
 int run_fit_command(const FitOptions& opt) {
-  const instrument::MeasuredCurve data = instrument::read_curve_csv(opt.csv_path);
+  const instrument::MeasuredCurve all = instrument::read_curve_csv(opt.csv_path);
+  const std::string window = std::to_string(opt.stress_min_Pa) + " " + std::to_string(opt.stress_max_Pa);
+  if (!(opt.stress_min_Pa >= 0.0 && opt.stress_min_Pa < opt.stress_max_Pa))
+    throw InputError(opt.csv_path, "--stress-range", window, "needs 0 <= LO < HI (Pa)");
+  // The fitting window: points outside it stay in the output as excluded.
+  instrument::MeasuredCurve data = all;
+  data.points.clear();
+  nlohmann::json excluded = nlohmann::json::array();
+  for (const auto& p : all.points) {
+    if (p.shear_stress_Pa >= opt.stress_min_Pa && p.shear_stress_Pa <= opt.stress_max_Pa)
+      data.points.push_back(p);
+    else
+      excluded.push_back({{"line", p.line}, {"shear_stress_Pa", p.shear_stress_Pa}, {"EI", p.EI}});
+  }
+  if (data.points.size() < 2)
+    throw InputError(opt.csv_path, "--stress-range", window, "fewer than two points of the curve lie in the fitting window");
   const ModelFromFile model = read_model_curve(model_file(opt));
   const instrument::FitResult f = instrument::fit_shear_modulus(data, model.curve, model.length_um);
   std::vector<double> stresses;
@@ -56,7 +71,9 @@ int run_fit_command(const FitOptions& opt) {
                    {"admissible_range_uN_per_m", {f.range_low_uN_per_m, f.range_high_uN_per_m}},
                    {"weighted", f.weighted},
                    {"reduced_chi2", f.reduced_chi2},
-                   {"residuals", residuals_json(f)}};
+                   {"residuals", residuals_json(f)},
+                   {"stress_window_Pa", {opt.stress_min_Pa, opt.stress_max_Pa}},
+                   {"excluded", excluded}};
   nlohmann::json curve = nlohmann::json::array();
   for (size_t k = 0; k < stresses.size(); ++k)
     curve.push_back({{"shear_stress_Pa", stresses[k]},
@@ -64,7 +81,7 @@ int run_fit_command(const FitOptions& opt) {
   j["fitted_curve"] = curve;
   if (opt.per_point) {
     nlohmann::json pp = nlohmann::json::array();
-    for (const auto& p : instrument::invert_per_point(data, model.curve, model.length_um))
+    for (const auto& p : instrument::invert_per_point(all, model.curve, model.length_um))
       pp.push_back({{"line", p.line}, {"shear_stress_Pa", p.shear_stress_Pa}, {"EI", p.EI},
                     {"inside", p.inside},
                     {"G_s_uN_per_m", p.inside ? nlohmann::json(p.G_s_uN_per_m) : nlohmann::json(nullptr)},
@@ -76,8 +93,8 @@ int run_fit_command(const FitOptions& opt) {
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << "G_s = " << f.G_s_uN_per_m << " µN/m, 95 % interval [" << f.ci_low_uN_per_m << ", "
-              << f.ci_high_uN_per_m << "] (reduced chi2 " << f.reduced_chi2 << "); model "
-              << model.file << "\n";
+              << f.ci_high_uN_per_m << "] (reduced chi2 " << f.reduced_chi2 << ", " << data.points.size()
+              << " of " << all.points.size() << " points); model " << model.file << "\n";
   }
   return kExitOk;
 }

@@ -6,6 +6,9 @@ namespace vekta::cli {
 struct FitOptions {
   std::string csv_path;
   std::string model_path;  // a curve file (HDF5) or a protocol (TOML) whose sweep is run/reused
+  /// Fit only the points with stress in [stress_min, stress_max] (Pa); the others are listed
+  /// as excluded. 0 and +inf: every point.
+  double stress_min_Pa = 0.0, stress_max_Pa = 1e300;
   bool per_point = false;
   bool json = false;
   bool quiet = false;

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <csignal>
 #include <iostream>
+#include <vector>
 
 #include "cli/bench.hpp"
 #include "cli/fit.hpp"
@@ -48,6 +49,8 @@ int main(int argc, char** argv) {
   fit_cmd->add_option("curve", fit.csv_path, "Measured curve: shear_stress_Pa,EI[,EI_sd]")->required();
   fit_cmd->add_option("--model", fit.model_path, "Curve file (HDF5) or protocol (TOML)")->required();
   fit_cmd->add_flag("--per-point", fit.per_point, "Also invert each point: G_s against stress");
+  std::vector<double> fit_window;
+  fit_cmd->add_option("--stress-range", fit_window, "Fit only the points in [LO, HI] Pa")->expected(2);
   fit_cmd->add_flag("--json", fit.json, "Print a JSON summary on stdout");
   fit_cmd->add_flag("--quiet", fit.quiet, "No progress on stderr");
 
@@ -87,7 +90,13 @@ int main(int argc, char** argv) {
   try {
     if (*simulate) return cli::run_simulate(sim);
     if (*protocol) return cli::run_protocol_command(prot);
-    if (*fit_cmd) return cli::run_fit_command(fit);
+    if (*fit_cmd) {
+      if (fit_window.size() == 2) {
+        fit.stress_min_Pa = fit_window[0];
+        fit.stress_max_Pa = fit_window[1];
+      }
+      return cli::run_fit_command(fit);
+    }
     if (*plot_cmd) return cli::run_plot_command(plot);
     if (*bench_cmd) return cli::run_bench_command(bench);
 #ifdef VEKTA_HAVE_RENDER

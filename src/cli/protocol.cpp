@@ -1,5 +1,6 @@
 #include "cli/protocol.hpp"
 
+#include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -44,13 +45,10 @@ void write_case_images(const instrument::CaseResult& r) {
 
 int run_protocol_command(const ProtocolOptions& opt) {
   const instrument::ProtocolConfig protocol = instrument::load_protocol(opt.protocol_path);
-  if (protocol.instrument != instrument::InstrumentKind::ektacytometer)
-    throw InputError(opt.protocol_path, "[protocol] instrument", "\"rheoscope\"",
-                     "the rheoscope sampling is not available in this build; use \"ektacytometer\"");
   instrument::ProtocolRunOptions ro;
   ro.output_path = opt.output_path;
   ro.threads = opt.threads;
-  ro.quiet = opt.quiet || opt.json;
+  ro.quiet = opt.quiet;  // progress goes to stderr, so --json alone keeps it
   ro.t_max = opt.t_max;
   ro.ramp = !opt.no_ramp;
   ro.interrupted = opt.interrupted;
@@ -85,10 +83,30 @@ int run_protocol_command(const ProtocolOptions& opt) {
                      {"wall_seconds", r.wall_seconds},
                      {"run_file", r.run_file}});
   }
+  nlohmann::json rheoscope = nlohmann::json::array();
+  for (const instrument::RheoscopeReading& r : instrument::rheoscope_readings(protocol, results)) {
+    const instrument::RheoscopeDistribution& d = r.distribution;
+    rheoscope.push_back({{"shear_stress_Pa", r.shear_stress_Pa},
+                         {"cells", d.cells},
+                         {"D_xy_mean", d.mean},
+                         {"D_xy_sd", d.sd},
+                         {"interval_2sd", {d.mean - 2 * d.sd, d.mean + 2 * d.sd}},
+                         {"interval_2sd_width", 4 * d.sd},
+                         {"percentiles_2_5_97_5", {d.p025, d.p975}},
+                         {"D_xy_min", d.min},
+                         {"D_xy_max", d.max},
+                         {"histogram", {{"bin_edges", d.bin_edges}, {"counts", d.counts}}}});
+    if (!opt.json && !opt.quiet)
+      std::printf("rheoscope %.4g Pa: %d cells, D_xy %.4f +- %.4f (SD); 2-SD interval [%.4f, %.4f], width %.4f; "
+                  "2.5-97.5 %% [%.4f, %.4f]\n",
+                  r.shear_stress_Pa, d.cells, d.mean, d.sd, d.mean - 2 * d.sd, d.mean + 2 * d.sd, 4 * d.sd,
+                  d.p025, d.p975);
+  }
   const std::string status = failed ? "failed" : interrupted ? "interrupted" : "complete";
   if (opt.json) {
-    std::cout << nlohmann::json{{"status", status}, {"output", opt.output_path}, {"cases", cases}}.dump(2)
-              << "\n";
+    nlohmann::json j{{"status", status}, {"output", opt.output_path}, {"cases", cases}};
+    if (protocol.instrument == instrument::InstrumentKind::rheoscope) j["rheoscope"] = rheoscope;
+    std::cout << j.dump(2) << "\n";
   } else if (!opt.quiet) {
     std::cout << "vekta protocol " << protocol.name << ": " << results.size() << " cases, " << status
               << "; curve in " << opt.output_path << "\n";

@@ -149,6 +149,9 @@ PrestressConfig read_prestress(io::TableReader r, geometry::ShapeKind shape) {
 SolverConfig read_solver(io::TableReader r) {
   SolverConfig s;
   s.gmres_tolerance = r.number("gmres_tolerance", s.gmres_tolerance, 1e-15, 1e-2);
+  s.gmres_restart = r.integer("gmres_restart", s.gmres_restart, 5, 1000);
+  s.gmres_max_iterations = r.integer("gmres_max_iterations", s.gmres_max_iterations, 10, 100000);
+  s.hinge_penalty = r.number("hinge_penalty", s.hinge_penalty, 0.0, 100.0);
   s.smoothing = r.boolean("smoothing", s.smoothing);
   s.deflate = r.boolean("deflate", s.deflate);
   s.singular_radial = r.integer("singular_radial", s.singular_radial, 2, 64);
@@ -227,7 +230,8 @@ nlohmann::json to_json(const SceneConfig& s) {
   j["prestress"] = {{"mode", to_string(s.prestress.mode)}, {"alpha", s.prestress.alpha},
                     {"max_dt", s.prestress.max_dt},
                     {"max_dt_per_sqrt_ca", s.prestress.max_dt_per_sqrt_ca}};
-  j["solver"] = {{"gmres_tolerance", s.solver.gmres_tolerance}, {"smoothing", s.solver.smoothing},
+  j["solver"] = {{"gmres_tolerance", s.solver.gmres_tolerance}, {"gmres_restart", s.solver.gmres_restart},
+                 {"gmres_max_iterations", s.solver.gmres_max_iterations}, {"hinge_penalty", s.solver.hinge_penalty}, {"smoothing", s.solver.smoothing},
                  {"deflate", s.solver.deflate},
                  {"singular_radial", s.solver.singular_radial},
                  {"singular_angular", s.solver.singular_angular}};

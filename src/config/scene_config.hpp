@@ -76,6 +76,11 @@ struct TimeConfig {
 
 struct SolverConfig {
   double gmres_tolerance = 1e-9;
+  int gmres_restart = 40;           // Krylov vectors per GMRES cycle
+  int gmres_max_iterations = 300;   // over all cycles, per solve
+  /// k of the C0 interior penalty on normal jumps across element edges, units of G_s l
+  /// (mechanics/membrane.hpp); 0 (off) for capsules.
+  double hinge_penalty = 0.0;
   bool deflate = true;  // Wielandt deflation of the flux mode (stokes/options.hpp)
   int singular_radial = 10, singular_angular = 6;  // Duffy rule points (stokes/options.hpp)
   /// Geometry and load smoothing (dissertation §3.3). Off by default: with the weak-form load

@@ -18,6 +18,7 @@ struct ModelParameters {
   CaSchedule capillary_number;
   bool smoothing = true;
   stokes::BieOptions bie;
+  double hinge_penalty = 0.0;  // C0 interior penalty on normal jumps at edges (mechanics/membrane.hpp)
 };
 
 class CapsuleModel {

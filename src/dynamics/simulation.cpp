@@ -22,9 +22,12 @@ ModelParameters model_parameters(const config::SceneConfig& s) {
                                                : CaSchedule(s.flow.ca_schedule),
                     s.solver.smoothing, stokes::BieOptions{}};
   p.bie.gmres_tolerance = s.solver.gmres_tolerance;
+  p.bie.gmres_restart = s.solver.gmres_restart;
+  p.bie.gmres_max_iterations = s.solver.gmres_max_iterations;
   p.bie.deflate_flux = s.solver.deflate;
   p.bie.singular_radial = s.solver.singular_radial;
   p.bie.singular_angular = s.solver.singular_angular;
+  p.hinge_penalty = s.solver.hinge_penalty;
   return p;
 }
 

@@ -124,7 +124,8 @@ RunOutcome Simulation::run(const RunOptions& opt) {
     s.prestress.alpha = prestressed ? (opt.initial_x ? opt.initial_alpha : scene_.prestress.alpha) : 0.0;
     s.dt_next = scene_.time.dt;
     const mechanics::MembraneState m0 = mechanics::compute_membrane_state(
-        mesh_, model_->reference(), s.x, model_->parameters().law, s.prestress.alpha);
+        mesh_, model_->reference(), s.x, model_->parameters().law, s.prestress.alpha,
+        model_->parameters().hinge_penalty);
     out.initial = record(0.0, 0.0, s.x, s.prestress.alpha, m0, 0.0);
     append_timeseries(h5, out.initial);
     append_frame(h5, *this, 0.0, s.prestress.alpha, s.x, m0);
@@ -156,7 +157,8 @@ RunOutcome Simulation::run(const RunOptions& opt) {
       ++s.step;
       const double alpha_used = prestressed ? control.alpha() : 0.0;
       const mechanics::MembraneState m = mechanics::compute_membrane_state(
-          mesh_, model_->reference(), s.x, model_->parameters().law, alpha_used);
+          mesh_, model_->reference(), s.x, model_->parameters().law, alpha_used,
+          model_->parameters().hinge_penalty);
       StepRecord r = record(s.t, s.t - t_before, s.x, alpha_used, m, gmres);
       if (m.stretch1.cwiseProduct(m.stretch2).minCoeff() < 1e-2)
         throw NumericalError(s.t, "element Jacobian", "a surface element has collapsed (local area ratio < 0.01)",

@@ -44,10 +44,12 @@ Eigen::MatrixXd d_eta_adjoint(const geometry::SurfaceMesh& mesh, const Eigen::Ma
 /// strong form's missing edge term gave unstable modes at corners (Re λ = +2.7e3 at rest,
 /// (6,8), Ca = 0.01; weak form: none above the flow's own +1).
 Eigen::Matrix3Xd virtual_work_load(const geometry::SurfaceMesh& mesh, const Eigen::VectorXd& jac,
-                                   const Eigen::Matrix3Xd& w1, const Eigen::Matrix3Xd& w2) {
+                                   const Eigen::Matrix3Xd& w1, const Eigen::Matrix3Xd& w2,
+                                   const Eigen::MatrixXd* extra_force) {
   const Eigen::RowVectorXd weights = mesh.parametric_weights().transpose();
   Eigen::MatrixXd F = d_xi_adjoint(mesh, w1.array().rowwise() * weights.array()) +
                       d_eta_adjoint(mesh, w2.array().rowwise() * weights.array());
+  if (extra_force) F += *extra_force;
   Eigen::MatrixXd area = weights.array() * jac.transpose().array();
   mesh.average_coincident(F);  // mean F / mean area = summed F / summed area
   mesh.average_coincident(area);
@@ -56,11 +58,66 @@ Eigen::Matrix3Xd virtual_work_load(const geometry::SurfaceMesh& mesh, const Eige
   return load;
 }
 
+/// The reference length ℓ_c that copy c of an edge node carries along its edge.
+double hinge_edge_length(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& ref, int c) {
+  const int nb = mesh.n_b();
+  const Eigen::VectorXd& w = mesh.gll().weights;
+  const int local = c % (nb * nb), i = local % nb, j = local / nb;
+  const bool on_i = i == 0 || i == nb - 1, on_j = j == 0 || j == nb - 1;
+  if (on_i && on_j) return 0.5 * w(0) * (ref.T1().col(c).norm() + ref.T2().col(c).norm());
+  if (on_i) return w(j) * ref.T2().col(c).norm();  // the edge ξ = ±1 runs along η
+  return w(i) * ref.T1().col(c).norm();
+}
+
+/// out = a × b on plain arrays: Eigen's fixed-size 3-vector temporaries trip GCC 12's
+/// -Warray-bounds false positive in avx512fintrin.h (GCC bug 105593) under -Werror.
+void cross(const double* a, const double* b, double* out) {
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+/// The C0 interior-penalty ("hinge") force: with ℓ_c the reference length that a copy c of an
+/// edge node carries along its edge (1-D GLL weight times |dX/ds|; half of each direction at
+/// a corner), E_h = (k/2) Σ_groups Σ_{pairs a<b} ½(ℓ_a + ℓ_b) |n_a - n_b|², the discrete
+/// ∫_edges (k/2) |[[n]]|² dS_ref. Adds ∂E_h/∂x to the per-copy nodal forces F, the sign of the
+/// membrane's own F = ∂E/∂x: the load Δf is the jump that balances the membrane, +∇E per area. With
+/// δn = P(δt_1 × t_2 + t_1 × δt_2)/√a, P = I - n n: ∂E/∂t_1 = t_2 × q, ∂E/∂t_2 = q × t_1,
+/// q = P ∂E/∂n / √a, carried to the nodes by the adjoint of the spectral derivative.
+void add_hinge_force(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& ref,
+                     const geometry::SurfaceGeometry& g, double k, Eigen::MatrixXd& F) {
+  const auto edge_length = [&](int c) { return hinge_edge_length(mesh, ref, c); };
+  Eigen::Matrix3Xd dEdn = Eigen::Matrix3Xd::Zero(3, F.cols());
+  for (const std::vector<int>& group : mesh.coincident_groups())
+    for (size_t a = 0; a < group.size(); ++a)
+      for (size_t b = a + 1; b < group.size(); ++b) {
+        const int ca = group[a], cb = group[b];
+        const double s_ab = k * 0.5 * (edge_length(ca) + edge_length(cb));
+        for (int r = 0; r < 3; ++r) {
+          const double d = s_ab * (g.n(r, ca) - g.n(r, cb));
+          dEdn(r, ca) += d;
+          dEdn(r, cb) -= d;
+        }
+      }
+  Eigen::MatrixXd G1 = Eigen::MatrixXd::Zero(3, F.cols()), G2 = Eigen::MatrixXd::Zero(3, F.cols());
+  for (Eigen::Index c = 0; c < F.cols(); ++c) {
+    if (mesh.node_group()[static_cast<size_t>(c)] < 0) continue;
+    const double* n = g.n.col(c).data();
+    const double* d = dEdn.col(c).data();
+    const double nd = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+    double q[3];
+    for (int r = 0; r < 3; ++r) q[r] = (d[r] - n[r] * nd) / g.jacobian(c);
+    cross(g.t2.col(c).data(), q, G1.col(c).data());
+    cross(q, g.t1.col(c).data(), G2.col(c).data());
+  }
+  F += d_xi_adjoint(mesh, G1) + d_eta_adjoint(mesh, G2);
+}
+
 }  // namespace
 
 MembraneState compute_membrane_state(const geometry::SurfaceMesh& mesh,
                                      const ReferenceGeometry& ref, const Eigen::Matrix3Xd& x,
-                                     const MembraneLaw& law, double alpha) {
+                                     const MembraneLaw& law, double alpha, double hinge_penalty) {
   const Eigen::Index n = x.cols();
   if (n != mesh.n_nodes() || ref.T1().cols() != n)
     throw std::invalid_argument("compute_membrane_state: x, mesh and reference disagree");
@@ -89,8 +146,34 @@ MembraneState compute_membrane_state(const geometry::SurfaceMesh& mesh,
     w1.col(k) = g.jacobian(k) * (t * g.tc1.col(k));
     w2.col(k) = g.jacobian(k) * (t * g.tc2.col(k));
   }
-  s.load = virtual_work_load(mesh, g.jacobian, w1, w2);
+  if (hinge_penalty > 0.0) {
+    Eigen::MatrixXd hinge = Eigen::MatrixXd::Zero(3, n);
+    add_hinge_force(mesh, ref, g, hinge_penalty, hinge);
+    s.load = virtual_work_load(mesh, g.jacobian, w1, w2, &hinge);
+  } else {
+    s.load = virtual_work_load(mesh, g.jacobian, w1, w2, nullptr);
+  }
   return s;
+}
+
+double hinge_energy(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& ref,
+                    const Eigen::Matrix3Xd& x, double k) {
+  const geometry::SurfaceGeometry g = geometry::compute_first_order_geometry(mesh, x);
+  double e = 0.0;
+  for (const std::vector<int>& group : mesh.coincident_groups())
+    for (size_t a = 0; a < group.size(); ++a)
+      for (size_t b = a + 1; b < group.size(); ++b)
+        e += 0.5 * k * 0.5 * (hinge_edge_length(mesh, ref, group[a]) + hinge_edge_length(mesh, ref, group[b])) *
+             (g.n.col(group[a]) - g.n.col(group[b])).squaredNorm();
+  return e;
+}
+
+Eigen::Matrix3Xd hinge_nodal_force(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& ref,
+                                   const Eigen::Matrix3Xd& x, double k) {
+  const geometry::SurfaceGeometry g = geometry::compute_first_order_geometry(mesh, x);
+  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(3, x.cols());
+  add_hinge_force(mesh, ref, g, k, F);
+  return F;
 }
 
 namespace {

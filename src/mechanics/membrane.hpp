@@ -27,9 +27,21 @@ struct MembraneState {
 /// nodal virtual-work force Σ_q W_q √a τ·t^a ∂_a h_p, summed over coincident copies and
 /// divided by the lumped area, so the load is continuous (the same at every copy) and the
 /// discrete elastic operator is symmetric (membrane.cpp).
+/// `hinge_penalty` k > 0 adds the force of the C0 interior penalty E_h = (k/2) ∫_edges |[[n]]|²
+/// dS_ref (units of G_s l): zero on a surface whose normal is continuous across element edges,
+/// it resists the hinge (kink) modes at edges that a membrane without bending stiffness has no
+/// other resistance to under compression (docs/validation.md, erythrocyte stability).
 MembraneState compute_membrane_state(const geometry::SurfaceMesh& mesh,
                                      const ReferenceGeometry& ref, const Eigen::Matrix3Xd& x,
-                                     const MembraneLaw& law, double alpha);
+                                     const MembraneLaw& law, double alpha, double hinge_penalty = 0.0);
+
+/// The hinge penalty energy E_h of `x` and its per-copy gradient ∂E_h/∂x_c (before the
+/// coincident copies are summed; its contribution to the load, which is +∂E/∂x per lumped
+/// area, like the membrane's), shape [3, N]: for tests and diagnostics.
+double hinge_energy(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& ref,
+                    const Eigen::Matrix3Xd& x, double k);
+Eigen::Matrix3Xd hinge_nodal_force(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& ref,
+                                   const Eigen::Matrix3Xd& x, double k);
 
 /// Extreme principal tension over the surface and where it occurs.
 struct TensionExtreme {

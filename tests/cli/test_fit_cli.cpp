@@ -64,6 +64,35 @@ TEST_F(FitCli, RecoversKnownShearModulusFromNoiseFreeData) {
   EXPECT_NEAR(j["per_point"][4]["G_s_uN_per_m"].get<double>(), G_s, 1e-3 * G_s);
 }
 
+TEST_F(FitCli, StressRangeFitsOnlyTheWindowAndListsTheRest) {
+  // Points outside [0.9, 6] Pa are off the model by +0.1 EI; only the window's four are fitted,
+  // so G_s is still recovered, and the five others are reported as excluded.
+  const double G_s = 3.0, a_eq = 2.82154;
+  std::ofstream csv(dir_ / "data.csv");
+  csv << "shear_stress_Pa,EI,EI_sd\n";
+  for (double s : {0.3, 0.53, 0.95, 1.69, 3.0, 5.33, 9.49, 16.87, 30.0}) {
+    const bool inside = s >= 0.9 && s <= 6.0;
+    csv << s << "," << model_D(a_eq * s / G_s) + (inside ? 0.0 : 0.1) << ",0.005\n";
+  }
+  csv.close();
+  const std::string base = "fit " + (dir_ / "data.csv").string() + " --model " + (dir_ / "model.h5").string();
+  const Result r = run(base + " --stress-range 0.9 6 --json", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["G_s_uN_per_m"].get<double>(), G_s, 1e-3 * G_s);
+  EXPECT_EQ(j["residuals"].size(), 4u);
+  EXPECT_EQ(j["excluded"].size(), 5u);
+  const Result all = run(base + " --json", dir_);  // the whole curve is pulled off G_s
+  ASSERT_EQ(all.code, 0) << all.err;
+  EXPECT_GT(std::abs(nlohmann::json::parse(all.out)["G_s_uN_per_m"].get<double>() - G_s), 0.05 * G_s);
+  const Result empty = run(base + " --stress-range 40 50", dir_);
+  EXPECT_EQ(empty.code, 2);
+  EXPECT_NE(empty.err.find("--stress-range"), std::string::npos) << empty.err;
+  const Result reversed = run(base + " --stress-range 6 0.9", dir_);
+  EXPECT_EQ(reversed.code, 2);
+  EXPECT_NE(reversed.err.find("--stress-range"), std::string::npos) << reversed.err;
+}
+
 TEST_F(FitCli, CsvWithoutEiColumnExitsWithCodeTwoNamingTheLine) {
   std::ofstream(dir_ / "bad.csv") << "shear_stress_Pa,EL\n1.0,0.2\n";
   const Result r = run("fit " + (dir_ / "bad.csv").string() + " --model " + (dir_ / "model.h5").string(), dir_);

@@ -71,3 +71,32 @@ TEST(ProtocolCli, BadProtocolExitsWithCodeTwo) {
   EXPECT_NE(r.err.find("shear_stress_Pa"), std::string::npos) << r.err;
   fs::remove_all(dir);
 }
+
+TEST(ProtocolCli, RheoscopePopulationGivesADistributionPerStress) {
+  // Two lognormal G_s nodes x two geometries at one stress: four cases (capped at a few
+  // steps, so each is seen in its last frame), 50 cells drawn from them.
+  const fs::path dir = temp_dir(), p = dir / "rheo.toml";
+  std::ofstream(p) << "[protocol]\ninstrument = \"rheoscope\"\n"
+                      "[cell]\ngeometry = [\"normal\", \"swollen\"]\nG_s_uN_per_m = 2.43\n"
+                      "[sweep]\nshear_stress_Pa = [3.0]\n[accuracy]\nD_xy_abs_tol = 0.05\n"
+                      "[rheoscope]\ncells = 50\nG_s_cv = 0.3\nG_s_nodes = 2\nswollen_fraction = 0.5\n";
+  const fs::path curve = dir / "rheo.h5";
+  const Result r = run("protocol " + p.string() + " -o " + curve.string() + " --t-max 0.002 --json", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["cases"].size(), 4u);
+  ASSERT_EQ(j["rheoscope"].size(), 1u);
+  const nlohmann::json& d = j["rheoscope"][0];
+  EXPECT_EQ(d["cells"], 50);
+  EXPECT_DOUBLE_EQ(d["shear_stress_Pa"].get<double>(), 3.0);
+  EXPECT_GT(d["D_xy_sd"].get<double>(), 0.0);  // two geometries and two G_s: not one value
+  EXPECT_GE(d["D_xy_mean"].get<double>(), d["D_xy_min"].get<double>());
+  EXPECT_LE(d["D_xy_mean"].get<double>(), d["D_xy_max"].get<double>());
+  int total = 0;
+  for (const auto& c : d["histogram"]["counts"]) total += c.get<int>();
+  EXPECT_EQ(total, 50);
+  vekta::io::H5File h5(curve.string(), vekta::io::H5File::Mode::read_only);
+  EXPECT_NEAR(h5.read_doubles("/rheoscope/D_xy_mean")[0], d["D_xy_mean"].get<double>(), 1e-15);
+  EXPECT_EQ(h5.read_doubles("/rheoscope/stress_000/samples").size(), 50u);
+  fs::remove_all(dir);
+}

@@ -31,3 +31,12 @@ namespace vekta::tol {
 inline constexpr double kDiffractionEI = 3e-3;
 
 }  // namespace vekta::tol
+
+namespace vekta::tol {
+
+/// Second-moment D of a rasterised exact ellipse (256², 0.1 µm pixels, 4x4 supersampled
+/// coverage, semi-axes 1.5-5 µm) against (a-b)/(a+b): the partial-coverage edge pixels bias
+/// the moments by O(pixel/axis)²; measured worst 2e-4.
+inline constexpr double kSilhouetteEllipseD = 1e-3;
+
+}  // namespace vekta::tol

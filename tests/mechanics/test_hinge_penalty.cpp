@@ -1,0 +1,79 @@
+// The C0 interior ("hinge") penalty E_h = (k/2) ∫_edges |[[n]]|² dS_ref: its load term is the
+// exact gradient of its energy, it vanishes where the normal is continuous, and it
+// pushes a seeded kink back (the energy falls along the force).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "geometry/build.hpp"
+#include "geometry/surface_geometry.hpp"
+#include "mechanics/membrane.hpp"
+
+using namespace vekta::mechanics;
+using namespace vekta::geometry;
+
+namespace {
+
+Eigen::Matrix3Xd ellipsoid(const SurfaceMesh& mesh, double a, double b, double c) {
+  Eigen::Matrix3Xd x = place_shape(mesh, ReferenceShape::sphere(1.0), Eigen::Matrix3d::Identity());
+  x.row(0) *= a;
+  x.row(1) *= b;
+  x.row(2) *= c;
+  return x;
+}
+
+/// A kink along the edges: every copy of an edge node of element 0 moved along its normal,
+/// the other copies left, then all copies of the group set to their mean (positions stay
+/// continuous; the normals of element 0 tilt at its edges).
+Eigen::Matrix3Xd kinked(const SurfaceMesh& mesh, const Eigen::Matrix3Xd& x, double amplitude) {
+  const SurfaceGeometry g = compute_first_order_geometry(mesh, x);
+  Eigen::Matrix3Xd y = x;
+  const int nb = mesh.n_b();
+  for (int j = 1; j + 1 < nb; ++j)
+    for (int i = 1; i + 1 < nb; ++i) {  // the interior of element 0 bulges out
+      const int k = mesh.node(0, i, j);
+      y.col(k) += amplitude * std::sin(M_PI * i / (nb - 1)) * std::sin(M_PI * j / (nb - 1)) * g.n.col(k);
+    }
+  return y;
+}
+
+}  // namespace
+
+TEST(HingePenalty, LoadTermIsTheEnergyGradient) {
+  const SurfaceMesh mesh(Topology::with_elements(6), 8);
+  const ReferenceGeometry ref(mesh, ellipsoid(mesh, 1.0, 1.0, 1.0));
+  const Eigen::Matrix3Xd x = kinked(mesh, ellipsoid(mesh, 1.2, 0.9, 0.8), 0.05);
+  const double k = 0.3;
+  const Eigen::Matrix3Xd F = hinge_nodal_force(mesh, ref, x, k);
+  const double h = 1e-6;
+  double worst = 0.0, scale = F.cwiseAbs().maxCoeff();
+  for (int node : {mesh.node(0, 0, 3), mesh.node(0, 2, 0), mesh.node(1, 0, 0), mesh.node(3, 7, 4),
+                   mesh.node(0, 3, 3)}) {
+    for (int r = 0; r < 3; ++r) {
+      Eigen::Matrix3Xd xp = x, xm = x;
+      xp(r, node) += h;
+      xm(r, node) -= h;
+      const double fd = (hinge_energy(mesh, ref, xp, k) - hinge_energy(mesh, ref, xm, k)) / (2 * h);
+      worst = std::max(worst, std::abs(fd - F(r, node)));
+    }
+  }
+  EXPECT_GT(scale, 1e-3);          // the kink is felt
+  EXPECT_LT(worst / scale, 1e-6);  // central differences, h = 1e-6: O(h²) + round-off/h
+}
+
+TEST(HingePenalty, VanishesOnASmoothSurfaceAndResistsAKink) {
+  const SurfaceMesh mesh(Topology::with_elements(6), 12);
+  const ReferenceGeometry ref(mesh, ellipsoid(mesh, 1.0, 1.0, 1.0));
+  const Eigen::Matrix3Xd smooth = ellipsoid(mesh, 1.2, 0.9, 0.8);
+  // The normals of the exact shape's interpolant agree across edges to its truncation error
+  // (~1e-6 at N_B = 12, so E_h ~ 1e-12; measured 1.8e-12), against 1e-4 for the seeded kink.
+  EXPECT_LT(hinge_energy(mesh, ref, smooth, 1.0), 1e-10);
+  const Eigen::Matrix3Xd x = kinked(mesh, smooth, 0.05);
+  const double e0 = hinge_energy(mesh, ref, x, 1.0);
+  EXPECT_GT(e0, 1e-4);
+  // A small step against the summed gradient (along the force the penalty exerts) lowers it.
+  Eigen::Matrix3Xd F = hinge_nodal_force(mesh, ref, x, 1.0);
+  mesh.average_coincident(F);  // mean of the copies: the same move for every copy
+  const double step = 1e-4 * e0 / F.squaredNorm();
+  EXPECT_LT(hinge_energy(mesh, ref, x - step * F, 1.0), e0);
+}
