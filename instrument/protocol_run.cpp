@@ -224,8 +224,10 @@ std::vector<RheoscopeReading> rheoscope_readings(const ProtocolConfig& p,
 
 Resolution resolution_for(double tol) {
   // Calibrated on the erythrocyte at Ca = 1.5, lambda = 0.1 over its transient (t <= 1.4, the
-  // largest shape change; docs/validation.md): |D_xy - D_xy(10,10)| was 1.6e-3 at (10,6) and
-  // 3.9e-4 at (10,8). Each mesh is used where its error is at most ~1/3 of the tolerance.
+  // largest shape change; docs/validation.md), max |D_xy - D_xy(10,10)| with the erythrocyte
+  // defaults: 5.1e-3 at (10,4), 4.1e-3 at (10,5), 2.2e-3 at (10,6); 3.9e-4 at (10,8) (before
+  // the hinge penalty). Each mesh is used where its error is at most about half the tolerance.
+  if (tol >= 0.015) return {10, 4};
   if (tol >= 0.005) return {10, 6};
   if (tol >= 0.0015) return {10, 8};
   if (tol >= 0.0005) return {10, 10};

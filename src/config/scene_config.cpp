@@ -146,12 +146,17 @@ PrestressConfig read_prestress(io::TableReader r, geometry::ShapeKind shape) {
   return p;
 }
 
-SolverConfig read_solver(io::TableReader r) {
+SolverConfig read_solver(io::TableReader r, geometry::ShapeKind shape) {
   SolverConfig s;
+  if (geometry::is_erythrocyte(shape)) {
+    s.hinge_penalty = kErythrocyteHingePenalty;
+    s.volume_correction = true;
+  }
   s.gmres_tolerance = r.number("gmres_tolerance", s.gmres_tolerance, 1e-15, 1e-2);
   s.gmres_restart = r.integer("gmres_restart", s.gmres_restart, 5, 1000);
   s.gmres_max_iterations = r.integer("gmres_max_iterations", s.gmres_max_iterations, 10, 100000);
   s.hinge_penalty = r.number("hinge_penalty", s.hinge_penalty, 0.0, 100.0);
+  s.volume_correction = r.boolean("volume_correction", s.volume_correction);
   s.smoothing = r.boolean("smoothing", s.smoothing);
   s.deflate = r.boolean("deflate", s.deflate);
   s.singular_radial = r.integer("singular_radial", s.singular_radial, 2, 64);
@@ -186,7 +191,7 @@ SceneConfig read_scene(const toml::table& root, const std::string& label) {
   s.time = read_time(io::TableReader(label, "time", top.subtable("time")));
   s.prestress =
       read_prestress(io::TableReader(label, "prestress", top.subtable("prestress")), s.cell.shape);
-  s.solver = read_solver(io::TableReader(label, "solver", top.subtable("solver")));
+  s.solver = read_solver(io::TableReader(label, "solver", top.subtable("solver")), s.cell.shape);
   s.output = read_output(io::TableReader(label, "output", top.subtable("output")));
   s.monitor = read_monitor(io::TableReader(label, "monitor", top.subtable("monitor")));
   top.finish();
@@ -231,7 +236,8 @@ nlohmann::json to_json(const SceneConfig& s) {
                     {"max_dt", s.prestress.max_dt},
                     {"max_dt_per_sqrt_ca", s.prestress.max_dt_per_sqrt_ca}};
   j["solver"] = {{"gmres_tolerance", s.solver.gmres_tolerance}, {"gmres_restart", s.solver.gmres_restart},
-                 {"gmres_max_iterations", s.solver.gmres_max_iterations}, {"hinge_penalty", s.solver.hinge_penalty}, {"smoothing", s.solver.smoothing},
+                 {"gmres_max_iterations", s.solver.gmres_max_iterations}, {"hinge_penalty", s.solver.hinge_penalty},
+                 {"volume_correction", s.solver.volume_correction}, {"smoothing", s.solver.smoothing},
                  {"deflate", s.solver.deflate},
                  {"singular_radial", s.solver.singular_radial},
                  {"singular_angular", s.solver.singular_angular}};

@@ -74,13 +74,24 @@ struct TimeConfig {
   double steady_tolerance = 1e-3;    // absolute agreement of successive period means of D_xy
 };
 
+/// The erythrocyte default of [solver] hinge_penalty. Without it, the compressed membrane of a
+/// cell in shear (tau_min down to -0.5 G_s at Ca = 1.25) kinks at element edges, where a C0
+/// surface has no resistance to folding and the model has no bending stiffness: at (10,8),
+/// lambda = 0.1, the largest normal jump across an edge grew 1.4° -> 18° (t = 2) -> 76° (t = 4),
+/// and GMRES stalled at t = 4.77. With k = 0.05 it stays near 2° while D_xy moves by < 4e-4
+/// (t <= 2; k = 0.01: 7°; docs/validation.md).
+inline constexpr double kErythrocyteHingePenalty = 0.05;
+
 struct SolverConfig {
   double gmres_tolerance = 1e-9;
   int gmres_restart = 40;           // Krylov vectors per GMRES cycle
   int gmres_max_iterations = 300;   // over all cycles, per solve
   /// k of the C0 interior penalty on normal jumps across element edges, units of G_s l
-  /// (mechanics/membrane.hpp); 0 (off) for capsules.
+  /// (mechanics/membrane.hpp): kErythrocyteHingePenalty for erythrocytes, 0 (off) for capsules.
   double hinge_penalty = 0.0;
+  /// Subtract the net normal flux (Q/A) n from each solved velocity (dynamics/capsule_model.hpp):
+  /// on for erythrocytes, off for capsules (whose measured results were made without it).
+  bool volume_correction = false;
   bool deflate = true;  // Wielandt deflation of the flux mode (stokes/options.hpp)
   int singular_radial = 10, singular_angular = 6;  // Duffy rule points (stokes/options.hpp)
   /// Geometry and load smoothing (dissertation §3.3). Off by default: with the weak-form load

@@ -7,6 +7,7 @@
 #include "dynamics/flows.hpp"
 #include "geometry/surface_mesh.hpp"
 #include "mechanics/membrane.hpp"
+#include "geometry/surface_quadrature.hpp"
 #include "stokes/bie_solver.hpp"
 
 namespace vekta::dynamics {
@@ -19,6 +20,9 @@ struct ModelParameters {
   bool smoothing = true;
   stokes::BieOptions bie;
   double hinge_penalty = 0.0;  // C0 interior penalty on normal jumps at edges (mechanics/membrane.hpp)
+  /// Remove the net normal flux Q = ∮ u·n dS from the solved velocity, u -= (Q/A) n (the exact
+  /// velocity of an incompressible interior has Q = 0; the discrete one has its quadrature error).
+  bool volume_correction = false;
 };
 
 class CapsuleModel {
@@ -49,10 +53,14 @@ class CapsuleModel {
   const mechanics::ReferenceGeometry& reference() const { return ref_; }
 
  private:
+  /// ∮ v·n dS over the interpolated surface x, Gauss-Legendre M = 2 N_B (as the volume).
+  double normal_flux(const Eigen::Matrix3Xd& x, const Eigen::MatrixXd& v) const;
+
   const geometry::SurfaceMesh& mesh_;
   ModelParameters params_;
   mechanics::ReferenceGeometry ref_;
   mechanics::Smoother smoother_;
+  geometry::SurfaceQuadrature quad_;
   stokes::BoundaryIntegralSolver bie_;
 };
 

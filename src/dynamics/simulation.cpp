@@ -28,6 +28,7 @@ ModelParameters model_parameters(const config::SceneConfig& s) {
   p.bie.singular_radial = s.solver.singular_radial;
   p.bie.singular_angular = s.solver.singular_angular;
   p.hinge_penalty = s.solver.hinge_penalty;
+  p.volume_correction = s.solver.volume_correction;
   return p;
 }
 

@@ -32,7 +32,7 @@ TEST(ProtocolCli, DemoSweepWritesCurveAndReusesFinishedCases) {
   ASSERT_EQ(first.code, 0) << first.err;
   const nlohmann::json j = nlohmann::json::parse(first.out);
   ASSERT_EQ(j["cases"].size(), 3u);
-  EXPECT_NEAR(j["cases"][2]["capillary_number"].get<double>(), 3.48, 0.01);  // 3 Pa, 2.43 µN/m
+  EXPECT_NEAR(j["cases"][1]["capillary_number"].get<double>(), 3.48, 0.01);  // 3 Pa, 2.43 µN/m
   for (const auto& c : j["cases"]) {
     EXPECT_EQ(c["status"], "complete");
     EXPECT_FALSE(c["converged"].get<bool>());  // capped at t = 0.002: not steady, and says so

@@ -242,19 +242,13 @@ TEST(SmoothGeometry, SeededMismatchPositionsAndCornersBecomeContinuous) {
   }
 }
 
-// TARGET, NOT MET (see the report in issue 4 / the lead): the edge normals of a seeded shape
-// should become continuous to the truncation level. The two sequential 1-D passes of eq. 3.10
-// leave an O(δ) normal mismatch along edges that are ξ-edges of an element: the η-pass
-// re-interpolates the imposed ∂x/∂ξ line with the corner twist ∂_ξ(∂x/∂η)|target, which is not
-// compatible with ∂_η(∂x/∂ξ)|target. Measured at N_E = 6, N_B = 12, δ = 1e-3: 2.5e-3 -> 8.3e-3.
-TEST(SmoothGeometry, DISABLED_SeededMismatchEdgeNormalsBecomeContinuous) {
-  const SurfaceMesh mesh(Topology::with_elements(6), 12);
-  const Smoother smoother(mesh);
-  const ReferenceGeometry ref(mesh, ellipsoid(mesh, 1.0, 1.0, 1.0));
-  Eigen::Matrix3Xd x = seed_mismatch(mesh, ellipsoid(mesh, 1.3, 0.9, 0.8), 1e-3);
-  smoother.smooth_geometry(ref, x);
-  EXPECT_LT(normal_mismatch(mesh, x), 1e-5);
-}
+// Not asserted: that the edge normals of a seeded shape become continuous. They do not. The two
+// sequential 1-D passes of eq. 3.10 leave an O(δ) normal mismatch along edges that are ξ-edges
+// of an element (the η-pass re-interpolates the imposed ∂x/∂ξ line with the corner twist
+// ∂_ξ(∂x/∂η)|target, which is not compatible with ∂_η(∂x/∂ξ)|target): at N_E = 6, N_B = 12,
+// δ = 1e-3 it went 2.5e-3 -> 8.3e-3. This is one reason the smoothing is off by default. The
+// edge kinks it was meant to remove are held down by the hinge penalty instead
+// (tests/mechanics/test_hinge_penalty.cpp, docs/validation.md §E).
 
 // Load smoothing (eqs. 3.12-3.13): a constant load is unchanged to round-off; the membrane
 // load of a smooth deformed capsule changes only at its truncation level; a seeded load
