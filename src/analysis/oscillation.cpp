@@ -119,6 +119,46 @@ std::vector<double> local_maxima(const std::vector<double>& t, const std::vector
   return m;
 }
 
+std::vector<double> oscillation_maxima(const std::vector<double>& t, const std::vector<double>& y,
+                                       double min_amplitude) {
+  // Hysteresis h: a third of the range of y over the later half of the record, at least
+  // min_amplitude. A maximum counts once y has risen by h since the last minimum and then
+  // fallen by h from it: ripples smaller than h (a Ca step, a bump on the way down) are not
+  // maxima, and neither is a rise still under way at the end of the record.
+  const double t_half = 0.5 * (t.front() + t.back());
+  double lo = INFINITY, hi = -INFINITY;
+  for (size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= t_half) {
+      lo = std::min(lo, y[k]);
+      hi = std::max(hi, y[k]);
+    }
+  const double h = std::max(min_amplitude, (hi - lo) / 3.0);
+  std::vector<double> m;
+  bool rising = false;  // armed: y has risen by h since the last minimum
+  size_t k_max = 0, k_min = 0;
+  for (size_t k = 1; k < y.size(); ++k) {
+    if (rising) {
+      if (y[k] > y[k_max]) k_max = k;
+      if (y[k] < y[k_max] - h) {
+        // Refine by the parabola through the confirmed maximum and its neighbours.
+        const size_t c = std::clamp<size_t>(k_max, 1, y.size() - 2);
+        const std::vector<double> tt{t[c - 1], t[c], t[c + 1]}, yy{y[c - 1], y[c], y[c + 1]};
+        const std::vector<double> vertex = local_maxima(tt, yy);
+        m.push_back(vertex.empty() ? t[k_max] : vertex.front());
+        rising = false;
+        k_min = k;
+      }
+    } else {
+      if (y[k] < y[k_min]) k_min = k;
+      if (y[k] > y[k_min] + h) {
+        rising = true;
+        k_max = k;
+      }
+    }
+  }
+  return m;
+}
+
 SteadyState analyse_steady_state(const ShapeSeries& s, double tolerance, double flat_amplitude,
                                  double flat_window) {
   SteadyState r;
@@ -148,7 +188,8 @@ SteadyState analyse_steady_state(const ShapeSeries& s, double tolerance, double 
       return r;
     }
   }
-  const std::vector<double> peaks = local_maxima(s.t, s.L);
+  const double L_scale = *std::max_element(s.L.begin(), s.L.end());
+  const std::vector<double> peaks = oscillation_maxima(s.t, s.L, kMinOscillation * L_scale);
   if (peaks.size() < 3) return r;  // fewer than two whole periods: still transient
   const size_t n = peaks.size();
   r.regime = "tank_treading";
@@ -157,7 +198,10 @@ SteadyState analyse_steady_state(const ShapeSeries& s, double tolerance, double 
   fill_window_means(s, peaks[n - 2], peaks[n - 1], r);
   const double prev = time_average(s.t, s.D_xy, peaks[n - 3], peaks[n - 2]);
   r.mean_change = std::abs(r.D_xy_mean - prev);
-  r.converged = r.mean_change <= tolerance;
+  // Converged: the last two period means agree, and so do the periods (to 10 %), so that a
+  // transient whose maxima happen to give close means does not pass.
+  const double prev_period = peaks[n - 2] - peaks[n - 3];
+  r.converged = r.mean_change <= tolerance && std::abs(r.period - prev_period) <= 0.1 * r.period;
   // Phase lag: from the last complete period's L maximum to the next maximum of Φ.
   const std::vector<double> phi_peaks = local_maxima(s.t, s.phi_deg);
   for (double tp : phi_peaks)

@@ -35,6 +35,15 @@ struct SteadyState {
 SteadyState analyse_steady_state(const ShapeSeries& s, double tolerance,
                                  double flat_amplitude = 1e-6, double flat_window = 2.0);
 
+/// The smallest oscillation of L, relative to L, that counts as one (below: a ripple).
+inline constexpr double kMinOscillation = 1e-3;
+
+/// Maxima of an oscillation y(t) with hysteresis: a maximum counts once y has fallen from it by
+/// h = max(min_amplitude, range of y over the later half of the record / 3), after rising by h
+/// from the previous minimum. Refined by a parabola through the neighbouring samples.
+std::vector<double> oscillation_maxima(const std::vector<double>& t, const std::vector<double>& y,
+                                       double min_amplitude);
+
 /// Times of the local maxima of y(t), refined by a parabola through the neighbouring samples.
 std::vector<double> local_maxima(const std::vector<double>& t, const std::vector<double>& y);
 

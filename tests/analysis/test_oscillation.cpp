@@ -107,3 +107,57 @@ TEST(TimeAverage, TrapezoidOnNonuniformSamples) {
   const std::vector<double> t = {0.0, 0.5, 2.0, 3.0}, y = {0.0, 1.0, 4.0, 6.0};  // y = 2t
   EXPECT_NEAR(vekta::analysis::time_average(t, y, 0.25, 2.5), 2.75, 1e-12);
 }
+
+// The two ways a real run fooled the plain local-maximum detector (docs/validation.md §F): a
+// secondary bump on the falling side of L (at Ca = 2 a shoulder half-way down gave a 3.6
+// "period" against the true 8.3), and a small ripple right after a Ca step on a ramp (its
+// 0.09 "period" passed the convergence test after 30 steps).
+TEST(SteadyState, ShoulderOnTheFallingSideIsNotAMaximum) {
+  ShapeSeries s = synthetic(8.3, 0.2, 40.0, 0.01, 0.74);
+  for (size_t k = 0; k < s.t.size(); ++k) {  // a shoulder with a local maximum, 0.006 high
+    const double ph = std::fmod(s.t[k], 8.3) / 8.3;
+    s.L[k] += 0.006 * std::exp(-std::pow((ph - 0.62) / 0.03, 2.0)) * 4.0;
+  }
+  ASSERT_GT(vekta::analysis::local_maxima(s.t, s.L).size(), 8u);  // the bumps are local maxima
+  const auto r = analyse_steady_state(s, 1e-3);
+  EXPECT_EQ(r.regime, "tank_treading");
+  EXPECT_NEAR(r.period, 8.3, 0.02);
+}
+
+TEST(SteadyState, RippleAfterACaStepIsTransient) {
+  ShapeSeries s;
+  for (double t = 0.0; t <= 0.25; t += 0.002) {  // a 1e-4 ripple of period 0.09
+    s.t.push_back(t);
+    s.L.push_back(1.45 + 1e-4 * std::sin(2 * kPi * t / 0.09) + 0.002 * t);
+    s.W.push_back(0.8);
+    s.S.push_back(0.3);
+    s.D.push_back(0.6);
+    s.D_xy.push_back(0.28 + 1e-4 * std::sin(2 * kPi * t / 0.09));
+    s.phi_deg.push_back(22.0);
+  }
+  ASSERT_GE(vekta::analysis::local_maxima(s.t, s.L).size(), 2u);
+  const auto r = analyse_steady_state(s, 1e-3);
+  EXPECT_FALSE(r.converged);
+  EXPECT_EQ(r.regime, "transient");
+}
+
+TEST(SteadyState, PeriodsThatDisagreeAreNotConverged) {
+  // Equal period means (a pure sine in D_xy) but L's maxima 6 then 9 apart: not yet periodic.
+  ShapeSeries s;
+  const double peaks[] = {2.0, 8.0, 17.0};
+  for (double t = 0.0; t <= 20.0; t += 0.01) {
+    double L = 1.2;
+    for (double p : peaks) L += 0.05 * std::exp(-std::pow((t - p) / 1.0, 2.0));
+    s.t.push_back(t);
+    s.L.push_back(L);
+    s.W.push_back(0.9);
+    s.S.push_back(0.3);
+    s.D.push_back(0.6);
+    s.D_xy.push_back(0.3);
+    s.phi_deg.push_back(20.0);
+  }
+  const auto r = analyse_steady_state(s, 1e-3);
+  EXPECT_EQ(r.regime, "tank_treading");
+  EXPECT_NEAR(r.period, 9.0, 0.05);
+  EXPECT_FALSE(r.converged);
+}
