@@ -20,7 +20,12 @@ double length_unit_um(CellGeometry g, units::ErythrocyteLength length);
 
 /// G = σ/μ [1/s], with σ in Pa and μ in mPa·s (1 mPa·s = 1e-3 Pa·s).
 double shear_rate_per_s(double shear_stress_Pa, double medium_viscosity_mPa_s);
-/// Ca = l σ / G_s (dissertation eq. 6.3); µm·Pa/(µN/m) = 1, so no factor appears.
+/// Ca = l σ / G_s (dissertation eq. 6.3); µm·Pa/(µN/m) = 1, so no factor appears. The
+/// dissertation leaves l open; l = a_eq (2.8215 µm for the normal cell) is the one that
+/// reproduces its Fig. 6.8 regression D_xy = 0.3663 log10 Ca + 0.1133: the simulated means lie
+/// 0.001-0.004 below it at Ca = 1.25-2.25, against 0.053-0.056 below with l = R0 = 3.91 µm
+/// (protocols/dodson_fig6_8.toml, docs/validation.md §F). Hence the a_eq defaults below and in
+/// the scene's [cell] length_unit.
 double capillary_number(double shear_stress_Pa, double G_s_uN_per_m, double length_um);
 /// σ = Ca G_s / l [Pa], the inverse of capillary_number for a given G_s.
 double shear_stress_Pa(double capillary_number, double G_s_uN_per_m, double length_um);

@@ -40,7 +40,7 @@ def main(path):
         h = h5py.File(os.path.join(cases, "case_%03d.h5" % k), "r")
         ts = h["timeseries"]
         t = ts["t"][()]
-        t0 = float(h["steady/t_start"][()][0]) if "steady/t_start" in h else 0.0
+        t0 = float(np.ravel(h["steady/t_start"][()])[0]) if "steady/t_start" in h else 0.0
         window = t >= t0
         d, rng = c["D_xy_mean"][k], c["D_xy_range"][k]
         a_eq_reg, r0_reg = regression(ca_aeq[k]), regression(ca_r0[k])

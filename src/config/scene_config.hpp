@@ -25,7 +25,11 @@ struct CellConfig {
   double C = 1.0;                               // Skalak K/G_s, or Mooney-Rivlin Psi
   double tilt_deg = 20.0;                       // initial inclination in the shear plane
   std::array<double, 3> axes{2.0, 1.0, 0.5};    // ellipsoid semi-axes (a, b, c), in units l
-  units::ErythrocyteLength length_unit = units::ErythrocyteLength::R0;  // solver unit l
+  /// The solver unit l of an erythrocyte, so also the l of Ca = mu G l / G_s. a_eq by default:
+  /// the convention that reproduces the dissertation's Fig. 6.8 regression (measured: D_xy within
+  /// 0.001-0.004 of it at Ca = 1.25-2.25 with l = a_eq, 0.053-0.056 below it with l = R0;
+  /// docs/validation.md §F). instrument/units_conversion.hpp uses the same default.
+  units::ErythrocyteLength length_unit = units::ErythrocyteLength::a_eq;
 };
 
 struct FlowConfig {

@@ -128,3 +128,21 @@ TEST(CapsuleRun, RepeatedRunIsBitwiseIdentical) {
   EXPECT_EQ(ra.final.tau_max, rb.final.tau_max);
   EXPECT_EQ(ra.final.gmres_iterations, rb.final.gmres_iterations);
 }
+
+// [solver] volume_correction removes the discrete velocity's net normal flux with the quadrature
+// the volume is measured with, so the volume then changes only by the time-integration error:
+// an ellipsoidal capsule in shear at λ = 0.1 on a coarse mesh ((6,6)), 0.2 time units of RK4.
+TEST(VolumeCorrection, HoldsTheVolumeThatTheDiscreteFluxWouldDrift) {
+  std::string text = scene_text("shear", 0.1, 0.5, 0.2, 2e-3, 6, 6);
+  text.replace(text.find("shape = \"sphere\""), 16, "shape = \"ellipsoid\"\naxes = [1.3, 1.0, 0.7]");
+  const fs::path out = temp_file("volume");
+  const dynamics::RunOutcome off = run(text, out);
+  fs::remove(out);
+  const dynamics::RunOutcome on = run(text + "[solver]\nvolume_correction = true\n", out);
+  fs::remove(out);
+  ASSERT_EQ(off.status, "complete") << off.failure;
+  ASSERT_EQ(on.status, "complete") << on.failure;
+  EXPECT_GT(std::abs(off.final.volume_error), 1e-6);  // the discretisation's own flux error
+  EXPECT_LT(std::abs(on.final.volume_error), 1e-3 * std::abs(off.final.volume_error));
+  EXPECT_NEAR(on.final.D, off.final.D, 1e-3);        // the shape is otherwise the same
+}
