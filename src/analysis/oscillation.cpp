@@ -202,6 +202,12 @@ SteadyState analyse_steady_state(const ShapeSeries& s, double tolerance, double 
   // transient whose maxima happen to give close means does not pass.
   const double prev_period = peaks[n - 2] - peaks[n - 3];
   r.converged = r.mean_change <= tolerance && std::abs(r.period - prev_period) <= 0.1 * r.period;
+  // A tank-treading cell's shape repeats every half turn of its membrane (its shape memory is
+  // symmetric under a half turn): Π ω_tt = π, to 1e-3 in the converged runs. A shorter
+  // oscillation (a fast mode after a stress step, 0.19 against 2.3 at Ca = 35) is a transient.
+  if (s.marker_angle.size() == s.t.size())
+    r.converged = r.converged &&
+                  std::abs(r.period * r.tank_treading_frequency / std::numbers::pi - 1.0) <= 0.2;
   // Phase lag: from the last complete period's L maximum to the next maximum of Φ.
   const std::vector<double> phi_peaks = local_maxima(s.t, s.phi_deg);
   for (double tp : phi_peaks)

@@ -29,7 +29,9 @@ struct SteadyState {
 };
 
 /// Whole-period analysis of the latest part of `s`. `tolerance` is the absolute agreement
-/// required between the D_xy means of the last two periods. A signal whose L varies less
+/// required between the D_xy means of the last two periods; the two periods must also agree
+/// to 10 %, and, when a material point is tracked, the period must be half a membrane turn
+/// (Π ω_tt / π within 20 % of 1). A signal whose L varies less
 /// than `flat_amplitude` over the last window is treated as steady (no oscillation), with
 /// period 0, converged when the means of the last two windows of length `flat_window` agree.
 SteadyState analyse_steady_state(const ShapeSeries& s, double tolerance,

@@ -31,7 +31,7 @@ ShapeSeries synthetic(double P, double lag, double t_end, double dt, double omeg
 }  // namespace
 
 TEST(SteadyState, KnownPeriodPhaseLagRangeAndMeans) {
-  const ShapeSeries s = synthetic(8.5, 0.2, 60.0, 0.01, 0.74);
+  const ShapeSeries s = synthetic(8.5, 0.2, 60.0, 0.01, kPi / 8.5);  // half a turn per period
   const auto r = analyse_steady_state(s, 1e-4);
   EXPECT_EQ(r.regime, "tank_treading");
   EXPECT_TRUE(r.converged);
@@ -44,14 +44,14 @@ TEST(SteadyState, KnownPeriodPhaseLagRangeAndMeans) {
   EXPECT_NEAR(r.L_mean, 1.2, 1e-5);
   EXPECT_NEAR(r.phi_mean_deg, 15.0, 1e-4);
   EXPECT_NEAR(r.phi_amplitude_deg, 4.0, 1e-4);
-  EXPECT_NEAR(r.tank_treading_frequency, 0.74, 1e-6);
+  EXPECT_NEAR(r.tank_treading_frequency, kPi / 8.5, 1e-6);
   // A sine's 5th percentile lies at 0.3 - 0.06 cos(0.05 pi)... = 0.3 - 0.06 * sin(0.45 pi).
   EXPECT_NEAR(r.D_xy_p05, 0.3 - 0.06 * std::sin(0.45 * kPi), 2e-3);
 }
 
 TEST(SteadyState, NotConvergedDuringTheTransient) {
   // Three maxima of L by t = 30; the e^{-t} transient still moves the period mean by ~1e-7.
-  const ShapeSeries s = synthetic(8.5, 0.2, 30.0, 0.01, 0.74);
+  const ShapeSeries s = synthetic(8.5, 0.2, 30.0, 0.01, kPi / 8.5);
   const auto r = analyse_steady_state(s, 1e-9);
   EXPECT_EQ(r.regime, "tank_treading");
   EXPECT_FALSE(r.converged);
@@ -59,7 +59,7 @@ TEST(SteadyState, NotConvergedDuringTheTransient) {
 }
 
 TEST(SteadyState, TooShortIsTransient) {
-  const auto r = analyse_steady_state(synthetic(8.5, 0.2, 12.0, 0.01, 0.74), 1e-3);
+  const auto r = analyse_steady_state(synthetic(8.5, 0.2, 12.0, 0.01, kPi / 8.5), 1e-3);
   EXPECT_EQ(r.regime, "transient");
   EXPECT_FALSE(r.converged);
 }
@@ -113,7 +113,7 @@ TEST(TimeAverage, TrapezoidOnNonuniformSamples) {
 // "period" against the true 8.3), and a small ripple right after a Ca step on a ramp (its
 // 0.09 "period" passed the convergence test after 30 steps).
 TEST(SteadyState, ShoulderOnTheFallingSideIsNotAMaximum) {
-  ShapeSeries s = synthetic(8.3, 0.2, 40.0, 0.01, 0.74);
+  ShapeSeries s = synthetic(8.3, 0.2, 40.0, 0.01, kPi / 8.3);
   for (size_t k = 0; k < s.t.size(); ++k) {  // a shoulder with a local maximum, 0.006 high
     const double ph = std::fmod(s.t[k], 8.3) / 8.3;
     s.L[k] += 0.006 * std::exp(-std::pow((ph - 0.62) / 0.03, 2.0)) * 4.0;
@@ -160,4 +160,13 @@ TEST(SteadyState, PeriodsThatDisagreeAreNotConverged) {
   EXPECT_EQ(r.regime, "tank_treading");
   EXPECT_NEAR(r.period, 9.0, 0.05);
   EXPECT_FALSE(r.converged);
+}
+
+TEST(SteadyState, PeriodThatIsNotHalfAMembraneTurnIsNotConverged) {
+  // A clean periodic signal, but its period is a quarter of the membrane's half turn: a fast
+  // shape mode (seen after a stress step at Ca = 35), not the tank-treading oscillation.
+  const ShapeSeries fast = synthetic(2.0, 0.2, 60.0, 0.01, kPi / 8.0);
+  EXPECT_FALSE(analyse_steady_state(fast, 1e-3).converged);
+  const ShapeSeries right = synthetic(8.0, 0.2, 60.0, 0.01, kPi / 8.0);
+  EXPECT_TRUE(analyse_steady_state(right, 1e-3).converged);
 }
