@@ -223,12 +223,14 @@ std::vector<RheoscopeReading> rheoscope_readings(const ProtocolConfig& p,
 }
 
 Resolution resolution_for(double tol) {
-  // Calibrated on the erythrocyte at Ca = 1.5, lambda = 0.1 over its transient (t <= 1.4, the
-  // largest shape change; docs/validation.md), max |D_xy - D_xy(10,10)| with the erythrocyte
-  // defaults: 5.1e-3 at (10,4), 4.1e-3 at (10,5), 2.2e-3 at (10,6); 3.9e-4 at (10,8) (before
-  // the hinge penalty). Each mesh is used where its error is at most about half the tolerance.
-  if (tol >= 0.015) return {10, 4};
-  if (tol >= 0.005) return {10, 6};
+  // Calibrated on the erythrocyte, lambda = 0.1, with the erythrocyte defaults
+  // (docs/validation.md §F). At the periodic steady state, Ca (a_eq) 1.1-2.0: (10,4) lies
+  // 0.018-0.019 below (10,6), and (10,6) 0.001-0.004 below the dissertation's regression. Over
+  // the Ca = 1.5 transient (t <= 1.4) against (10,10): 5.1e-3 at (10,4), 2.2e-3 at (10,6),
+  // 3.9e-4 at (10,8) - the transient understates the steady-state error of coarse meshes.
+  // Each mesh is used where its steady-state error is at most about half the tolerance.
+  if (tol >= 0.04) return {10, 4};
+  if (tol >= 0.008) return {10, 6};
   if (tol >= 0.0015) return {10, 8};
   if (tol >= 0.0005) return {10, 10};
   return {10, 12};

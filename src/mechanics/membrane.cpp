@@ -58,7 +58,8 @@ Eigen::Matrix3Xd virtual_work_load(const geometry::SurfaceMesh& mesh, const Eige
   return load;
 }
 
-/// The reference length ℓ_c that copy c of an edge node carries along its edge.
+/// The reference length ℓ_c that copy c of an edge node carries along its edge (node c is
+/// (e, i, j) with c = e N_B² + j N_B + i, the layout of SurfaceMesh::node).
 double hinge_edge_length(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& ref, int c) {
   const int nb = mesh.n_b();
   const Eigen::VectorXd& w = mesh.gll().weights;
