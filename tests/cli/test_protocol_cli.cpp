@@ -2,6 +2,7 @@
 // machinery (cases, ramp, curve table, reuse on a second run, exit codes), not the physics.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -98,5 +99,39 @@ TEST(ProtocolCli, RheoscopePopulationGivesADistributionPerStress) {
   vekta::io::H5File h5(curve.string(), vekta::io::H5File::Mode::read_only);
   EXPECT_NEAR(h5.read_doubles("/rheoscope/D_xy_mean")[0], d["D_xy_mean"].get<double>(), 1e-15);
   EXPECT_EQ(h5.read_doubles("/rheoscope/stress_000/samples").size(), 50u);
+  fs::remove_all(dir);
+}
+
+TEST(ProtocolCli, SweepStoppedAfterItsFirstCaseResumesToTheSameCurve) {
+  // One ramp of two stresses, capped at a few steps per case. The "killed" sweep is the state a
+  // kill after the first case leaves: that case's complete file and nothing else. Resuming it
+  // must reuse the first case (its final shape continues the ramp from its checkpoint) and give
+  // the uninterrupted sweep's curve.
+  const fs::path dir = temp_dir(), p = dir / "ramp.toml";
+  std::ofstream(p) << "[sweep]\nshear_stress_Pa = [1.0, 2.0]\n[accuracy]\nD_xy_abs_tol = 0.05\n";
+  const std::string tail = " --t-max 0.004 --json --threads 1";
+  const Result full = run("protocol " + p.string() + " -o " + (dir / "full.h5").string() + tail, dir);
+  ASSERT_EQ(full.code, 0) << full.err;
+  fs::create_directories(dir / "killed.h5.cases");
+  fs::copy_file(dir / "full.h5.cases" / "case_000.h5", dir / "killed.h5.cases" / "case_000.h5");
+  const Result resumed = run("protocol " + p.string() + " -o " + (dir / "killed.h5").string() + tail, dir);
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  const nlohmann::json a = nlohmann::json::parse(full.out), b = nlohmann::json::parse(resumed.out);
+  EXPECT_EQ(b["cases"][0]["status"], "reused");
+  EXPECT_EQ(b["cases"][1]["status"], "complete");
+  vekta::io::H5File fa((dir / "full.h5").string(), vekta::io::H5File::Mode::read_only);
+  vekta::io::H5File fb((dir / "killed.h5").string(), vekta::io::H5File::Mode::read_only);
+  for (const char* column : {"D_xy_mean", "D_xy_range", "EI_diffraction", "capillary_number"}) {
+    const std::vector<double> x = fa.read_doubles(std::string("/curve/") + column);
+    const std::vector<double> y = fb.read_doubles(std::string("/curve/") + column);
+    ASSERT_EQ(x.size(), 2u);
+    for (size_t k = 0; k < x.size(); ++k) EXPECT_NEAR(x[k], y[k], 1e-12) << column << " case " << k;
+  }
+  // The second case really continued the ramp: it starts from the first case's last shape.
+  vekta::io::H5File c1((dir / "killed.h5.cases" / "case_001.h5").string(), vekta::io::H5File::Mode::read_only);
+  vekta::io::H5File c0((dir / "full.h5.cases" / "case_000.h5").string(), vekta::io::H5File::Mode::read_only);
+  const std::vector<double> d0 = c0.read_doubles("/timeseries/D_xy"), d1 = c1.read_doubles("/timeseries/D_xy");
+  EXPECT_NEAR(d1.front(), d0.back(), 1e-12);
+  EXPECT_GT(std::abs(d1.front() - d0.front()), 1e-4);  // not the rest shape
   fs::remove_all(dir);
 }
