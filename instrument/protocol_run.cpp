@@ -260,6 +260,13 @@ std::vector<CaseResult> run_protocol(const ProtocolConfig& p, const ProtocolRunO
   const int threads = opt.threads > 0 ? opt.threads : omp_get_max_threads();
   const int outer = std::max(1, std::min(threads, static_cast<int>(order.size())));
   const int inner = outer == 1 ? threads : 1;
+  if (!opt.quiet) {
+    const Resolution r = resolution_for(p.accuracy.D_xy_abs_tol);
+    std::fprintf(stderr, "vekta protocol %s: %zu cases in %zu chains on %d threads, mesh (%d,%d); each case runs "
+                 "until its period means of D_xy agree to %g (at most t = %g)\n",
+                 p.name.c_str(), cases.size(), order.size(), threads, r.elements, r.points,
+                 0.5 * p.accuracy.D_xy_abs_tol, opt.t_max);
+  }
   ProtocolRunOptions case_opt = opt;
   case_opt.case_progress = !opt.quiet && outer == 1;  // one case at a time: its own progress line
   const auto start = std::chrono::steady_clock::now();
@@ -288,11 +295,14 @@ std::vector<CaseResult> run_protocol(const ProtocolConfig& p, const ProtocolRunO
           const double eta = run_cases ? run_seconds / static_cast<double>(run_cases) *
                                              static_cast<double>(cases.size() - done) / outer
                                        : 0.0;
-          std::fprintf(stderr, "%s  case %zu/%zu (%zu done): %.3g Pa, G_s %.3g uN/m, Ca %.3g: %s, D_xy %.4f (%.0f s); "
+          char reading[48] = "not converged";
+          if (results[k].steady.converged)
+            std::snprintf(reading, sizeof reading, "D_xy %.4f", results[k].steady.D_xy_mean);
+          std::fprintf(stderr, "%s  case %zu/%zu (%zu done): %.3g Pa, G_s %.3g uN/m, Ca %.3g: %s, %s (%.0f s); "
                        "elapsed %.1f min, ETA %.1f min\n",
                        case_opt.case_progress ? "\n" : "", k + 1, cases.size(), done, cases[k].shear_stress_Pa,
-                       cases[k].G_s_uN_per_m, cases[k].capillary_number, results[k].status.c_str(),
-                       results[k].steady.D_xy_mean, results[k].wall_seconds, elapsed / 60.0, eta / 60.0);
+                       cases[k].G_s_uN_per_m, cases[k].capillary_number, results[k].status.c_str(), reading,
+                       results[k].wall_seconds, elapsed / 60.0, eta / 60.0);
         }
       }
       previous = &results[k];
