@@ -12,7 +12,7 @@ data=data/published/lorrca_healthy_blank_2024.csv
 ./build/vekta protocol protocols/demo.toml -o "$out/demo.h5" --threads "$(nproc)"
 ./build/vekta fit "$data" --model "$out/demo.h5" --stress-range 0.9 3.1 --json > "$out/fit.json"
 ./build/vekta fit "$data" --model "$out/demo.h5" --stress-range 0.9 3.1
-./build/vekta plot "$out/demo.h5" --data "$data" -o "$out/demo_curve.png"
+./build/vekta plot "$out/demo.h5" --data "$data" --stress-range 0.9 3.1 -o "$out/demo_curve.png"
 ./build/vekta render "$out/demo.h5.cases/case_001.h5" --view xy -o "$out/demo_cell_3Pa_xy.png"
 echo "curve file: $out/demo.h5 (cases in $out/demo.h5.cases/); fit: $out/fit.json;" \
      "images: $out/demo_curve.png, $out/demo_cell_3Pa_xy.png"

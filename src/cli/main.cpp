@@ -59,6 +59,8 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("curve", plot.curve_path, "Curve file written by vekta protocol")->required();
   plot_cmd->add_option("--data", plot.data_path, "Measured curve (CSV): points, error bars, fit");
   plot_cmd->add_option("-o,--output", plot.output_path, "Output PNG");
+  std::vector<double> plot_window;
+  plot_cmd->add_option("--stress-range", plot_window, "Fit only the points in [LO, HI] Pa")->expected(2);
   simulate->add_option("-o,--output", sim.output_path, "Results file (HDF5)");
   simulate->add_flag("--json", sim.json, "Print a JSON summary on stdout");
   simulate->add_flag("--quiet", sim.quiet, "No progress on stderr");
@@ -97,7 +99,13 @@ int main(int argc, char** argv) {
       }
       return cli::run_fit_command(fit);
     }
-    if (*plot_cmd) return cli::run_plot_command(plot);
+    if (*plot_cmd) {
+      if (plot_window.size() == 2) {
+        plot.stress_min_Pa = plot_window[0];
+        plot.stress_max_Pa = plot_window[1];
+      }
+      return cli::run_plot_command(plot);
+    }
     if (*bench_cmd) return cli::run_bench_command(bench);
 #ifdef VEKTA_HAVE_RENDER
     if (*render_cmd) return render::run_render(rend);

@@ -7,6 +7,7 @@ struct PlotOptions {
   std::string curve_path;   // curve file written by `vekta protocol`
   std::string data_path;    // optional measured CSV: points with error bars and a fitted curve
   std::string output_path = "curve.png";
+  double stress_min_Pa = 0.0, stress_max_Pa = 1e300;  // the points fitted (all are drawn)
   int width = 1000, height = 700;
 };
 

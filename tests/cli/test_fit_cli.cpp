@@ -127,4 +127,13 @@ TEST_F(FitCli, PlotWritesAPngWithMeasuredPointsAndFit) {
   png.read(sig, 8);
   EXPECT_EQ(std::string(sig + 1, 3), "PNG");
   EXPECT_GT(fs::file_size(dir_ / "c.png"), 10000u);
+  // A fitting window: all points drawn, two or more fitted; fewer than two is a clear error.
+  const std::string base = "plot " + (dir_ / "model.h5").string() + " --data " + std::string(VEKTA_SOURCE_DIR) +
+                           "/data/published/lorrca_healthy_blank_2024.csv -o " + (dir_ / "w.png").string();
+  const Result windowed = run(base + " --stress-range 0.9 3.1", dir_);
+  ASSERT_EQ(windowed.code, 0) << windowed.err;
+  EXPECT_GT(fs::file_size(dir_ / "w.png"), 10000u);
+  const Result empty = run(base + " --stress-range 40 50", dir_);
+  EXPECT_EQ(empty.code, 2);
+  EXPECT_NE(empty.err.find("--stress-range"), std::string::npos) << empty.err;
 }
