@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <string>
 
-#include "geometry/surface_geometry.hpp"
 #include "io/errors.hpp"
 
 namespace vekta::dynamics {
@@ -36,26 +35,30 @@ CapsuleModel::Evaluation CapsuleModel::evaluate(double t, const Eigen::Matrix3Xd
   ev.u = std::move(ev.bie.u);
   if (params_.volume_correction) {
     // dV/dt = ∮ u·n dS on the interpolated surface, with the quadrature the volume is measured
-    // with (Gauss-Legendre, M = 2 N_B): remove c n with c chosen so that this flux is zero.
-    Eigen::MatrixXd n = geometry::compute_first_order_geometry(mesh_, x).n;
+    // with (Gauss-Legendre, M = 2 N_B): remove c n with c chosen so that this flux is zero. The
+    // node normals are those the membrane state already computed.
+    Eigen::MatrixXd n = ev.membrane.normal;
     mesh_.average_coincident(n);  // one correction velocity per coincident node
-    const double q_u = normal_flux(x, ev.u), q_n = normal_flux(x, n);
-    ev.u -= (q_u / q_n) * n;
+    const Eigen::Matrix3Xd area_normal = quadrature_area_normal(x);
+    ev.u -= (normal_flux(area_normal, ev.u) / normal_flux(area_normal, n)) * n;
   }
   return ev;
 }
 
-double CapsuleModel::normal_flux(const Eigen::Matrix3Xd& x, const Eigen::MatrixXd& v) const {
-  const Eigen::MatrixXd xa = quad_.d_xi(x), xb = quad_.d_eta(x), vq = quad_.values(v);
-  const Eigen::VectorXd& w = quad_.parametric_weights();
-  double flux = 0.0;
-  for (Eigen::Index q = 0; q < vq.cols(); ++q) {  // v · (x_ξ × x_η) w, written out
-    const double n0 = xa(1, q) * xb(2, q) - xa(2, q) * xb(1, q);
-    const double n1 = xa(2, q) * xb(0, q) - xa(0, q) * xb(2, q);
-    const double n2 = xa(0, q) * xb(1, q) - xa(1, q) * xb(0, q);
-    flux += w(q) * (vq(0, q) * n0 + vq(1, q) * n1 + vq(2, q) * n2);
+Eigen::Matrix3Xd CapsuleModel::quadrature_area_normal(const Eigen::Matrix3Xd& x) const {
+  const Eigen::MatrixXd xa = quad_.d_xi(x), xb = quad_.d_eta(x);
+  Eigen::Matrix3Xd an(3, xa.cols());
+  for (Eigen::Index q = 0; q < xa.cols(); ++q) {  // (x_ξ × x_η) w_q, written out
+    const double w = quad_.parametric_weights()(q);
+    an(0, q) = w * (xa(1, q) * xb(2, q) - xa(2, q) * xb(1, q));
+    an(1, q) = w * (xa(2, q) * xb(0, q) - xa(0, q) * xb(2, q));
+    an(2, q) = w * (xa(0, q) * xb(1, q) - xa(1, q) * xb(0, q));
   }
-  return flux;
+  return an;
+}
+
+double CapsuleModel::normal_flux(const Eigen::Matrix3Xd& area_normal, const Eigen::MatrixXd& v) const {
+  return (quad_.values(v).array() * area_normal.array()).sum();
 }
 
 void CapsuleModel::smooth_geometry(const Eigen::Matrix3Xd& x_old, Eigen::Matrix3Xd& x) const {

@@ -53,8 +53,10 @@ class CapsuleModel {
   const mechanics::ReferenceGeometry& reference() const { return ref_; }
 
  private:
-  /// ∮ v·n dS over the interpolated surface x, Gauss-Legendre M = 2 N_B (as the volume).
-  double normal_flux(const Eigen::Matrix3Xd& x, const Eigen::MatrixXd& v) const;
+  /// (x_ξ × x_η) w_q at the Gauss-Legendre points (M = 2 N_B, the volume's rule), shape [3, N_E M²].
+  Eigen::Matrix3Xd quadrature_area_normal(const Eigen::Matrix3Xd& x) const;
+  /// ∮ v·n dS over the interpolated surface, given its quadrature_area_normal.
+  double normal_flux(const Eigen::Matrix3Xd& area_normal, const Eigen::MatrixXd& v) const;
 
   const geometry::SurfaceMesh& mesh_;
   ModelParameters params_;

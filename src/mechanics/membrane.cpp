@@ -58,18 +58,6 @@ Eigen::Matrix3Xd virtual_work_load(const geometry::SurfaceMesh& mesh, const Eige
   return load;
 }
 
-/// The reference length ℓ_c that copy c of an edge node carries along its edge (node c is
-/// (e, i, j) with c = e N_B² + j N_B + i, the layout of SurfaceMesh::node).
-double hinge_edge_length(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& ref, int c) {
-  const int nb = mesh.n_b();
-  const Eigen::VectorXd& w = mesh.gll().weights;
-  const int local = c % (nb * nb), i = local % nb, j = local / nb;
-  const bool on_i = i == 0 || i == nb - 1, on_j = j == 0 || j == nb - 1;
-  if (on_i && on_j) return 0.5 * w(0) * (ref.T1().col(c).norm() + ref.T2().col(c).norm());
-  if (on_i) return w(j) * ref.T2().col(c).norm();  // the edge ξ = ±1 runs along η
-  return w(i) * ref.T1().col(c).norm();
-}
-
 /// out = a × b on plain arrays: Eigen's fixed-size 3-vector temporaries trip GCC 12's
 /// -Warray-bounds false positive in avx512fintrin.h (GCC bug 105593) under -Werror.
 void cross(const double* a, const double* b, double* out) {
@@ -87,7 +75,7 @@ void cross(const double* a, const double* b, double* out) {
 /// q = P ∂E/∂n / √a, carried to the nodes by the adjoint of the spectral derivative.
 void add_hinge_force(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& ref,
                      const geometry::SurfaceGeometry& g, double k, Eigen::MatrixXd& F) {
-  const auto edge_length = [&](int c) { return hinge_edge_length(mesh, ref, c); };
+  const Eigen::VectorXd& edge_length = ref.edge_lengths();
   Eigen::Matrix3Xd dEdn = Eigen::Matrix3Xd::Zero(3, F.cols());
   for (const std::vector<int>& group : mesh.coincident_groups())
     for (size_t a = 0; a < group.size(); ++a)
@@ -147,6 +135,7 @@ MembraneState compute_membrane_state(const geometry::SurfaceMesh& mesh,
     w1.col(k) = g.jacobian(k) * (t * g.tc1.col(k));
     w2.col(k) = g.jacobian(k) * (t * g.tc2.col(k));
   }
+  s.normal = g.n;
   if (hinge_penalty > 0.0) {
     Eigen::MatrixXd hinge = Eigen::MatrixXd::Zero(3, n);
     add_hinge_force(mesh, ref, g, hinge_penalty, hinge);
@@ -164,7 +153,7 @@ double hinge_energy(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& 
   for (const std::vector<int>& group : mesh.coincident_groups())
     for (size_t a = 0; a < group.size(); ++a)
       for (size_t b = a + 1; b < group.size(); ++b)
-        e += 0.5 * k * 0.5 * (hinge_edge_length(mesh, ref, group[a]) + hinge_edge_length(mesh, ref, group[b])) *
+        e += 0.5 * k * 0.5 * (ref.edge_lengths()(group[a]) + ref.edge_lengths()(group[b])) *
              (g.n.col(group[a]) - g.n.col(group[b])).squaredNorm();
   return e;
 }

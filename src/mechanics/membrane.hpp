@@ -19,6 +19,7 @@ struct MembraneState {
   Eigen::VectorXd stretch1;        // larger principal stretch, after prestress, shape [N]
   Eigen::VectorXd stretch2;        // smaller principal stretch, after prestress, shape [N]
   Eigen::VectorXd area_dilation;   // J_s = l1 l2 against the reference, without prestress, [N]
+  Eigen::Matrix3Xd normal;         // outward unit normal of each copy (its element's), [3, N]
 };
 
 /// Δf = -∇s·τ at the nodes of `x` (shape [3, N]). Prestress `alpha` multiplies both principal

@@ -16,6 +16,21 @@ ReferenceGeometry::ReferenceGeometry(const geometry::SurfaceMesh& mesh,
   T2_ = std::move(g.t2);
   Tc1_ = std::move(g.tc1);
   Tc2_ = std::move(g.tc2);
+  const int nb = mesh.n_b();
+  const Eigen::VectorXd& w = mesh.gll().weights;
+  edge_length_ = Eigen::VectorXd::Zero(mesh.n_nodes());
+  for (int e = 0; e < mesh.n_elements(); ++e)
+    for (int j = 0; j < nb; ++j)
+      for (int i = 0; i < nb; ++i) {
+        const int c = mesh.node(e, i, j);
+        const bool on_i = i == 0 || i == nb - 1, on_j = j == 0 || j == nb - 1;
+        if (on_i && on_j)
+          edge_length_(c) = 0.5 * w(0) * (T1_.col(c).norm() + T2_.col(c).norm());
+        else if (on_i)
+          edge_length_(c) = w(j) * T2_.col(c).norm();  // the edge ξ = ±1 runs along η
+        else if (on_j)
+          edge_length_(c) = w(i) * T1_.col(c).norm();
+      }
 }
 
 }  // namespace vekta::mechanics

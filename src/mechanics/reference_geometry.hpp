@@ -17,9 +17,14 @@ class ReferenceGeometry {
   const Eigen::Matrix3Xd& T2() const { return T2_; }             // T_2 = dX/dη, shape [3, N]
   const Eigen::Matrix3Xd& T1_contra() const { return Tc1_; }     // T^1, shape [3, N]
   const Eigen::Matrix3Xd& T2_contra() const { return Tc2_; }     // T^2, shape [3, N]
+  /// The reference length ℓ_c that copy c of an edge node carries along its element edge (1-D
+  /// GLL weight times |dX/ds|, half of each direction at a corner; 0 for interior nodes): the
+  /// edge measure of the hinge penalty (membrane.hpp). Shape [N].
+  const Eigen::VectorXd& edge_lengths() const { return edge_length_; }
 
  private:
   Eigen::Matrix3Xd x_ref_, T1_, T2_, Tc1_, Tc2_;
+  Eigen::VectorXd edge_length_;
 };
 
 }  // namespace vekta::mechanics
