@@ -1,6 +1,8 @@
 #!/usr/bin/python3
 """The capsule hard cases of issue 4 (validation.md §H), each at a fixed setting (RK4, fixed dt)
-and at the adaptive setting (Bogacki-Shampine with the stability guard), on the same mesh.
+and at the adaptive setting (Bogacki-Shampine with the stability guard), on the same mesh (6,10);
+the strong-extension cases (Skalak Ca >= 2 and the stepping experiment) also adaptive on the
+finer mesh (10,10) (the dissertation used N_E = 10 at Ca = 1.5, Fig. 3.7).
 
     /usr/bin/python3 scripts/hard_cases.py [--only NAME] [--jobs 2] [--out hard_cases]
 
@@ -27,8 +29,10 @@ CAPSULES = os.path.join(ROOT, "protocols", "capsules")
 
 # The mesh of every hard case, and the two time-stepping settings.
 MESH = {"elements": 6, "points": 10}
-FIXED = {"scheme": '"rk4"', "dt": "2e-3"}
+FIXED = {"scheme": '"rk4"', "dt": "4e-3"}
 ADAPTIVE = {"scheme": '"adaptive"', "tolerance": "1e-6"}
+FINE_MESH = {"elements": 10, "points": 10}
+FINE_CASES = ("skalak_stepping", "skalak_ext_ca3", "skalak_ext_ca2")
 
 
 def scene_text(base, flow=None, time_=None, cell=None, mesh=None):
@@ -58,7 +62,7 @@ def cases():
     return out
 
 
-def run(name, base, flow, time_, cell, setting_name, setting, out_dir):
+def run(name, base, flow, time_, cell, setting_name, setting, out_dir, mesh=MESH):
     tag = "%s_%s" % (name, setting_name)
     js = os.path.join(out_dir, tag + ".json")
     if os.path.exists(js):
@@ -67,7 +71,7 @@ def run(name, base, flow, time_, cell, setting_name, setting, out_dir):
         except ValueError:
             pass
     cell = {k: v for k, v in cell.items() if v is not None}
-    text = scene_text(base, flow=flow, time_={**time_, **setting}, cell=cell, mesh=MESH)
+    text = scene_text(base, flow=flow, time_={**time_, **setting}, cell=cell, mesh=mesh)
     if "C" in cell or (cell.get("law") == '"neo_hookean"'):
         text = re.sub(r"^C\s*=.*\n", "", text, flags=re.M)  # neo-Hookean has no C
     scene = os.path.join(out_dir, tag + ".toml")
@@ -130,6 +134,8 @@ def main():
     for name, base, flow, time_, cell in cases():
         if a.only and not re.search(a.only, name):
             continue
+        if name in FINE_CASES:  # the longest runs first
+            jobs.insert(0, (name, base, flow, time_, cell, "adaptive_10x10", ADAPTIVE, a.out, FINE_MESH))
         for sname, setting in (("fixed", FIXED), ("adaptive", ADAPTIVE)):
             jobs.append((name, base, flow, time_, cell, sname, setting, a.out))
     results = {}

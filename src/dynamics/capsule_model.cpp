@@ -17,14 +17,15 @@ CapsuleModel::CapsuleModel(const geometry::SurfaceMesh& mesh, const Eigen::Matri
       bie_(mesh, params_.bie) {}
 
 CapsuleModel::Evaluation CapsuleModel::evaluate(double t, const Eigen::Matrix3Xd& x, double alpha,
-                                                const Eigen::Matrix3Xd* guess) const {
+                                                const Eigen::Matrix3Xd* guess,
+                                                const stokes::NearField* near) const {
   Evaluation ev;
   ev.membrane = mechanics::compute_membrane_state(mesh_, ref_, x, params_.law, alpha, params_.hinge_penalty);
   if (params_.smoothing) smoother_.smooth_load(x, ev.membrane.load);
   stokes::LinearFlow flow;
   flow.grad = params_.flow_gradient;
   const double ca = params_.capillary_number.at(t);
-  ev.bie = bie_.solve(x, ev.membrane.load, flow, params_.viscosity_ratio, ca, guess);
+  ev.bie = bie_.solve(x, ev.membrane.load, flow, params_.viscosity_ratio, ca, guess, near);
   if (!ev.bie.converged) {
     char what[96];
     std::snprintf(what, sizeof what, "no convergence in %d iterations, relative residual %.3e (tolerance %.1e)",

@@ -124,8 +124,14 @@ void Simulation::check_state(const RunState& s, const StepRecord& r) const {
 
 void Simulation::advance(RunState& s, double dt_limit, double* gmres) {
   const double alpha = scene_.prestress.mode == config::PrestressMode::off ? 0.0 : s.prestress.alpha;
+  // Every stage of the step (and of its retries) integrates with the near field of the start
+  // shape: the velocity is then smooth in x within the step, so the RK order and the embedded
+  // error estimate hold (with each stage's own near field a target crossing the near distance
+  // made the estimate O(1) and drove the adaptive step to its 1e-7 floor for 1e4 steps,
+  // Skalak C = 1, extension, Ca = 3, (6,10), t = 1.8; docs/validation.md §H).
+  const stokes::NearField near = model_->near_field(s.x);
   const VelocityFn u = [&](double t, const Eigen::Matrix3Xd& x) {
-    CapsuleModel::Evaluation ev = model_->evaluate(t, x, alpha, &s.u);
+    CapsuleModel::Evaluation ev = model_->evaluate(t, x, alpha, &s.u, &near);
     *gmres += ev.bie.iterations;
     s.u = ev.u;
     return ev.u;

@@ -12,16 +12,23 @@ namespace vekta::stokes {
 BoundaryIntegralSolver::BoundaryIntegralSolver(const geometry::SurfaceMesh& mesh, BieOptions options)
     : mesh_(&mesh), tables_(mesh, options) {}
 
+NearField BoundaryIntegralSolver::near_field(const Eigen::Matrix3Xd& x) const {
+  if (x.cols() != mesh_->n_nodes())
+    throw std::invalid_argument("BoundaryIntegralSolver: fields must have one column per node");
+  return LayerPotentials(tables_, x, false).near_field();
+}
+
 BieResult BoundaryIntegralSolver::solve(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& load,
                                         const LinearFlow& flow, double lambda,
-                                        double capillary_number, const Eigen::Matrix3Xd* guess) const {
+                                        double capillary_number, const Eigen::Matrix3Xd* guess,
+                                        const NearField* near) const {
   if (!(lambda > 0)) throw std::invalid_argument("BoundaryIntegralSolver: lambda must be > 0");
   if (!(capillary_number > 0)) throw std::invalid_argument("BoundaryIntegralSolver: Ca must be > 0");
   const Eigen::Index n = mesh_->n_nodes();
   if (x.cols() != n || load.cols() != n || (guess && guess->cols() != n))
     throw std::invalid_argument("BoundaryIntegralSolver: fields must have one column per node");
   constexpr double pi = std::numbers::pi;
-  const LayerPotentials layers(tables_, x, lambda != 1.0);
+  const LayerPotentials layers(tables_, x, lambda != 1.0, near);
   // rhs = 2 u∞ - (1/(4π Ca)) ∮ S·Δf dS
   Eigen::Matrix3Xd rhs = 2.0 * flow.at(x);
   if (!load.isZero(0.0)) rhs -= layers.single_layer(load) / (4.0 * pi * capillary_number);

@@ -38,9 +38,14 @@ class BoundaryIntegralSolver {
   BoundaryIntegralSolver(const geometry::SurfaceMesh& mesh, BieOptions options = {});
 
   /// x: node positions [3, N]; load: Δf at the nodes [3, N] (traction scaled by G_s/l);
-  /// guess: a previous u [3, N] to start GMRES from, or null (then u∞ is used).
+  /// guess: a previous u [3, N] to start GMRES from, or null (then u∞ is used); near: the
+  /// near field to integrate with (near_field() of a nearby geometry), or null for x's own.
   BieResult solve(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& load, const LinearFlow& flow,
-                  double lambda, double capillary_number, const Eigen::Matrix3Xd* guess) const;
+                  double lambda, double capillary_number, const Eigen::Matrix3Xd* guess,
+                  const NearField* near = nullptr) const;
+
+  /// The near-field classification of geometry x [3, N] (stokes/layer_potentials.hpp).
+  NearField near_field(const Eigen::Matrix3Xd& x) const;
 
   const QuadratureTables& tables() const { return tables_; }
 

@@ -153,7 +153,7 @@ void QuadratureTables::interpolate_geometry(int c, const double* xe, const doubl
 }
 
 LayerPotentials::LayerPotentials(const QuadratureTables& tables, const Eigen::Matrix3Xd& x,
-                                 bool store_duffy_geometry)
+                                 bool store_duffy_geometry, const NearField* near)
     : tables_(&tables),
       x_(&x),
       n_elements_(tables.mesh().n_elements()),
@@ -168,7 +168,14 @@ LayerPotentials::LayerPotentials(const QuadratureTables& tables, const Eigen::Ma
   mq_ = to_rows(cross * reg.parametric_weights().asDiagonal());
   xq_ = to_rows(reg.values(x));
   x_t_ = transpose_nodes(x, tables.mesh().n_b());
-  classify_targets();
+  if (near) {
+    if (near->pair_begin.size() != static_cast<size_t>(x.cols()) + 1)
+      throw std::invalid_argument("LayerPotentials: the near field is of another mesh");
+    pair_begin_ = near->pair_begin;
+    pairs_ = near->pairs;
+  } else {
+    classify_targets();
+  }
   index_instances();
   if (!store_duffy_geometry) return;
   const int nn = tables.mesh().nodes_per_element();

@@ -71,6 +71,19 @@ Eigen::MatrixXd transpose_nodes(const Eigen::MatrixXd& field, int n_b);
 struct NearPair {
   int element;
   int centre;  // node index i + N_B j within the element
+  bool operator==(const NearPair&) const = default;
+};
+
+/// Which (target, element) pairs of a geometry are integrated by a Duffy rule, and about which
+/// centre node: the near field. It is a piecewise-constant function of the geometry, so a
+/// velocity evaluated with the near field of its own geometry jumps (by the difference between
+/// the regular and the Duffy rule) where a target crosses the near distance. A time step that
+/// evaluates all its stages with the near field of its start geometry sees a smooth velocity,
+/// and its embedded error estimate keeps its order (dynamics/simulation.cpp).
+struct NearField {
+  std::vector<int> pair_begin;  // [N + 1]: the pairs of target t are pairs[pair_begin[t], pair_begin[t+1])
+  std::vector<NearPair> pairs;  // sorted by element within a target
+  bool operator==(const NearField&) const = default;
 };
 
 /// The layer potentials of one surface geometry x (node positions, shape [3, N]).
@@ -79,7 +92,9 @@ class LayerPotentials {
   /// store_duffy_geometry: keep x and n dS at all Duffy points ([7, N_E R] doubles) for repeated
   /// double-layer applications; otherwise each single layer recomputes them per (element, centre)
   /// in a cache-resident buffer (one λ = 1 evaluation needs no stored Duffy geometry).
-  LayerPotentials(const QuadratureTables& tables, const Eigen::Matrix3Xd& x, bool store_duffy_geometry = true);
+  /// near: the near field to use (of a nearby geometry, same mesh), or null to classify x's own.
+  LayerPotentials(const QuadratureTables& tables, const Eigen::Matrix3Xd& x, bool store_duffy_geometry = true,
+                  const NearField* near = nullptr);
 
   /// ∮ S(x, x0) · f(x) dS(x) at every node x0; f shape [3, N] -> [3, N].
   Eigen::Matrix3Xd single_layer(const Eigen::Matrix3Xd& f) const;
@@ -89,6 +104,8 @@ class LayerPotentials {
 
   /// The Duffy pairs of target t (diagnostics and tests).
   std::vector<NearPair> near_pairs(int t) const;
+  /// The near field in use.
+  NearField near_field() const { return {pair_begin_, pairs_}; }
   /// Surface area by the regular rule.
   double area() const { return wq_.sum(); }
   /// The flux ∮ u·n dS of a nodal field u [3, N], by the regular rule.

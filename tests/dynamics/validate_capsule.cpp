@@ -24,6 +24,7 @@ struct Capsule {
   int ne = 6, nb = 10;
   std::string scheme = "rk4";
   int singular_radial = 10, singular_angular = 6;  // Duffy rule (stokes/options.hpp)
+  double hinge_penalty = 0.0;                       // [solver] hinge_penalty (mechanics/membrane.hpp)
 };
 
 dynamics::RunOutcome run_text(const std::string& text) {
@@ -46,7 +47,7 @@ dynamics::RunOutcome run(const Capsule& c) {
       "\n[time]\nt_end = " + std::to_string(c.t_end) + "\ndt = " + std::to_string(c.dt) +
       "\nscheme = \"" + c.scheme + "\"\ntolerance = 1e-6\n[solver]\nsingular_radial = " +
       std::to_string(c.singular_radial) + "\nsingular_angular = " + std::to_string(c.singular_angular) +
-      "\n[output]\nframe_interval = 1000.0\ncheckpoint_interval = 1000.0\n";
+      "\nhinge_penalty = " + std::to_string(c.hinge_penalty) + "\n[output]\nframe_interval = 1000.0\ncheckpoint_interval = 1000.0\n";
   return run_text(text);
 }
 
@@ -58,12 +59,25 @@ double small_deformation_slope(const std::string& law, double C) {
 
 }  // namespace
 
-// validation.md §D. The membrane relaxes on a time ~Ca (units of 1/G), so each run lasts
-// t = 60 Ca (the step ~Ca dx_min keeps the cost per run fixed). The relative deviation from the
-// leading-order theory is dev(Ca) = a + b Ca + O(Ca²): `a` is the discretization error (the
-// Ca → 0 limit), b Ca the physical next order. Three capillary numbers in ratio 2 separate
-// them: linear in Ca means (dev(4c) - dev(2c)) / (dev(2c) - dev(c)) = 2.
-TEST(SmallDeformation, TaylorDeformationPerCaMatchesTheoryAndDeviationIsLinearInCa) {
+// validation.md §D. Leading-order theory: D/Ca -> slope (shear) or 2 slope (planar extension)
+// as Ca -> 0, independent of the viscosity ratio.
+//
+// What limits the measurement (docs/validation.md §D″):
+// - The membrane relaxes on a time ~Ca (units of 1/G): D/Ca is steady to 1e-4 by t = 40 Ca.
+// - The steady tension field is partly compressive (tau_min ~ -4 Ca in extension), and a
+//   membrane without bending stiffness buckles there. The buckling grows at a rate that does
+//   not depend on Ca but rises with resolution (onset t = 1.0, 0.55, 0.48 at N_B = 6, 8, 10,
+//   Ca = 0.02, neo-Hookean extension), so at Ca = 0.02 it overtakes the relaxation. The C0
+//   hinge penalty k = 0.05 (zero on a C1 surface) delays the onset to t ~ 1.0 at N_B = 8 and
+//   changes the relaxed D/Ca by < 1e-4 at Ca = 0.005, 0.01; the runs use it and stop at 40 Ca.
+// - Symmetry makes the relative deviation from the leading order O(Ca²), not O(Ca): flow
+//   reversal maps planar extension onto itself turned by 90 degrees about z, and simple shear
+//   onto its mirror image x -> -x, so D is odd in Ca in both flows. The test asserts that it
+//   shrinks at least linearly with Ca, that it does so as Ca² (dev(0.02)/dev(0.01) in [3, 5];
+//   measured 3.5-4.5), and that the Ca -> 0 limit of dev = a + c2 Ca² + c4 Ca⁴ through
+//   Ca = 0.005, 0.01, 0.02, the discretization and unrelaxed part |a|, is below 2e-4
+//   (measured <= 5e-5 for all six law/flow pairs).
+TEST(SmallDeformation, TaylorDeformationPerCaMatchesTheoryAndDeviationVanishesWithCa) {
   struct Law {
     std::string name;
     double C;
@@ -71,7 +85,7 @@ TEST(SmallDeformation, TaylorDeformationPerCaMatchesTheoryAndDeviationIsLinearIn
   for (const Law& law : {Law{"neo_hookean", 1.0}, Law{"skalak", 1.0}, Law{"skalak", 10.0}})
     for (const std::string flow : {"shear", "extensional"}) {
       const double theory = small_deformation_slope(law.name, law.C) * (flow == "shear" ? 1 : 2);
-      const double cas[3] = {0.01, 0.02, 0.04};
+      const double cas[3] = {0.005, 0.01, 0.02};
       double dev[3];
       for (int k = 0; k < 3; ++k) {
         Capsule c;
@@ -79,26 +93,33 @@ TEST(SmallDeformation, TaylorDeformationPerCaMatchesTheoryAndDeviationIsLinearIn
         c.C = law.C;
         c.flow = flow;
         c.ca = cas[k];
-        c.t_end = 60.0 * cas[k];
+        c.t_end = 40.0 * cas[k];
         c.nb = 8;
         c.scheme = "adaptive";
         c.dt = 1e-4;
+        c.hinge_penalty = 0.05;
         const dynamics::RunOutcome r = run(c);
         ASSERT_EQ(r.status, "complete") << r.failure;
         dev[k] = r.final.D / cas[k] / theory - 1.0;
-        std::printf("%s C=%g %s Ca=%.2f (t=%.1f): D/Ca = %.5f, theory %.5f, relative deviation %+.5f\n",
+        std::printf("%s C=%g %s Ca=%.3f (t=%.2f): D/Ca = %.5f, theory %.5f, relative deviation %+.5f\n",
                     law.name.c_str(), law.C, flow.c_str(), cas[k], c.t_end, r.final.D / cas[k], theory,
                     dev[k]);
       }
-      const double ratio = (dev[2] - dev[1]) / (dev[1] - dev[0]);
-      const double offset = 2.0 * dev[0] - dev[1];  // the linear fit through Ca = 0.01, 0.02 at Ca = 0
-      std::printf("  -> second/first difference ratio %.3f (2 if linear), Ca -> 0 offset %+.5f\n", ratio,
-                  offset);
-      EXPECT_LT(std::abs(dev[0]), 0.03);  // D/Ca within 3 % of theory at Ca = 0.01
-      EXPECT_LT(std::abs(dev[1]), 0.03);
-      EXPECT_GT(ratio, 1.6);
-      EXPECT_LT(ratio, 2.5);
-      EXPECT_LT(std::abs(offset), 0.01);  // the discretization part of the deviation, N_B = 8
+      // Newton form of the quadratic in x = Ca² through the three points, evaluated at x = 0.
+      double x[3];
+      for (int k = 0; k < 3; ++k) x[k] = cas[k] * cas[k];
+      const double d01 = (dev[1] - dev[0]) / (x[1] - x[0]);
+      const double d12 = (dev[2] - dev[1]) / (x[2] - x[1]);
+      const double d012 = (d12 - d01) / (x[2] - x[0]);
+      const double limit = dev[0] - d01 * x[0] + d012 * x[0] * x[1];
+      std::printf("  -> dev(0.02)/dev(0.01) = %.3f (2 if O(Ca), 4 if O(Ca^2)); Ca -> 0 limit %+.6f\n",
+                  dev[2] / dev[1], limit);
+      EXPECT_LT(std::abs(dev[1]), 0.03);  // D/Ca within 3 % of theory at Ca = 0.01
+      EXPECT_LT(std::abs(dev[2]), 0.10);  // and within 10 % at Ca = 0.02
+      EXPECT_GT(dev[1] / dev[0], 2.0);    // the deviation shrinks at least linearly with Ca ...
+      EXPECT_GT(dev[2] / dev[1], 3.0);    // ... and as Ca², as the symmetry requires
+      EXPECT_LT(dev[2] / dev[1], 5.0);
+      EXPECT_LT(std::abs(limit), 2e-4);   // the leading-order theory is recovered as Ca -> 0
     }
 }
 
