@@ -31,6 +31,7 @@ struct Setting {
   double dt = 5e-4;         // RK4 step (adaptive: the first step)
   double tolerance = 1e-6;  // adaptive local error
   long measure_steps = 0;   // > 0: time this many RK4 steps only and extrapolate
+  int singular_radial = 0, singular_angular = 0;  // Duffy rule ([solver]); 0: the scene's
 };
 
 struct BenchConfig {
@@ -50,6 +51,11 @@ Setting read_setting(io::TableReader r, const std::string& fallback_label, bool 
   s.dt = r.positive("dt", s.dt, 1.0);
   s.tolerance = r.positive("tolerance", s.tolerance, 1e-2);
   if (allow_subset) s.measure_steps = r.integer("measure_steps", 0, 0, 100000000);
+  s.singular_radial = r.integer("singular_radial", 0, 0, 64);
+  s.singular_angular = r.integer("singular_angular", 0, 0, 64);
+  if ((s.singular_radial > 0) != (s.singular_angular > 0))
+    r.fail(s.singular_radial > 0 ? "singular_angular" : "singular_radial", "(missing)",
+           "give both singular_radial and singular_angular, or neither");
   if (s.measure_steps > 0 && s.scheme != config::TimeScheme::rk4)
     r.fail("measure_steps", std::to_string(s.measure_steps), "only a fixed-step (rk4) setting can be extrapolated");
   std::ostringstream label;
@@ -58,6 +64,7 @@ Setting read_setting(io::TableReader r, const std::string& fallback_label, bool 
     label << "dt " << s.dt;
   else
     label << "tol " << s.tolerance;
+  if (s.singular_radial > 0) label << " Duffy " << s.singular_radial << "x" << s.singular_angular;
   s.label = r.string("label", fallback_label.empty() ? label.str() : fallback_label);
   r.finish();
   return s;
@@ -112,6 +119,10 @@ Row run_setting(const BenchConfig& b, const Setting& s, const fs::path& dir, boo
   scene.time.scheme = s.scheme;
   scene.time.dt = s.dt;
   scene.time.tolerance = s.tolerance;
+  if (s.singular_radial > 0) {
+    scene.solver.singular_radial = s.singular_radial;
+    scene.solver.singular_angular = s.singular_angular;
+  }
   Row row;
   row.setting = s;
   const double t_end = scene.time.t_end;
@@ -126,7 +137,9 @@ Row run_setting(const BenchConfig& b, const Setting& s, const fs::path& dir, boo
   std::ostringstream note;
   note << scene.text << "\n# vekta bench " << b.name << ", setting \"" << s.label << "\": [mesh] elements = "
        << s.elements << ", points = " << s.points << "; [time] scheme = " << config::to_string(s.scheme)
-       << ", dt = " << s.dt << ", tolerance = " << s.tolerance << ", t_end = " << scene.time.t_end << "\n";
+       << ", dt = " << s.dt << ", tolerance = " << s.tolerance << ", t_end = " << scene.time.t_end
+       << "; [solver] singular_radial = " << scene.solver.singular_radial
+       << ", singular_angular = " << scene.solver.singular_angular << "\n";
   scene.text = note.str();
   std::string file = s.label;
   for (char& c : file)

@@ -154,9 +154,13 @@ TEST(SpectralConvergence, DeformationAtFixedTimeDecaysExponentiallyWithNB) {
       std::printf("Duffy %d x %d, N_B = %d: D(0.15) = %.10f, relative error %.3e\n", c.singular_radial,
                   c.singular_angular, nb, r.final.D, err.back());
     }
-    // Decay from N_B = 6 to 8 (before any floor), and every N_B >= 8 within 1e-5.
+    // Decay from N_B = 6 to 8 (before any floor), and every N_B >= 8 within 1e-5. With the
+    // default rule the decay stops at ~1e-6 (measured 3e-7..1.7e-6 for N_B = 8..14): the fixed
+    // Duffy rule's error. With the doubled rule it goes on to the reference's own level
+    // (measured 6.8e-5, 2.7e-7, 2.0e-9, 5.8e-10, 5.3e-10 for N_B = 6..14).
     EXPECT_GT(std::log10(err[0] / err[1]), 1.0);
     for (size_t k = 1; k < err.size(); ++k) EXPECT_LT(err[k], 1e-5);
+    if (radial == 20) EXPECT_LT(err[2], 1e-8);  // N_B = 10: four decades below N_B = 6
     std::printf("Duffy %d x %d: fitted rate %.3f decades per N_B over N_B = 6..14\n", c.singular_radial,
                 c.singular_angular, vekta::testing::fitted_decay_rate(n, err, 1e-11));
   }

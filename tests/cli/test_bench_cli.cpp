@@ -1,0 +1,55 @@
+// `vekta bench` input checks and a tiny run: a bad bench file ends with exit 2 naming the file,
+// the key and the value; a setting with its own Duffy rule is run with it.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "run_vekta.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+class BenchCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("vekta_bench_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    std::ofstream(dir_ / "scene.toml") << "[cell]\nshape = \"sphere\"\nlaw = \"neo_hookean\"\n"
+                                          "[flow]\ntype = \"shear\"\ncapillary_number = 0.3\n"
+                                          "[time]\nt_end = 0.02\n[output]\nframe_interval = 10.0\n";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  void write_bench(const std::string& setting) {
+    std::ofstream(dir_ / "bench.toml") << "[bench]\nscene = \"scene.toml\"\n"
+                                          "[reference]\nelements = 6\npoints = 6\nscheme = \"rk4\"\ndt = 1e-3\n"
+                                          "[[setting]]\n" << setting;
+  }
+  vekta::testing::RunResult bench() {
+    return vekta::testing::run_vekta(
+        "bench " + (dir_ / "bench.toml").string() + " -o " + (dir_ / "bench.csv").string() + " --quiet", dir_);
+  }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(BenchCli, ADuffyRuleNeedsBothItsKeys) {
+  write_bench("elements = 6\npoints = 4\nscheme = \"rk4\"\ndt = 1e-2\nsingular_radial = 20\n");
+  const vekta::testing::RunResult r = bench();
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("bench.toml"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("singular_angular"), std::string::npos) << r.err;
+}
+
+TEST_F(BenchCli, ASettingWithItsOwnDuffyRuleRunsAndIsLabelledWithIt) {
+  write_bench("elements = 6\npoints = 4\nscheme = \"rk4\"\ndt = 1e-2\nsingular_radial = 12\nsingular_angular = 8\n");
+  const vekta::testing::RunResult r = bench();
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(dir_ / "bench.csv");
+  const std::string csv((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(csv.find("Duffy 12x8"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",complete,"), std::string::npos) << csv;
+}
