@@ -169,7 +169,13 @@ LayerPotentials::LayerPotentials(const QuadratureTables& tables, const Eigen::Ma
   xq_ = to_rows(reg.values(x));
   x_t_ = transpose_nodes(x, tables.mesh().n_b());
   if (near) {
-    if (near->pair_begin.size() != static_cast<size_t>(x.cols()) + 1)
+    const int nn = tables.mesh().nodes_per_element();
+    const auto foreign = [&](const NearPair& p) {
+      return p.element < 0 || p.element >= n_elements_ || p.centre < 0 || p.centre >= nn;
+    };
+    if (near->pair_begin.size() != static_cast<size_t>(x.cols()) + 1 ||
+        near->pair_begin.back() != static_cast<int>(near->pairs.size()) ||
+        std::any_of(near->pairs.begin(), near->pairs.end(), foreign))
       throw std::invalid_argument("LayerPotentials: the near field is of another mesh");
     pair_begin_ = near->pair_begin;
     pairs_ = near->pairs;

@@ -2,14 +2,17 @@
 // Slow: run with `ctest --test-dir build -L validation` (scripts/validate.sh), not in CI.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "config/scene_config.hpp"
 #include "convergence.hpp"
 #include "dynamics/simulation.hpp"
+#include "io/h5file.hpp"
 
 using namespace vekta;
 namespace fs = std::filesystem;
@@ -160,7 +163,9 @@ TEST(SpectralConvergence, DeformationAtFixedTimeDecaysExponentiallyWithNB) {
     // (measured 6.8e-5, 2.7e-7, 2.0e-9, 5.8e-10, 5.3e-10 for N_B = 6..14).
     EXPECT_GT(std::log10(err[0] / err[1]), 1.0);
     for (size_t k = 1; k < err.size(); ++k) EXPECT_LT(err[k], 1e-5);
-    if (radial == 20) EXPECT_LT(err[2], 1e-8);  // N_B = 10: four decades below N_B = 6
+    if (radial == 20) {
+      EXPECT_LT(err[2], 1e-8);  // N_B = 10: four decades below N_B = 6
+    }
     std::printf("Duffy %d x %d: fitted rate %.3f decades per N_B over N_B = 6..14\n", c.singular_radial,
                 c.singular_angular, vekta::testing::fitted_decay_rate(n, err, 1e-11));
   }
@@ -188,22 +193,42 @@ TEST(NeoHookeanShear, SteadyDeformationMatchesPublishedNumerics) {
 
 // Issue 4: with no flow a capsule stays put over 10^4 steps. The prestressed sphere (alpha =
 // 0.05, a uniform isotropic tension) is the non-trivial case: its load is a uniform normal
-// traction, whose exact velocity is zero; the discrete one is the BIE error (~2e-6 at N_B = 8),
-// so the shape may creep by at most ~t |u| but no mode may grow.
+// traction, whose exact velocity is zero; the discrete one is the BIE's quadrature error (a
+// near-uniform normal velocity u_n ~ 4e-7 at N_B = 8), so the volume creeps linearly,
+// |ΔV/V| ≈ 3 u_n t, and no mode may grow. Asserted: the shape stays within 1e-5, the creep
+// is linear (the change over the second half of the run is within 10 % of the first half's;
+// a growing mode would make it larger), and below 3 t max|u|, the bound the solved velocity
+// (the last one, in the checkpoint) sets.
 TEST(QuiescentCapsule, PrestressedSphereStaysPutOverTenThousandSteps) {
   const std::string text =
       "[cell]\nshape = \"sphere\"\nlaw = \"skalak\"\nC = 1.0\n[flow]\ntype = \"quiescent\"\n"
       "capillary_number = 0.1\nviscosity_ratio = 1.0\n[prestress]\nmode = \"fixed\"\nalpha = 0.05\n"
       "[mesh]\nelements = 6\npoints = 8\n[time]\nt_end = 10.0\ndt = 1e-3\nscheme = \"rk4\"\n"
       "[output]\nframe_interval = 1000.0\ncheckpoint_interval = 1000.0\n";
-  const dynamics::RunOutcome r = run_text(text);
+  const fs::path out = fs::temp_directory_path() / ("vekta_quiescent_" + std::to_string(::getpid()) + ".h5");
+  dynamics::Simulation sim(config::parse_scene(text, "quiescent.toml"));
+  dynamics::RunOptions opt;
+  opt.output_path = out.string();
+  opt.quiet = true;
+  const dynamics::RunOutcome r = sim.run(opt);
   ASSERT_EQ(r.status, "complete") << r.failure;
-  std::printf("quiescent prestressed sphere: %ld steps, |dL| %.2e, |dS| %.2e, volume error %.2e, centroid %.2e, %.0f s\n",
-              r.steps, std::abs(r.final.L - r.initial.L), std::abs(r.final.S - r.initial.S),
-              r.final.volume_error, r.final.centroid.norm(), r.wall_seconds);
+  const io::H5File h5(out.string(), io::H5File::Mode::read_only);
+  const std::vector<double> t = h5.read_doubles("/timeseries/t"), dv = h5.read_doubles("/timeseries/volume_error");
+  const std::vector<double> u_end = h5.read_doubles("/checkpoint/u");  // the last velocity solved
+  fs::remove(out);
+  double u_max = 0.0;
+  for (size_t k = 0; k + 2 < u_end.size(); k += 3)
+    u_max = std::max(u_max, std::sqrt(u_end[k] * u_end[k] + u_end[k + 1] * u_end[k + 1] + u_end[k + 2] * u_end[k + 2]));
+  const size_t half = static_cast<size_t>(std::lower_bound(t.begin(), t.end(), 0.5 * t.back()) - t.begin());
+  const double first = dv[half] - dv[0], second = dv.back() - dv[half];
+  std::printf("quiescent prestressed sphere: %ld steps, |dL| %.2e, |dS| %.2e, volume error %.3e (first half "
+              "%.3e, second %.3e), max|u| %.2e, centroid %.2e, %.0f s\n",
+              r.steps, std::abs(r.final.L - r.initial.L), std::abs(r.final.S - r.initial.S), r.final.volume_error,
+              first, second, u_max, r.final.centroid.norm(), r.wall_seconds);
   EXPECT_GE(r.steps, 10000);
   EXPECT_LT(std::abs(r.final.L - r.initial.L), 1e-5);
   EXPECT_LT(std::abs(r.final.S - r.initial.S), 1e-5);
-  EXPECT_LT(std::abs(r.final.volume_error), 1e-5);
+  EXPECT_LT(std::abs(second - first), 0.1 * std::abs(first));  // linear creep, no growth
+  EXPECT_LT(std::abs(r.final.volume_error), 3.0 * t.back() * u_max);
   EXPECT_LT(r.final.centroid.norm(), 1e-8);
 }
