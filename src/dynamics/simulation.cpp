@@ -128,7 +128,7 @@ void Simulation::advance(RunState& s, double dt_limit, double* gmres) {
   // shape: the velocity is then smooth in x within the step, so the RK order and the embedded
   // error estimate hold (with each stage's own near field a target crossing the near distance
   // made the estimate O(1) and drove the adaptive step to its 1e-7 floor for 1e4 steps,
-  // Skalak C = 1, extension, Ca = 3, (6,10), t = 1.8; docs/validation.md §H).
+  // Skalak C = 1, extension, Ca = 3, (6,10), t = 1.8; docs/validation.md §J).
   const stokes::NearField near = model_->near_field(s.x);
   const VelocityFn u = [&](double t, const Eigen::Matrix3Xd& x) {
     CapsuleModel::Evaluation ev = model_->evaluate(t, x, alpha, &s.u, &near);
