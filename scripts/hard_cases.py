@@ -1,8 +1,9 @@
 #!/usr/bin/python3
-"""The capsule hard cases of issue 4 (validation.md §H), each at a fixed setting (RK4, fixed dt)
-and at the adaptive setting (Bogacki-Shampine with the stability guard), on the same mesh (6,10);
-the strong-extension cases (Skalak Ca >= 2 and the stepping experiment) also adaptive on the
-finer mesh (10,10) (the dissertation used N_E = 10 at Ca = 1.5, Fig. 3.7).
+"""The capsule hard cases of issue 4 (validation.md §H; results in docs/validation.md §J), each
+at a fixed setting (RK4, fixed dt) and at the adaptive setting (Bogacki-Shampine with the
+stability guard), on the same mesh (6,10); the strong-extension cases (Skalak Ca >= 2, the
+stepping experiment, neo-Hookean Ca >= 0.4) also adaptive on the finer mesh (10,10) (the
+dissertation used N_E = 10 at Ca = 1.5, Fig. 3.7).
 
     /usr/bin/python3 scripts/hard_cases.py [--only NAME] [--jobs 2] [--out hard_cases]
 
@@ -32,7 +33,7 @@ MESH = {"elements": 6, "points": 10}
 FIXED = {"scheme": '"rk4"', "dt": "4e-3"}
 ADAPTIVE = {"scheme": '"adaptive"', "tolerance": "1e-6"}
 FINE_MESH = {"elements": 10, "points": 10}
-FINE_CASES = ("skalak_stepping", "skalak_ext_ca3", "skalak_ext_ca2")
+FINE_CASES = ("skalak_stepping", "skalak_ext_ca3", "skalak_ext_ca2", "neo_ext_ca0.4", "neo_ext_ca0.425")
 
 
 def scene_text(base, flow=None, time_=None, cell=None, mesh=None):
