@@ -43,21 +43,11 @@ nlohmann::json residuals_json(const instrument::FitResult& f) {
 
 int run_fit_command(const FitOptions& opt) {
   const instrument::MeasuredCurve all = instrument::read_curve_csv(opt.csv_path);
-  const std::string window = std::to_string(opt.stress_min_Pa) + " " + std::to_string(opt.stress_max_Pa);
-  if (!(opt.stress_min_Pa >= 0.0 && opt.stress_min_Pa < opt.stress_max_Pa))
-    throw InputError(opt.csv_path, "--stress-range", window, "needs 0 <= LO < HI (Pa)");
-  // The fitting window: points outside it stay in the output as excluded.
-  instrument::MeasuredCurve data = all;
-  data.points.clear();
-  nlohmann::json excluded = nlohmann::json::array();
-  for (const auto& p : all.points) {
-    if (p.shear_stress_Pa >= opt.stress_min_Pa && p.shear_stress_Pa <= opt.stress_max_Pa)
-      data.points.push_back(p);
-    else
+  const instrument::MeasuredCurve data = fitting_window(all, opt.stress_min_Pa, opt.stress_max_Pa, opt.csv_path);
+  nlohmann::json excluded = nlohmann::json::array();  // points outside the window stay in the output
+  for (const auto& p : all.points)
+    if (!in_window(p, opt.stress_min_Pa, opt.stress_max_Pa))
       excluded.push_back({{"line", p.line}, {"shear_stress_Pa", p.shear_stress_Pa}, {"EI", p.EI}});
-  }
-  if (data.points.size() < 2)
-    throw InputError(opt.csv_path, "--stress-range", window, "fewer than two points of the curve lie in the fitting window");
   const ModelFromFile model = read_model_curve(model_file(opt));
   const instrument::FitResult f = instrument::fit_shear_modulus(data, model.curve, model.length_um);
   std::vector<double> stresses;

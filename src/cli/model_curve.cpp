@@ -39,4 +39,17 @@ ModelFromFile read_model_curve(const std::string& path) {
           instrument::length_unit_um(geometry, p.model.length_unit), path};
 }
 
+instrument::MeasuredCurve fitting_window(const instrument::MeasuredCurve& all, double lo, double hi,
+                                         const std::string& path) {
+  const std::string window = std::to_string(lo) + " " + std::to_string(hi);
+  if (!(lo >= 0.0 && lo < hi)) throw InputError(path, "--stress-range", window, "needs 0 <= LO < HI (Pa)");
+  instrument::MeasuredCurve in = all;
+  in.points.clear();
+  for (const auto& p : all.points)
+    if (in_window(p, lo, hi)) in.points.push_back(p);
+  if (in.points.size() < 2)
+    throw InputError(path, "--stress-range", window, "fewer than two points of the curve lie in the fitting window");
+  return in;
+}
+
 }  // namespace vekta::cli

@@ -2,6 +2,7 @@
 // D_xy(Ca) of a curve file written by `vekta protocol`, as a fit model.
 #include <string>
 
+#include "instrument/curve_csv.hpp"
 #include "instrument/fit.hpp"
 
 namespace vekta::cli {
@@ -14,5 +15,16 @@ struct ModelFromFile {
 
 /// The converged cases of the curve file (one geometry); InputError if fewer than two.
 ModelFromFile read_model_curve(const std::string& path);
+
+/// Whether a point's stress lies in the fitting window [lo, hi] Pa.
+inline bool in_window(const instrument::CurvePoint& p, double lo, double hi) {
+  return p.shear_stress_Pa >= lo && p.shear_stress_Pa <= hi;
+}
+
+/// The points of `all` in the fitting window [lo, hi] Pa (`--stress-range` of `vekta fit` and
+/// `vekta plot`). InputError naming `path` and --stress-range unless 0 <= lo < hi and at least
+/// two points lie in it.
+instrument::MeasuredCurve fitting_window(const instrument::MeasuredCurve& all, double lo, double hi,
+                                         const std::string& path);
 
 }  // namespace vekta::cli

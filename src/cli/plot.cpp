@@ -35,14 +35,9 @@ std::string write_data_and_fit(const PlotOptions& opt, const fs::path& dir) {
   std::ofstream pts(dir / "data.txt");
   for (const auto& p : data.points) pts << p.shear_stress_Pa << " " << p.EI << " " << p.EI_sd.value_or(0.0) << "\n";
   const ModelFromFile model = read_model_curve(opt.curve_path);
-  instrument::MeasuredCurve fitted = data;  // every point is drawn; those in the window are fitted
-  fitted.points.clear();
-  for (const auto& p : data.points)
-    if (p.shear_stress_Pa >= opt.stress_min_Pa && p.shear_stress_Pa <= opt.stress_max_Pa) fitted.points.push_back(p);
-  if (fitted.points.size() < 2)
-    throw InputError(opt.data_path, "--stress-range",
-                     std::to_string(opt.stress_min_Pa) + " " + std::to_string(opt.stress_max_Pa),
-                     "fewer than two points of the curve lie in the fitting window");
+  // Every point is drawn; those in the window are fitted.
+  const instrument::MeasuredCurve fitted =
+      fitting_window(data, opt.stress_min_Pa, opt.stress_max_Pa, opt.data_path);
   const instrument::FitResult fit = instrument::fit_shear_modulus(fitted, model.curve, model.length_um);
   std::ofstream fc(dir / "fit.txt");
   for (int k = 0; k <= 200; ++k) {

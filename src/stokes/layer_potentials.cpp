@@ -177,8 +177,7 @@ LayerPotentials::LayerPotentials(const QuadratureTables& tables, const Eigen::Ma
         near->pair_begin.back() != static_cast<int>(near->pairs.size()) ||
         std::any_of(near->pairs.begin(), near->pairs.end(), foreign))
       throw std::invalid_argument("LayerPotentials: the near field is of another mesh");
-    pair_begin_ = near->pair_begin;
-    pairs_ = near->pairs;
+    near_ = *near;
   } else {
     classify_targets();
   }
@@ -232,15 +231,15 @@ void LayerPotentials::index_instances() {
   // Counting sort of the pairs by instance c N_E + e; within an instance, pair order.
   const int ni = tables_->mesh().nodes_per_element() * n_elements_;
   inst_begin_.assign(static_cast<size_t>(ni) + 1, 0);
-  pair_target_.resize(pairs_.size());
-  for (size_t t = 0; t + 1 < pair_begin_.size(); ++t)
-    for (int k = pair_begin_[t]; k < pair_begin_[t + 1]; ++k) pair_target_[static_cast<size_t>(k)] = static_cast<int>(t);
-  for (const NearPair& p : pairs_) ++inst_begin_[static_cast<size_t>(p.centre * n_elements_ + p.element) + 1];
+  pair_target_.resize(near_.pairs.size());
+  for (size_t t = 0; t + 1 < near_.pair_begin.size(); ++t)
+    for (int k = near_.pair_begin[t]; k < near_.pair_begin[t + 1]; ++k) pair_target_[static_cast<size_t>(k)] = static_cast<int>(t);
+  for (const NearPair& p : near_.pairs) ++inst_begin_[static_cast<size_t>(p.centre * n_elements_ + p.element) + 1];
   for (int i = 0; i < ni; ++i) inst_begin_[static_cast<size_t>(i) + 1] += inst_begin_[static_cast<size_t>(i)];
   std::vector<int> fill(inst_begin_.begin(), inst_begin_.end() - 1);
-  inst_pairs_.resize(pairs_.size());
-  for (size_t k = 0; k < pairs_.size(); ++k) {
-    const NearPair& p = pairs_[k];
+  inst_pairs_.resize(near_.pairs.size());
+  for (size_t k = 0; k < near_.pairs.size(); ++k) {
+    const NearPair& p = near_.pairs[k];
     inst_pairs_[static_cast<size_t>(fill[static_cast<size_t>(p.centre * n_elements_ + p.element)]++)] = static_cast<int>(k);
   }
 }
@@ -249,13 +248,12 @@ void LayerPotentials::classify_targets() {
   const geometry::SurfaceMesh& mesh = tables_->mesh();
   const Eigen::Matrix3Xd& x = *x_;
   const int nn = mesh.nodes_per_element(), n = mesh.n_nodes();
-  centroid_.resize(3, n_elements_);
-  radius_.resize(n_elements_);
-  size_.resize(n_elements_);
+  Eigen::Matrix3Xd centroid(3, n_elements_);  // element centroids
+  Eigen::VectorXd radius(n_elements_), size(n_elements_);  // max node distance from it; sqrt(area)
   for (int e = 0; e < n_elements_; ++e) {
-    centroid_.col(e) = x.middleCols(e * nn, nn).rowwise().mean();
-    radius_(e) = (x.middleCols(e * nn, nn).colwise() - centroid_.col(e)).colwise().norm().maxCoeff();
-    size_(e) = std::sqrt(wq_.segment(e * per_element_, per_element_).sum());
+    centroid.col(e) = x.middleCols(e * nn, nn).rowwise().mean();
+    radius(e) = (x.middleCols(e * nn, nn).colwise() - centroid.col(e)).colwise().norm().maxCoeff();
+    size(e) = std::sqrt(wq_.segment(e * per_element_, per_element_).sum());
   }
   const double near = tables_->options().near_distance;
   std::vector<std::vector<NearPair>> per_target(static_cast<size_t>(n));
@@ -263,34 +261,34 @@ void LayerPotentials::classify_targets() {
   for (int t = 0; t < n; ++t) {
     const Eigen::Vector3d x0 = x.col(t);
     for (int e = 0; e < n_elements_; ++e) {
-      const double reach = near * size_(e);
-      if ((x0 - centroid_.col(e)).norm() - radius_(e) > reach) continue;
+      const double reach = near * size(e);
+      if ((x0 - centroid.col(e)).norm() - radius(e) > reach) continue;
       Eigen::Index c = 0;
       const double d = (x.middleCols(e * nn, nn).colwise() - x0).colwise().squaredNorm().minCoeff(&c);
       if (std::sqrt(d) < reach) per_target[static_cast<size_t>(t)].push_back({e, static_cast<int>(c)});
     }
   }
-  pair_begin_.assign(1, 0);
-  pairs_.clear();
+  near_.pair_begin.assign(1, 0);
+  near_.pairs.clear();
   for (const auto& p : per_target) {
-    pairs_.insert(pairs_.end(), p.begin(), p.end());
-    pair_begin_.push_back(static_cast<int>(pairs_.size()));
+    near_.pairs.insert(near_.pairs.end(), p.begin(), p.end());
+    near_.pair_begin.push_back(static_cast<int>(near_.pairs.size()));
   }
 }
 
 std::vector<NearPair> LayerPotentials::near_pairs(int t) const {
-  return {pairs_.begin() + pair_begin_[static_cast<size_t>(t)],
-          pairs_.begin() + pair_begin_[static_cast<size_t>(t) + 1]};
+  return {near_.pairs.begin() + near_.pair_begin[static_cast<size_t>(t)],
+          near_.pairs.begin() + near_.pair_begin[static_cast<size_t>(t) + 1]};
 }
 
 template <class ElementSum>
 Eigen::Vector3d LayerPotentials::sum_far_elements(int t, ElementSum&& element_sum) const {
   // The near pairs of target t are sorted by element: skip those, sum the regular rule elsewhere.
   Eigen::Vector3d acc = Eigen::Vector3d::Zero();
-  int k = pair_begin_[static_cast<size_t>(t)];
-  const int kend = pair_begin_[static_cast<size_t>(t) + 1];
+  int k = near_.pair_begin[static_cast<size_t>(t)];
+  const int kend = near_.pair_begin[static_cast<size_t>(t) + 1];
   for (int e = 0; e < n_elements_; ++e) {
-    if (k < kend && pairs_[static_cast<size_t>(k)].element == e) {
+    if (k < kend && near_.pairs[static_cast<size_t>(k)].element == e) {
       ++k;
       continue;
     }
@@ -317,7 +315,7 @@ Eigen::Matrix3Xd LayerPotentials::single_layer(const Eigen::Matrix3Xd& f) const 
   const RowMatrix gq = to_rows(tables_->regular().values(f) * wq_.asDiagonal());
   const int nn = tables_->mesh().nodes_per_element(), n = static_cast<int>(x_->cols());
   const Eigen::Index len = max_rule();
-  Eigen::Matrix3Xd near(3, static_cast<Eigen::Index>(pairs_.size()));  // Duffy part of each pair
+  Eigen::Matrix3Xd near(3, static_cast<Eigen::Index>(near_.pairs.size()));  // Duffy part of each pair
   const Eigen::MatrixXd f_t = transpose_nodes(f, tables_->mesh().n_b());
 #pragma omp parallel
   {
@@ -347,7 +345,7 @@ Eigen::Matrix3Xd LayerPotentials::single_layer(const Eigen::Matrix3Xd& f) const 
 #pragma omp parallel for schedule(static)
   for (int t = 0; t < n; ++t) {
     Eigen::Vector3d acc = far_stokeslet(t, gq);
-    for (int k = pair_begin_[static_cast<size_t>(t)]; k < pair_begin_[static_cast<size_t>(t) + 1]; ++k) acc += near.col(k);
+    for (int k = near_.pair_begin[static_cast<size_t>(t)]; k < near_.pair_begin[static_cast<size_t>(t) + 1]; ++k) acc += near.col(k);
     out.col(t) = acc;
   }
   return out;
@@ -358,7 +356,7 @@ Eigen::Matrix3Xd LayerPotentials::double_layer(const Eigen::Matrix3Xd& u) const 
   const RowMatrix uq = to_rows(tables_->regular().values(u));
   const int nn = tables_->mesh().nodes_per_element(), n = static_cast<int>(x_->cols());
   const Eigen::Index len = max_rule(), nd = xd_.cols();
-  Eigen::Matrix3Xd near(3, static_cast<Eigen::Index>(pairs_.size()));
+  Eigen::Matrix3Xd near(3, static_cast<Eigen::Index>(near_.pairs.size()));
   const Eigen::MatrixXd u_t = transpose_nodes(u, tables_->mesh().n_b());
 #pragma omp parallel
   {
@@ -384,7 +382,7 @@ Eigen::Matrix3Xd LayerPotentials::double_layer(const Eigen::Matrix3Xd& u) const 
   for (int t = 0; t < n; ++t) {
     const Eigen::Vector3d u0 = u.col(t);
     Eigen::Vector3d acc = far_stresslet(t, uq, u0);
-    for (int k = pair_begin_[static_cast<size_t>(t)]; k < pair_begin_[static_cast<size_t>(t) + 1]; ++k) acc += near.col(k);
+    for (int k = near_.pair_begin[static_cast<size_t>(t)]; k < near_.pair_begin[static_cast<size_t>(t) + 1]; ++k) acc += near.col(k);
     // PV∮ u·T·n dS = ∮ (u - u0)·T·n dS + u0 · PV∮ T·n dS, PV∮ T·n dS = -4π I [Pozrikidis1992 eq. 2.3.19]
     out.col(t) = acc - 4.0 * std::numbers::pi * u0;
   }

@@ -105,7 +105,7 @@ class LayerPotentials {
   /// The Duffy pairs of target t (diagnostics and tests).
   std::vector<NearPair> near_pairs(int t) const;
   /// The near field in use.
-  NearField near_field() const { return {pair_begin_, pairs_}; }
+  const NearField& near_field() const { return near_; }
   /// Surface area by the regular rule.
   double area() const { return wq_.sum(); }
   /// The flux ∮ u·n dS of a nodal field u [3, N], by the regular rule.
@@ -134,10 +134,7 @@ class LayerPotentials {
   RowMatrix xq_, mq_;   // regular points: position and n dS, [3, N_E M^2]
   Eigen::VectorXd wq_;  // regular dS, [N_E M^2]
   RowMatrix xd_;  // if stored: Duffy points' x (rows 0-2), n dS (3-5), dS (6), [7, N_E R]
-  Eigen::Matrix3Xd centroid_;  // element centroids, [3, N_E]
-  Eigen::VectorXd radius_, size_;  // max node distance from centroid; sqrt(area), [N_E]
-  std::vector<int> pair_begin_;    // [N + 1]
-  std::vector<NearPair> pairs_;    // sorted by element within a target
+  NearField near_;  // the Duffy pairs of every target
   // Instances (centre c, element e), index c N_E + e: the pairs that use each, [N_E N_B^2 + 1]
   std::vector<int> inst_begin_, inst_pairs_, pair_target_;
 };

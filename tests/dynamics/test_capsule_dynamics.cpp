@@ -38,13 +38,19 @@ dynamics::RunOutcome run(const std::string& text, const fs::path& out) {
   return sim.run(opt);
 }
 
+/// run() into a temporary results file that is removed afterwards (only the outcome is kept).
+dynamics::RunOutcome run_discarding(const std::string& text, const std::string& stem) {
+  const fs::path out = temp_file(stem);
+  dynamics::RunOutcome r = run(text, out);
+  fs::remove(out);
+  return r;
+}
+
 }  // namespace
 
 // A sphere at rest in its reference shape carries no load: it must stay put to round-off.
 TEST(QuiescentCapsule, UnloadedSphereStaysPutToRoundOff) {
-  const fs::path out = temp_file("quiescent0");
-  const dynamics::RunOutcome r = run(scene_text("quiescent", 1.0, 1.0, 0.02, 1e-3, 6, 6), out);
-  fs::remove(out);
+  const dynamics::RunOutcome r = run_discarding(scene_text("quiescent", 1.0, 1.0, 0.02, 1e-3, 6, 6), "quiescent0");
   ASSERT_EQ(r.status, "complete") << r.failure;
   EXPECT_EQ(r.steps, 20);
   EXPECT_LT(std::abs(r.final.L - r.initial.L), 1e-14);
@@ -57,9 +63,7 @@ TEST(QuiescentCapsule, UnloadedSphereStaysPutToRoundOff) {
 TEST(QuiescentCapsule, PrestressedSphereStaysPut) {
   std::string text = scene_text("quiescent", 1.0, 1.0, 0.02, 1e-3, 6, 8);
   text.replace(text.find("[mesh]"), 6, "[prestress]\nmode = \"fixed\"\nalpha = 0.05\n[mesh]");
-  const fs::path out = temp_file("quiescent");
-  const dynamics::RunOutcome r = run(text, out);
-  fs::remove(out);
+  const dynamics::RunOutcome r = run_discarding(text, "quiescent");
   ASSERT_EQ(r.status, "complete") << r.failure;
   EXPECT_LT(std::abs(r.final.L - r.initial.L), 1e-7);
   EXPECT_LT(std::abs(r.final.S - r.initial.S), 1e-7);
@@ -72,9 +76,7 @@ TEST(QuiescentCapsule, PrestressedSphereStaysPut) {
 TEST(InitialDeformationRate, MatchesEshelbyForThreeViscosityRatios) {
   for (double lambda : {0.1, 1.0, 5.0}) {
     const double t = 0.01;
-    const fs::path out = temp_file("rate");
-    const dynamics::RunOutcome r = run(scene_text("shear", lambda, 1.0, t, 2e-3, 6, 6), out);
-    fs::remove(out);
+    const dynamics::RunOutcome r = run_discarding(scene_text("shear", lambda, 1.0, t, 2e-3, 6, 6), "rate");
     ASSERT_EQ(r.status, "complete") << r.failure;
     const double expected = 5.0 / (2.0 * (2.0 * lambda + 3.0));
     // D(t) = rate t + O(t^2/Ca): at t = 0.01, Ca = 1 the relative deviation is ~1e-2.
@@ -135,11 +137,8 @@ TEST(CapsuleRun, RepeatedRunIsBitwiseIdentical) {
 TEST(VolumeCorrection, HoldsTheVolumeThatTheDiscreteFluxWouldDrift) {
   std::string text = scene_text("shear", 0.1, 0.5, 0.2, 2e-3, 6, 6);
   text.replace(text.find("shape = \"sphere\""), 16, "shape = \"ellipsoid\"\naxes = [1.3, 1.0, 0.7]");
-  const fs::path out = temp_file("volume");
-  const dynamics::RunOutcome off = run(text, out);
-  fs::remove(out);
-  const dynamics::RunOutcome on = run(text + "[solver]\nvolume_correction = true\n", out);
-  fs::remove(out);
+  const dynamics::RunOutcome off = run_discarding(text, "volume");
+  const dynamics::RunOutcome on = run_discarding(text + "[solver]\nvolume_correction = true\n", "volume");
   ASSERT_EQ(off.status, "complete") << off.failure;
   ASSERT_EQ(on.status, "complete") << on.failure;
   EXPECT_GT(std::abs(off.final.volume_error), 1e-6);  // the discretisation's own flux error
@@ -157,11 +156,8 @@ TEST(QuiescentErythrocyte, StaysPutExceptForTheHingeRelaxation) {
       "[cell]\nshape = \"biconcave\"\n[flow]\ntype = \"quiescent\"\n[mesh]\nelements = 10\npoints = 4\n"
       "[time]\nt_end = 0.1\nscheme = \"rk4\"\ndt = 0.01\n"
       "[output]\nframe_interval = 100.0\ncheckpoint_interval = 100.0\n";
-  const fs::path out = temp_file("rest_rbc");
-  const dynamics::RunOutcome off = run(base + "[solver]\nhinge_penalty = 0.0\n", out);
-  fs::remove(out);
-  const dynamics::RunOutcome on = run(base, out);
-  fs::remove(out);
+  const dynamics::RunOutcome off = run_discarding(base + "[solver]\nhinge_penalty = 0.0\n", "rest_rbc");
+  const dynamics::RunOutcome on = run_discarding(base, "rest_rbc");
   ASSERT_EQ(off.status, "complete") << off.failure;
   ASSERT_EQ(on.status, "complete") << on.failure;
   EXPECT_LT(std::abs(off.final.L - off.initial.L), 1e-13);
