@@ -82,6 +82,12 @@ std::string protocol_section(const CurveFile& curve) {
          element("pre", escape(p.text), "class=\"protocol\"") + "\n";
 }
 
+/// "C = 1" (Skalak) or "psi = 0.3" (Mooney-Rivlin) from a resolved scene.
+std::string law_parameter_text(const Json& r) {
+  const char* key = r["cell"].contains("psi") ? "psi" : "C";
+  return std::string(key) + " = " + number(r["cell"][key].get<double>());
+}
+
 std::string assumptions(const ReportInputs& in) {
   const Json& r = in.resolved;
   const instrument::ProtocolConfig& p = in.curve.protocol;
@@ -90,7 +96,7 @@ std::string assumptions(const ReportInputs& in) {
   return element("p",
       "The model is one erythrocyte in unbounded simple shear at zero Reynolds number (Stokes flow): no walls, "
       "no neighbouring cells. Its membrane is hyperelastic, the " + escape(r["cell"]["law"].get<std::string>()) +
-      " law with C = " + number(r["cell"]["C"].get<double>()) + ", with <b>no membrane viscosity</b> and "
+      " law with " + law_parameter_text(r) + ", with <b>no membrane viscosity</b> and "
       "<b>no bending stiffness</b>: it resists only in-plane shear and area change. (The penalty k = " +
       number(r["solver"]["hinge_penalty"].get<double>()) + " G_s l on normal jumps across element edges keeps "
       "the discretised membrane from folding along them; it vanishes on a smooth surface and is not a bending "
@@ -110,7 +116,7 @@ std::string assumptions(const ReportInputs& in) {
 std::string model_section(const ReportInputs& in) {
   const Json& r = in.resolved;
   const std::vector<std::vector<std::string>> rows{
-      {"membrane law", escape(r["cell"]["law"].get<std::string>()) + ", C = " + number(r["cell"]["C"].get<double>())},
+      {"membrane law", escape(r["cell"]["law"].get<std::string>()) + ", " + law_parameter_text(r)},
       {"length unit l of Ca", escape(r["cell"]["length_unit"].get<std::string>())},
       {"prestress", escape(r["prestress"]["mode"].get<std::string>()) + ", area control " +
                         escape(r["prestress"]["controller"].get<std::string>())},

@@ -111,8 +111,14 @@ CellConfig read_cell(io::TableReader r) {
   c.shape = r.choice<geometry::ShapeKind>("shape", c.shape, geometry::shape_kind_from_name);
   c.law = r.choice<LawKind>("law", c.law, law_kind_from_name);
   if (c.law == LawKind::mooney_rivlin) {
-    c.C = r.number("C", 1.0, 0.0, 1.0);  // Psi in [0, 1]
+    if (r.has("C"))
+      r.fail("C", r.value_text("C"),
+             "law = \"mooney_rivlin\" takes its parameter as psi (in [0, 1]): use psi instead of C");
+    c.psi = r.number("psi", c.psi, 0.0, 1.0);
   } else {
+    if (r.has("psi"))
+      r.fail("psi", r.value_text("psi"),
+             "psi is the parameter of law = \"mooney_rivlin\"; law = \"" + to_string(c.law) + "\" takes C");
     c.C = r.positive("C", c.C, 1e6);
   }
   c.tilt_deg = r.number("tilt_deg", c.tilt_deg, -90.0, 90.0);
@@ -265,9 +271,10 @@ SceneConfig load_scene(const std::string& path) {
 nlohmann::json to_json(const SceneConfig& s) {
   using nlohmann::json;
   json j;
+  const char* c_key = s.cell.law == LawKind::mooney_rivlin ? "psi" : "C";
   j["cell"] = {{"shape", geometry::to_string(s.cell.shape)},
                {"law", to_string(s.cell.law)},
-               {"C", s.cell.C},
+               {c_key, law_parameter(s.cell)},
                {"tilt_deg", s.cell.tilt_deg},
                {"roll_deg", s.cell.roll_deg},
                {"axes", s.cell.axes},
@@ -300,6 +307,10 @@ nlohmann::json to_json(const SceneConfig& s) {
                  {"checkpoint_interval", s.output.checkpoint_interval}};
   j["monitor"] = {{"volume_drift", s.monitor.volume_drift}, {"area_drift", s.monitor.area_drift}};
   return j;
+}
+
+double law_parameter(const CellConfig& cell) {
+  return cell.law == LawKind::mooney_rivlin ? cell.psi : cell.C;
 }
 
 geometry::ReferenceShape reference_shape(const CellConfig& cell) {

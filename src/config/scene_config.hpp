@@ -24,7 +24,8 @@ std::string to_string(FlowKind k);
 struct CellConfig {
   geometry::ShapeKind shape = geometry::ShapeKind::biconcave;
   LawKind law = LawKind::skalak;
-  double C = 1.0;                               // Skalak K/G_s, or Mooney-Rivlin Psi
+  double C = 1.0;                               // Skalak K/G_s ([cell] C; unused by the other laws)
+  double psi = 1.0;                             // Mooney-Rivlin Psi in [0, 1] ([cell] psi; 1: neo-Hookean)
   double tilt_deg = 20.0;                       // initial inclination in the shear plane
   /// Rotation about the flow axis x after the tilt, out of the shear plane: a seed for the
   /// symmetry-breaking motions (rolling, kayaking) that the symmetric solve excludes. It breaks
@@ -168,6 +169,10 @@ struct SceneConfig {
   OutputConfig output;
   MonitorConfig monitor;
 };
+
+/// The single parameter of the cell's membrane law (mechanics::MembraneLaw): psi for
+/// Mooney-Rivlin, C otherwise (ignored by neo-Hookean).
+double law_parameter(const CellConfig& cell);
 
 /// Reads and validates a scene; throws InputError (file, key, value) on any fault.
 SceneConfig load_scene(const std::string& path);

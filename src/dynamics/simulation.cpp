@@ -23,7 +23,7 @@ namespace {
 constexpr double kSymmetricViscosityRatio = 2.0;
 
 ModelParameters model_parameters(const config::SceneConfig& s, stokes::Symmetry symmetry) {
-  ModelParameters p{mechanics::MembraneLaw(s.cell.law, s.cell.C), s.flow.viscosity_ratio,
+  ModelParameters p{mechanics::MembraneLaw(s.cell.law, config::law_parameter(s.cell)), s.flow.viscosity_ratio,
                     flow_gradient(s.flow.type),
                     s.flow.ca_schedule.empty() ? CaSchedule(s.flow.capillary_number)
                                                : CaSchedule(s.flow.ca_schedule),

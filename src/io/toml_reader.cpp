@@ -29,6 +29,11 @@ bool TableReader::has(const std::string& key) const {
   return table_ && table_->contains(key);
 }
 
+std::string TableReader::value_text(const std::string& key) const {
+  const toml::node* node = table_ ? table_->get(key) : nullptr;
+  return node ? toml_value_text(*node) : "";
+}
+
 std::vector<const toml::table*> TableReader::tables(const std::string& key) {
   std::vector<const toml::table*> out;
   const toml::node* node = find(key);

@@ -35,6 +35,8 @@ class TableReader {
   /// Sub-table `key`, or null if absent; an error if present but not a table.
   const toml::table* subtable(const std::string& key);
   bool has(const std::string& key) const;
+  /// The TOML text of `key`'s value (for messages), or "" if absent.
+  std::string value_text(const std::string& key) const;
   /// An array of tables ([[key]] blocks); empty if absent; an error if any entry is not a table.
   std::vector<const toml::table*> tables(const std::string& key);
 

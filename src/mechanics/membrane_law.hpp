@@ -20,7 +20,7 @@ PrincipalTensions skalak_tensions(double l1, double l2, double C);
 PrincipalTensions mooney_rivlin_tensions(double l1, double l2, double psi);
 
 /// One membrane law: its kind and its single parameter (Skalak C, Mooney-Rivlin Psi; ignored
-/// for neo-Hookean), as in `[cell] law` and `C` of the scene file.
+/// for neo-Hookean), as in `[cell] law` and `C` or `psi` of the scene file.
 class MembraneLaw {
  public:
   MembraneLaw(config::LawKind kind, double parameter);  // throws std::invalid_argument

@@ -122,6 +122,7 @@ TEST_F(SimulateCli, BadScenesExitWithCodeTwoNamingTheKey) {
       {"\"biconcave\"", "\"cube\"", "[cell] shape"},
       {"elements = 10", "elements = 7", "[mesh] elements"},
       {"points = 12", "points = 17", "[mesh] points"},  // above stokes::kMaxPoints: not an internal error
+      {"law = \"skalak\"", "law = \"mooney_rivlin\"", "[cell] C = 1.0"},  // Mooney-Rivlin takes psi
   };
   for (const Bad& b : cases) {
     std::string text = kScene;

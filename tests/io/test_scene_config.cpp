@@ -111,3 +111,39 @@ TEST(SceneConfig, SyntaxErrorNamesLine) {
   const InputError e = error_of("[cell]\nshape = \n");
   EXPECT_NE(e.key().find("line 2"), std::string::npos);
 }
+
+// Mooney-Rivlin has its own parameter key, psi in [0, 1]; Skalak keeps C.
+TEST(SceneConfig, MooneyRivlinReadsPsi) {
+  const config::SceneConfig s =
+      config::parse_scene(replace(replace(kGood, "\"skalak\"", "\"mooney_rivlin\""), "C = 1.0", "psi = 0.3"), "mr.toml");
+  EXPECT_EQ(s.cell.law, config::LawKind::mooney_rivlin);
+  EXPECT_EQ(s.cell.psi, 0.3);
+  EXPECT_EQ(config::law_parameter(s.cell), 0.3);
+  EXPECT_EQ(config::to_json(s)["cell"]["psi"].get<double>(), 0.3);
+  EXPECT_FALSE(config::to_json(s)["cell"].contains("C"));
+  const config::SceneConfig d = config::parse_scene("[cell]\nlaw = \"mooney_rivlin\"\n", "mr.toml");
+  EXPECT_EQ(config::law_parameter(d.cell), 1.0);  // neo-Hookean, as before
+  const config::SceneConfig k = config::parse_scene(replace(kGood, "C = 1.0", "C = 2.5"), "sk.toml");
+  EXPECT_EQ(config::law_parameter(k.cell), 2.5);
+  EXPECT_EQ(config::to_json(k)["cell"]["C"].get<double>(), 2.5);
+}
+
+TEST(SceneConfig, MooneyRivlinWithCIsRejectedNamingPsi) {
+  const InputError e = error_of(replace(replace(kGood, "\"skalak\"", "\"mooney_rivlin\""), "C = 1.0", "C = 0.5"));
+  EXPECT_EQ(e.file(), "bad.toml");
+  EXPECT_EQ(e.key(), "[cell] C");
+  EXPECT_EQ(e.value(), "0.5");
+  EXPECT_NE(std::string(e.what()).find("use psi"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("bad.toml"), std::string::npos) << e.what();
+  // psi belongs to Mooney-Rivlin only.
+  EXPECT_EQ(error_of(replace(kGood, "C = 1.0", "psi = 0.5")).key(), "[cell] psi");
+}
+
+TEST(SceneConfig, MooneyRivlinPsiOutsideUnitIntervalIsRejected) {
+  const std::string mr = replace(kGood, "\"skalak\"", "\"mooney_rivlin\"");
+  for (const char* bad : {"psi = 1.5", "psi = -0.1"}) {
+    const InputError e = error_of(replace(mr, "C = 1.0", bad));
+    EXPECT_EQ(e.key(), "[cell] psi");
+    EXPECT_NE(std::string(e.what()).find("out of range [0, 1]"), std::string::npos) << e.what();
+  }
+}
