@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "instrument/rheoscope.hpp"
@@ -9,16 +10,6 @@
 #include "io/toml_reader.hpp"
 
 namespace vekta::instrument {
-
-InstrumentKind instrument_kind_from_name(const std::string& name) {
-  if (name == "ektacytometer") return InstrumentKind::ektacytometer;
-  if (name == "rheoscope") return InstrumentKind::rheoscope;
-  throw std::invalid_argument("expected \"ektacytometer\" or \"rheoscope\"");
-}
-
-std::string to_string(InstrumentKind k) {
-  return k == InstrumentKind::ektacytometer ? "ektacytometer" : "rheoscope";
-}
 
 namespace {
 
@@ -42,11 +33,9 @@ std::vector<CellGeometry> read_geometries(const toml::node& node, const std::str
   for (const toml::node* el : items) {
     const auto* s = el->as_string();
     if (!s) bad("expected \"normal\", \"swollen\" or a list of them");
-    try {
-      out.push_back(cell_geometry_from_name(s->get()));
-    } catch (const std::invalid_argument& e) {
-      bad(e.what());
-    }
+    const std::optional<CellGeometry> g = names::find(kCellGeometryNames, s->get());
+    if (!g) bad("expected " + names::allowed(kCellGeometryNames));
+    out.push_back(*g);
   }
   for (const CellGeometry g : out)
     if (std::count(out.begin(), out.end(), g) > 1) bad("a geometry is listed twice");
@@ -137,8 +126,7 @@ RheoscopeConfig read_rheoscope(io::TableReader r, const ProtocolCellConfig& cell
 
 ModelConfig read_model(io::TableReader r) {
   ModelConfig m;
-  m.length_unit = r.choice<units::ErythrocyteLength>("length_unit", m.length_unit,
-                                                     units::erythrocyte_length_from_name);
+  m.length_unit = r.choice("length_unit", m.length_unit, units::kErythrocyteLengthNames);
   r.finish();
   return m;
 }
@@ -152,7 +140,7 @@ ProtocolOutputConfig read_output(io::TableReader r) {
 
 void read_protocol_table(io::TableReader r, ProtocolConfig& p) {
   p.name = r.string("name", std::filesystem::path(p.source_path).stem().string());
-  p.instrument = r.choice<InstrumentKind>("instrument", p.instrument, instrument_kind_from_name);
+  p.instrument = r.choice("instrument", p.instrument, kInstrumentNames);
   r.finish();
 }
 

@@ -11,8 +11,9 @@
 namespace vekta::instrument {
 
 enum class InstrumentKind { ektacytometer, rheoscope };
-InstrumentKind instrument_kind_from_name(const std::string& name);  // throws invalid_argument
-std::string to_string(InstrumentKind k);
+inline constexpr auto kInstrumentNames = names::table<InstrumentKind>(
+    {{InstrumentKind::ektacytometer, "ektacytometer"}, {InstrumentKind::rheoscope, "rheoscope"}});
+inline std::string to_string(InstrumentKind k) { return std::string(names::name_of(kInstrumentNames, k)); }
 
 struct MediumConfig {
   double viscosity_mPa_s = 30.0;  // PVP medium at 37 °C, about 30 mPa·s (an assumption)

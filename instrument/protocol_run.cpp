@@ -44,7 +44,7 @@ std::string case_scene(const Case& c, const ProtocolConfig& p, Resolution r, dou
   os.precision(17);
   os << "# protocol " << p.name << ", case " << c.index << ": " << c.shear_stress_Pa
      << " Pa, G_s = " << c.G_s_uN_per_m << " uN/m\n"
-     << "[cell]\nshape = \"" << (c.geometry == CellGeometry::normal ? "biconcave" : "biconcave_swollen")
+     << "[cell]\nshape = \"" << geometry::to_string(shape_kind(c.geometry))
      << "\"\nlaw = \"skalak\"\nC = 1.0\ntilt_deg = 20.0\nlength_unit = \""
      << units::to_string(p.model.length_unit) << "\"\n"
      << "[flow]\ntype = \"shear\"\ncapillary_number = " << c.capillary_number
@@ -347,7 +347,7 @@ CaseResult result_from_json(const nlohmann::json& j, const Case& c) {
   r.failure = j.at("failure").get<std::string>();
   const nlohmann::json& st = j.at("steady");
   for (const analysis::SteadyField& f : analysis::kSteadyFields) r.steady.*f.member = st.at(f.name).get<double>();
-  r.steady.regime = st.at("regime").get<std::string>();
+  r.steady.regime = names::value_of(analysis::kRegimeNames, st.at("regime").get<std::string>(), j.at("run_file").get<std::string>(), "regime");
   r.steady.periods = st.at("periods").get<int>();
   r.steady.converged = st.at("converged").get<bool>();
   r.EI_diffraction = j.at("EI_diffraction").get<double>();

@@ -5,13 +5,6 @@
 
 namespace vekta::instrument {
 
-CellGeometry cell_geometry_from_name(const std::string& name) {
-  if (name == "normal") return CellGeometry::normal;
-  if (name == "swollen") return CellGeometry::swollen;
-  throw std::invalid_argument("expected \"normal\" or \"swollen\"");
-}
-
-std::string to_string(CellGeometry g) { return g == CellGeometry::normal ? "normal" : "swollen"; }
 
 geometry::EvansFung evans_fung(CellGeometry g) {
   return g == CellGeometry::normal ? geometry::EvansFung::normal()

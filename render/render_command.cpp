@@ -91,24 +91,11 @@ std::vector<int> select_frames(const RunFile& run, const RenderOptions& opt, Vie
 
 ViewSettings settings_from(const RenderOptions& opt) {
   ViewSettings s;
-  try {
-    s.view = view_from_name(opt.view);
-  } catch (const std::invalid_argument&) {
-    throw bad_option("--view", opt.view, "unknown view; use 3d, xy, xz, montage or diffraction");
-  }
-  try {
-    s.tile_view = view_from_name(opt.tile_view);
-  } catch (const std::invalid_argument&) {
-    s.tile_view = View::montage;  // rejected below
-  }
+  s.view = names::value_of(kViewNames, opt.view, "command line", "--view");
+  s.tile_view = names::find(kViewNames, opt.tile_view).value_or(View::montage);  // montage: rejected below
   if (s.tile_view != View::three_d && s.tile_view != View::xy && s.tile_view != View::xz)
     throw bad_option("--tile-view", opt.tile_view, "use 3d, xy or xz");
-  try {
-    s.color = color_field_from_name(opt.color);
-  } catch (const std::invalid_argument&) {
-    throw bad_option("--color", opt.color,
-                     "unknown field; use none, tension_max, tension_min, area_dilation or prestress");
-  }
+  s.color = names::value_of(kColorFieldNames, opt.color, "command line", "--color");
   std::tie(s.width, s.height) = parse_size(opt.size);
   s.supersample = std::max(s.width, s.height) <= 4096 ? 2 : 1;
   if (!(std::abs(opt.elevation_deg) < 89.0)) throw bad_option("--elevation", std::to_string(opt.elevation_deg), "must lie in (-89, 89)");

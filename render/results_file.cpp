@@ -13,24 +13,6 @@
 
 namespace vekta::render {
 
-ColorField color_field_from_name(const std::string& name) {
-  for (ColorField f : {ColorField::none, ColorField::tension_max, ColorField::tension_min,
-                       ColorField::area_dilation, ColorField::prestress})
-    if (to_string(f) == name) return f;
-  throw std::invalid_argument("unknown colour field " + name);
-}
-
-std::string to_string(ColorField f) {
-  switch (f) {
-    case ColorField::none: return "none";
-    case ColorField::tension_max: return "tension_max";
-    case ColorField::tension_min: return "tension_min";
-    case ColorField::area_dilation: return "area_dilation";
-    case ColorField::prestress: return "prestress";
-  }
-  return "none";
-}
-
 namespace {
 
 std::unique_ptr<io::H5File> open(const std::string& path) {

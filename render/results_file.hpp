@@ -5,12 +5,18 @@
 #include <string>
 #include <vector>
 
+#include "core/names.hpp"
+
 namespace vekta::render {
 
 /// The surface fields a picture can be coloured by (docs/results-format.md: /frames/<name>, per node).
 enum class ColorField { none, tension_max, tension_min, area_dilation, prestress };
-ColorField color_field_from_name(const std::string& name);  // throws std::invalid_argument
-std::string to_string(ColorField f);
+inline constexpr auto kColorFieldNames = names::table<ColorField>({{ColorField::none, "none"},
+                                                                   {ColorField::tension_max, "tension_max"},
+                                                                   {ColorField::tension_min, "tension_min"},
+                                                                   {ColorField::area_dilation, "area_dilation"},
+                                                                   {ColorField::prestress, "prestress"}});
+inline std::string to_string(ColorField f) { return std::string(names::name_of(kColorFieldNames, f)); }
 
 class RunFile {
  public:

@@ -14,23 +14,6 @@
 
 namespace vekta::render {
 
-View view_from_name(const std::string& name) {
-  for (View v : {View::three_d, View::xy, View::xz, View::montage, View::diffraction})
-    if (to_string(v) == name) return v;
-  throw std::invalid_argument("unknown view " + name);
-}
-
-std::string to_string(View v) {
-  switch (v) {
-    case View::three_d: return "3d";
-    case View::xy: return "xy";
-    case View::xz: return "xz";
-    case View::montage: return "montage";
-    case View::diffraction: return "diffraction";
-  }
-  return "3d";
-}
-
 Framing framing_of(const std::vector<TriangleMesh>& surfaces) {
   Framing fr{bounds(surfaces.at(0).position), 0.0};
   for (const TriangleMesh& s : surfaces) fr.box.include(bounds(s.position));

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/names.hpp"
 #include "render/camera.hpp"
 #include "render/image.hpp"
 #include "render/results_file.hpp"
@@ -12,8 +13,12 @@
 namespace vekta::render {
 
 enum class View { three_d, xy, xz, montage, diffraction };
-View view_from_name(const std::string& name);  // "3d", "xy", ...; throws std::invalid_argument
-std::string to_string(View v);
+inline constexpr auto kViewNames = names::table<View>({{View::three_d, "3d"},
+                                                       {View::xy, "xy"},
+                                                       {View::xz, "xz"},
+                                                       {View::montage, "montage"},
+                                                       {View::diffraction, "diffraction"}});
+inline std::string to_string(View v) { return std::string(names::name_of(kViewNames, v)); }
 
 struct ViewSettings {
   View view = View::three_d;

@@ -165,7 +165,7 @@ SteadyState analyse_steady_state(const ShapeSeries& s, double tolerance, SteadyT
   if (s.t.size() < 5) return r;
   const std::vector<double> wraps = wrap_times(s.t, s.phi_deg);
   if (wraps.size() >= 3) {  // tumbling: average over whole half turns
-    r.regime = "tumbling";
+    r.regime = Regime::tumbling;
     const size_t n = wraps.size();
     r.period = wraps[n - 1] - wraps[n - 2];
     r.periods = static_cast<int>(n - 1);
@@ -180,7 +180,7 @@ SteadyState analyse_steady_state(const ShapeSeries& s, double tolerance, SteadyT
   if (t_end - s.t.front() >= 2.0 * flat_window) {
     const WindowStats w = window_stats(s.t, s.L, t_end - flat_window, t_end);
     if (w.max - w.min < flat_amplitude) {
-      r.regime = "steady";
+      r.regime = Regime::steady;
       fill_window_means(s, t_end - flat_window, t_end, r);
       const double prev = time_average(s.t, s.D_xy, t_end - 2.0 * flat_window, t_end - flat_window);
       r.mean_change = std::abs(r.D_xy_mean - prev);
@@ -193,7 +193,7 @@ SteadyState analyse_steady_state(const ShapeSeries& s, double tolerance, SteadyT
   const size_t n = peaks.size();
   const bool tracked = s.marker_angle.size() == s.t.size();
   if (n < (test == SteadyTest::section ? 2u : 3u)) return r;  // not yet a whole period (two)
-  r.regime = "tank_treading";
+  r.regime = Regime::tank_treading;
   r.periods = static_cast<int>(n - 1);
   r.period = peaks[n - 1] - peaks[n - 2];
   fill_window_means(s, peaks[n - 2], peaks[n - 1], r);

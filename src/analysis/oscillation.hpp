@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "core/names.hpp"
+
 namespace vekta::analysis {
 
 /// Samples of one run, all the same length, t strictly increasing (nonuniform steps allowed).
@@ -23,9 +25,21 @@ enum class SteadyTest {
   /// Two successive whole-period means of D_xy agree, and so do the two periods: two periods.
   means,
 };
+inline constexpr auto kSteadyTestNames =
+    names::table<SteadyTest>({{SteadyTest::section, "section"}, {SteadyTest::means, "means"}});
+inline std::string to_string(SteadyTest t) { return std::string(names::name_of(kSteadyTestNames, t)); }
+
+/// What the shape does over the analysed window: not yet periodic, tank-treading (periodic in
+/// L), tumbling (Φ turns over) or steady (L flat, no oscillation).
+enum class Regime { transient, tank_treading, tumbling, steady };
+inline constexpr auto kRegimeNames = names::table<Regime>({{Regime::transient, "transient"},
+                                                           {Regime::tank_treading, "tank_treading"},
+                                                           {Regime::tumbling, "tumbling"},
+                                                           {Regime::steady, "steady"}});
+inline std::string to_string(Regime r) { return std::string(names::name_of(kRegimeNames, r)); }
 
 struct SteadyState {
-  std::string regime = "transient";  // "tank_treading", "tumbling", "steady" or "transient"
+  Regime regime = Regime::transient;
   bool converged = false;            // two successive whole-period means agree to tolerance
   double t_start = 0.0;              // start of the averaging window
   int periods = 0;                   // whole periods found

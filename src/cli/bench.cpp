@@ -8,6 +8,7 @@
 #include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -36,8 +37,11 @@ struct Setting {
   long measure_steps = 0;   // > 0: time this many RK4 steps only and extrapolate
   double extrapolate_to = 0.0;  // > 0: extrapolate to this time instead of t_end (a steady scene's answer)
   int singular_radial = 0, singular_angular = 0;  // Duffy rule ([solver]); 0: the scene's
-  // Levers of the solver and of the time stepping; empty: the scene's.
-  std::string symmetry, preconditioner, controller, steady_test;
+  // Levers of the solver and of the time stepping; absent: the scene's.
+  std::optional<config::SymmetryMode> symmetry;
+  std::optional<bool> preconditioner;  // lu
+  std::optional<config::AreaControl> controller;
+  std::optional<analysis::SteadyTest> steady_test;
   int fsal = -1;  // -1 the scene's, 0 off, 1 on
 };
 
@@ -54,7 +58,7 @@ Setting read_setting(io::TableReader r, const std::string& fallback_label, bool 
   if (s.elements != 6 && s.elements != 10 && s.elements != 14)
     r.fail("elements", std::to_string(s.elements), "expected 6, 10 or 14");
   s.points = r.integer("points", s.points, 4, stokes::kMaxPoints);
-  s.scheme = r.choice<config::TimeScheme>("scheme", s.scheme, config::time_scheme_from_name);
+  s.scheme = r.choice("scheme", s.scheme, config::kTimeSchemeNames);
   s.dt = r.positive("dt", s.dt, 1.0);
   s.tolerance = r.positive("tolerance", s.tolerance, 1e-2);
   if (allow_subset) {
@@ -70,19 +74,13 @@ Setting read_setting(io::TableReader r, const std::string& fallback_label, bool 
            "give both singular_radial and singular_angular, or neither");
   if (s.measure_steps > 0 && s.scheme != config::TimeScheme::rk4)
     r.fail("measure_steps", std::to_string(s.measure_steps), "only a fixed-step (rk4) setting can be extrapolated");
-  const auto lever = [&](const char* key, std::initializer_list<const char*> allowed) {
-    const std::string v = r.string(key, "");
-    if (!v.empty() && std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return v == a; })) {
-      std::string list;
-      for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-      r.fail(key, v, "expected one of " + list);
-    }
-    return v;
+  const auto lever = [&](const char* key, auto& out, const auto& table) {
+    if (r.has(key)) out = r.choice(key, table.entries[0].first, table);
   };
-  s.symmetry = lever("symmetry", {"auto", "none"});
-  s.preconditioner = lever("preconditioner", {"lu", "none"});
-  s.controller = lever("controller", {"constraint", "pid"});
-  s.steady_test = lever("steady_test", {"section", "means"});
+  lever("symmetry", s.symmetry, config::kSymmetryNames);
+  lever("preconditioner", s.preconditioner, config::kPreconditionerNames);
+  lever("controller", s.controller, config::kAreaControlNames);
+  lever("steady_test", s.steady_test, analysis::kSteadyTestNames);
   if (r.has("fsal")) s.fsal = r.boolean("fsal", true) ? 1 : 0;
   std::ostringstream label;
   label << "(" << s.elements << "," << s.points << ") " << config::to_string(s.scheme) << " ";
@@ -91,11 +89,11 @@ Setting read_setting(io::TableReader r, const std::string& fallback_label, bool 
   else
     label << "tol " << s.tolerance;
   if (s.singular_radial > 0) label << " Duffy " << s.singular_radial << "x" << s.singular_angular;
-  if (!s.symmetry.empty()) label << " symmetry " << s.symmetry;
-  if (!s.preconditioner.empty()) label << " preconditioner " << s.preconditioner;
-  if (!s.controller.empty()) label << " " << s.controller;
+  if (s.symmetry) label << " symmetry " << config::to_string(*s.symmetry);
+  if (s.preconditioner) label << " preconditioner " << names::name_of(config::kPreconditionerNames, *s.preconditioner);
+  if (s.controller) label << " " << config::to_string(*s.controller);
   if (s.fsal >= 0) label << (s.fsal ? " fsal" : " no-fsal");
-  if (!s.steady_test.empty()) label << " " << s.steady_test;
+  if (s.steady_test) label << " " << analysis::to_string(*s.steady_test);
   s.label = r.string("label", fallback_label.empty() ? label.str() : fallback_label);
   r.finish();
   return s;
@@ -156,12 +154,11 @@ Row run_setting(const BenchConfig& b, const Setting& s, const fs::path& dir, boo
     scene.solver.singular_radial = s.singular_radial;
     scene.solver.singular_angular = s.singular_angular;
   }
-  if (!s.symmetry.empty()) scene.solver.symmetry = config::symmetry_mode_from_name(s.symmetry);
-  if (!s.preconditioner.empty()) scene.solver.precondition = s.preconditioner == "lu";
-  if (!s.controller.empty()) scene.prestress.controller = config::area_control_from_name(s.controller);
+  if (s.symmetry) scene.solver.symmetry = *s.symmetry;
+  if (s.preconditioner) scene.solver.precondition = *s.preconditioner;
+  if (s.controller) scene.prestress.controller = *s.controller;
   if (s.fsal >= 0) scene.time.fsal = s.fsal == 1;
-  if (!s.steady_test.empty())
-    scene.time.steady_test = s.steady_test == "section" ? analysis::SteadyTest::section : analysis::SteadyTest::means;
+  if (s.steady_test) scene.time.steady_test = *s.steady_test;
   Row row;
   row.setting = s;
   const double t_end = scene.time.t_end;
@@ -180,7 +177,7 @@ Row run_setting(const BenchConfig& b, const Setting& s, const fs::path& dir, boo
        << ", dt = " << s.dt << ", tolerance = " << s.tolerance << ", t_end = " << scene.time.t_end
        << "; [solver] singular_radial = " << scene.solver.singular_radial
        << ", singular_angular = " << scene.solver.singular_angular << ", symmetry = "
-       << config::to_string(scene.solver.symmetry) << ", preconditioner = " << (scene.solver.precondition ? "lu" : "none")
+       << config::to_string(scene.solver.symmetry) << ", preconditioner = " << names::name_of(config::kPreconditionerNames, scene.solver.precondition)
        << "; [prestress] controller = " << config::to_string(scene.prestress.controller) << "; [time] fsal = "
        << (scene.time.fsal ? "true" : "false") << "\n";
   scene.text = note.str();

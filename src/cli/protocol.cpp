@@ -74,7 +74,7 @@ int run_protocol_command(const ProtocolOptions& opt) {
                      {"D_xy_p95", r.steady.D_xy_p95},
                      {"period_s", r.steady.period * tu},
                      {"tank_treading_Hz", r.steady.tank_treading_frequency / (2.0 * 3.141592653589793 * tu)},
-                     {"regime", r.steady.regime},
+                     {"regime", analysis::to_string(r.steady.regime)},
                      {"converged", r.steady.converged},
                      {"status", r.status},
                      {"failure", r.failure},

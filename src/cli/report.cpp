@@ -6,6 +6,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "analysis/oscillation.hpp"
 #include "cli/case_images.hpp"
 #include "cli/curve_file.hpp"
 #include "cli/fit.hpp"
@@ -123,7 +124,7 @@ std::string model_section(const ReportInputs& in) {
       {"edge penalty k", number(r["solver"]["hinge_penalty"].get<double>()) + " G_s l"},
       {"time stepping", escape(r["time"]["scheme"].get<std::string>()) + ", tolerance " +
                             number(r["time"]["tolerance"].get<double>())},
-      {"steady state", (r["time"]["steady_test"].get<std::string>() == "section"
+      {"steady state", (names::find(analysis::kSteadyTestNames, r["time"]["steady_test"].get<std::string>()) == analysis::SteadyTest::section
                             ? "the shape (L, W, S, D_xy, Φ) at successive maxima of L repeats within "
                             : "two successive period means of D_xy within ") +
                            number(r["time"]["steady_tolerance"].get<double>()) + ", t ≤ " +

@@ -8,108 +8,12 @@
 
 namespace vekta::config {
 
-LawKind law_kind_from_name(const std::string& name) {
-  if (name == "skalak") return LawKind::skalak;
-  if (name == "neo_hookean") return LawKind::neo_hookean;
-  if (name == "mooney_rivlin") return LawKind::mooney_rivlin;
-  throw std::invalid_argument("expected one of skalak, neo_hookean, mooney_rivlin");
-}
-
-FlowKind flow_kind_from_name(const std::string& name) {
-  if (name == "shear") return FlowKind::shear;
-  if (name == "extensional") return FlowKind::extensional;
-  if (name == "quiescent") return FlowKind::quiescent;
-  throw std::invalid_argument("expected shear, extensional or quiescent");
-}
-
-std::string to_string(LawKind k) {
-  switch (k) {
-    case LawKind::skalak: return "skalak";
-    case LawKind::neo_hookean: return "neo_hookean";
-    case LawKind::mooney_rivlin: return "mooney_rivlin";
-  }
-  return "?";
-}
-
-std::string to_string(FlowKind k) {
-  switch (k) {
-    case FlowKind::shear: return "shear";
-    case FlowKind::extensional: return "extensional";
-    case FlowKind::quiescent: return "quiescent";
-  }
-  return "?";
-}
-
-PrestressMode prestress_mode_from_name(const std::string& name) {
-  if (name == "off") return PrestressMode::off;
-  if (name == "fixed") return PrestressMode::fixed;
-  if (name == "adaptive") return PrestressMode::adaptive;
-  throw std::invalid_argument("expected off, fixed or adaptive");
-}
-
-std::string to_string(PrestressMode m) {
-  switch (m) {
-    case PrestressMode::off: return "off";
-    case PrestressMode::fixed: return "fixed";
-    case PrestressMode::adaptive: return "adaptive";
-  }
-  return "?";
-}
-
-AreaControl area_control_from_name(const std::string& name) {
-  if (name == "constraint") return AreaControl::constraint;
-  if (name == "pid") return AreaControl::pid;
-  throw std::invalid_argument("expected constraint or pid");
-}
-
-std::string to_string(AreaControl c) { return c == AreaControl::constraint ? "constraint" : "pid"; }
-
-SymmetryMode symmetry_mode_from_name(const std::string& name) {
-  if (name == "auto") return SymmetryMode::automatic;
-  if (name == "none") return SymmetryMode::none;
-  throw std::invalid_argument("expected auto or none");
-}
-
-std::string to_string(SymmetryMode m) { return m == SymmetryMode::automatic ? "auto" : "none"; }
-
-namespace {
-bool precondition_from_name(const std::string& name) {
-  if (name == "lu") return true;
-  if (name == "none") return false;
-  throw std::invalid_argument("expected lu or none");
-}
-}  // namespace
-
-TimeScheme time_scheme_from_name(const std::string& name) {
-  if (name == "rk4") return TimeScheme::rk4;
-  if (name == "adaptive") return TimeScheme::adaptive;
-  if (name == "rkc") return TimeScheme::rkc;
-  throw std::invalid_argument("expected rk4, adaptive or rkc");
-}
-
-std::string to_string(TimeScheme s) {
-  switch (s) {
-    case TimeScheme::rk4: return "rk4";
-    case TimeScheme::adaptive: return "adaptive";
-    case TimeScheme::rkc: return "rkc";
-  }
-  return "?";
-}
-
-StopRule stop_rule_from_name(const std::string& name) {
-  if (name == "t_end") return StopRule::t_end;
-  if (name == "steady") return StopRule::steady;
-  throw std::invalid_argument("expected \"t_end\" or \"steady\"");
-}
-
-std::string to_string(StopRule r) { return r == StopRule::t_end ? "t_end" : "steady"; }
-
 namespace {
 
 CellConfig read_cell(io::TableReader r) {
   CellConfig c;
-  c.shape = r.choice<geometry::ShapeKind>("shape", c.shape, geometry::shape_kind_from_name);
-  c.law = r.choice<LawKind>("law", c.law, law_kind_from_name);
+  c.shape = r.choice("shape", c.shape, geometry::kShapeNames);
+  c.law = r.choice("law", c.law, kLawNames);
   if (c.law == LawKind::mooney_rivlin) {
     if (r.has("C"))
       r.fail("C", r.value_text("C"),
@@ -127,15 +31,14 @@ CellConfig read_cell(io::TableReader r) {
       r.numbers("axes", {c.axes[0], c.axes[1], c.axes[2]}, 1e-6, 1e6);
   if (axes.size() != 3) r.fail("axes", "", "expected three semi-axes [a, b, c]");
   c.axes = {axes[0], axes[1], axes[2]};
-  c.length_unit = r.choice<units::ErythrocyteLength>("length_unit", c.length_unit,
-                                                     units::erythrocyte_length_from_name);
+  c.length_unit = r.choice("length_unit", c.length_unit, units::kErythrocyteLengthNames);
   r.finish();
   return c;
 }
 
 FlowConfig read_flow(io::TableReader r) {
   FlowConfig f;
-  f.type = r.choice<FlowKind>("type", f.type, flow_kind_from_name);
+  f.type = r.choice("type", f.type, kFlowNames);
   f.capillary_number = r.number("capillary_number", f.capillary_number, 0.0, 1e4);
   f.viscosity_ratio = r.positive("viscosity_ratio", f.viscosity_ratio, 1e4);
   if (r.has("ca_schedule")) {
@@ -165,18 +68,14 @@ MeshConfig read_mesh(io::TableReader r) {
 TimeConfig read_time(io::TableReader r) {
   TimeConfig t;
   t.t_end = r.number("t_end", t.t_end, 0.0, 1e6);
-  t.scheme = r.choice<TimeScheme>("scheme", t.scheme, time_scheme_from_name);
+  t.scheme = r.choice("scheme", t.scheme, kTimeSchemeNames);
   t.dt = r.positive("dt", t.dt, 1.0);
   t.tolerance = r.positive("tolerance", t.tolerance, 1.0);
   t.stability = r.positive("stability", t.stability, 100.0);
-  t.until = r.choice<StopRule>("until", t.until, stop_rule_from_name);
+  t.until = r.choice("until", t.until, kStopRuleNames);
   t.steady_tolerance = r.positive("steady_tolerance", t.steady_tolerance, 1.0);
   t.fsal = r.boolean("fsal", t.fsal);
-  t.steady_test = r.choice<analysis::SteadyTest>("steady_test", t.steady_test, [](const std::string& n) {
-    if (n == "section") return analysis::SteadyTest::section;
-    if (n == "means") return analysis::SteadyTest::means;
-    throw std::invalid_argument("expected section or means");
-  });
+  t.steady_test = r.choice("steady_test", t.steady_test, analysis::kSteadyTestNames);
   r.finish();
   return t;
 }
@@ -184,9 +83,9 @@ TimeConfig read_time(io::TableReader r) {
 PrestressConfig read_prestress(io::TableReader r, geometry::ShapeKind shape) {
   PrestressConfig p;
   p.mode = geometry::is_erythrocyte(shape) ? PrestressMode::adaptive : PrestressMode::off;
-  p.mode = r.choice<PrestressMode>("mode", p.mode, prestress_mode_from_name);
+  p.mode = r.choice("mode", p.mode, kPrestressModeNames);
   p.alpha = r.number("alpha", p.alpha, -0.5, 1.0);
-  p.controller = r.choice<AreaControl>("controller", p.controller, area_control_from_name);
+  p.controller = r.choice("controller", p.controller, kAreaControlNames);
   p.relaxation_time = r.positive("relaxation_time", p.relaxation_time, 1e3);
   p.max_dt = r.number("max_dt", p.max_dt, 0.0, 1.0);
   p.max_dt_per_sqrt_ca = r.positive("max_dt_per_sqrt_ca", p.max_dt_per_sqrt_ca, 1.0);
@@ -201,8 +100,8 @@ SolverConfig read_solver(io::TableReader r, geometry::ShapeKind shape) {
     s.volume_correction = true;
   }
   s.gmres_tolerance = r.number("gmres_tolerance", s.gmres_tolerance, 1e-15, 1e-2);
-  s.symmetry = r.choice<SymmetryMode>("symmetry", s.symmetry, symmetry_mode_from_name);
-  s.precondition = r.choice<bool>("preconditioner", s.precondition, precondition_from_name);
+  s.symmetry = r.choice("symmetry", s.symmetry, kSymmetryNames);
+  s.precondition = r.choice("preconditioner", s.precondition, kPreconditionerNames);
   s.preconditioner_refresh = r.integer("preconditioner_refresh", s.preconditioner_refresh, 1, 1000);
   s.gmres_restart = r.integer("gmres_restart", s.gmres_restart, 5, 1000);
   s.gmres_max_iterations = r.integer("gmres_max_iterations", s.gmres_max_iterations, 10, 100000);
@@ -288,7 +187,7 @@ nlohmann::json to_json(const SceneConfig& s) {
                {"dt", s.time.dt},         {"tolerance", s.time.tolerance},
                {"stability", s.time.stability}, {"until", to_string(s.time.until)}, {"fsal", s.time.fsal},
                {"steady_tolerance", s.time.steady_tolerance},
-               {"steady_test", s.time.steady_test == analysis::SteadyTest::section ? "section" : "means"}};
+               {"steady_test", analysis::to_string(s.time.steady_test)}};
   j["prestress"] = {{"mode", to_string(s.prestress.mode)}, {"alpha", s.prestress.alpha},
                     {"controller", to_string(s.prestress.controller)},
                     {"relaxation_time", s.prestress.relaxation_time},
@@ -296,7 +195,7 @@ nlohmann::json to_json(const SceneConfig& s) {
                     {"max_dt_per_sqrt_ca", s.prestress.max_dt_per_sqrt_ca}};
   j["solver"] = {{"gmres_tolerance", s.solver.gmres_tolerance}, {"gmres_restart", s.solver.gmres_restart},
                  {"symmetry", to_string(s.solver.symmetry)},
-                 {"preconditioner", s.solver.precondition ? "lu" : "none"},
+                 {"preconditioner", std::string(names::name_of(kPreconditionerNames, s.solver.precondition))},
                  {"preconditioner_refresh", s.solver.preconditioner_refresh},
                  {"gmres_max_iterations", s.solver.gmres_max_iterations}, {"hinge_penalty", s.solver.hinge_penalty},
                  {"volume_correction", s.solver.volume_correction}, {"smoothing", s.solver.smoothing},

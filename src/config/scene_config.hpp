@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "analysis/oscillation.hpp"
+#include "core/names.hpp"
 #include "core/units.hpp"
 #include "geometry/reference_shape.hpp"
 #include "stokes/options.hpp"
@@ -16,10 +17,12 @@ namespace vekta::config {
 enum class LawKind { skalak, neo_hookean, mooney_rivlin };
 enum class FlowKind { shear, extensional, quiescent };
 
-LawKind law_kind_from_name(const std::string& name);
-FlowKind flow_kind_from_name(const std::string& name);
-std::string to_string(LawKind k);
-std::string to_string(FlowKind k);
+inline constexpr auto kLawNames = names::table<LawKind>(
+    {{LawKind::skalak, "skalak"}, {LawKind::neo_hookean, "neo_hookean"}, {LawKind::mooney_rivlin, "mooney_rivlin"}});
+inline constexpr auto kFlowNames = names::table<FlowKind>(
+    {{FlowKind::shear, "shear"}, {FlowKind::extensional, "extensional"}, {FlowKind::quiescent, "quiescent"}});
+inline std::string to_string(LawKind k) { return std::string(names::name_of(kLawNames, k)); }
+inline std::string to_string(FlowKind k) { return std::string(names::name_of(kFlowNames, k)); }
 
 struct CellConfig {
   geometry::ShapeKind shape = geometry::ShapeKind::biconcave;
@@ -49,16 +52,18 @@ struct FlowConfig {
 };
 
 enum class PrestressMode { off, fixed, adaptive };
-PrestressMode prestress_mode_from_name(const std::string& name);
-std::string to_string(PrestressMode m);
+inline constexpr auto kPrestressModeNames = names::table<PrestressMode>(
+    {{PrestressMode::off, "off"}, {PrestressMode::fixed, "fixed"}, {PrestressMode::adaptive, "adaptive"}});
+inline std::string to_string(PrestressMode m) { return std::string(names::name_of(kPrestressModeNames, m)); }
 
 /// How adaptive prestress holds the area (dynamics/capsule_model.hpp).
 enum class AreaControl {
   constraint,  // α at every evaluation so that dA/dt = -(A - A0)/τ exactly (u = u0 + δα u1)
   pid,         // the dissertation's discrete PID on the area error after each step (eq. 6.2)
 };
-AreaControl area_control_from_name(const std::string& name);
-std::string to_string(AreaControl c);
+inline constexpr auto kAreaControlNames =
+    names::table<AreaControl>({{AreaControl::constraint, "constraint"}, {AreaControl::pid, "pid"}});
+inline std::string to_string(AreaControl c) { return std::string(names::name_of(kAreaControlNames, c)); }
 
 struct PrestressConfig {
   PrestressMode mode = PrestressMode::off;  // default: adaptive for erythrocytes, off otherwise
@@ -85,10 +90,11 @@ struct MeshConfig {
 /// for stiff membranes: its stages grow with the stiffness instead of its steps shrinking).
 enum class TimeScheme { rk4, adaptive, rkc };
 enum class StopRule { t_end, steady };
-StopRule stop_rule_from_name(const std::string& name);
-std::string to_string(StopRule r);
-TimeScheme time_scheme_from_name(const std::string& name);
-std::string to_string(TimeScheme s);
+inline constexpr auto kStopRuleNames = names::table<StopRule>({{StopRule::t_end, "t_end"}, {StopRule::steady, "steady"}});
+inline constexpr auto kTimeSchemeNames = names::table<TimeScheme>(
+    {{TimeScheme::rk4, "rk4"}, {TimeScheme::adaptive, "adaptive"}, {TimeScheme::rkc, "rkc"}});
+inline std::string to_string(StopRule r) { return std::string(names::name_of(kStopRuleNames, r)); }
+inline std::string to_string(TimeScheme s) { return std::string(names::name_of(kTimeSchemeNames, s)); }
 
 struct TimeConfig {
   double t_end = 0.0;         // in units of 1/G
@@ -117,8 +123,11 @@ inline constexpr double kErythrocyteHingePenalty = 0.05;
 /// Mirror symmetry of the BIE (stokes/symmetry.hpp): "auto" reduces the solve to the
 /// representatives of the scene's symmetry where the symmetric state is the stable one.
 enum class SymmetryMode { automatic, none };
-SymmetryMode symmetry_mode_from_name(const std::string& name);
-std::string to_string(SymmetryMode m);
+inline constexpr auto kSymmetryNames =
+    names::table<SymmetryMode>({{SymmetryMode::automatic, "auto"}, {SymmetryMode::none, "none"}});
+inline std::string to_string(SymmetryMode m) { return std::string(names::name_of(kSymmetryNames, m)); }
+/// [solver] preconditioner: "lu" (true) or "none" (false), SolverConfig::precondition.
+inline constexpr auto kPreconditionerNames = names::table<bool>({{true, "lu"}, {false, "none"}});
 
 /// The [solver] defaults are the solver's own (stokes::BieOptions), written once there.
 struct SolverConfig {

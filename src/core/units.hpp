@@ -2,12 +2,15 @@
 // Length scales of a run. The solver is dimensionless: lengths are in units of `unit_um`.
 #include <string>
 
+#include "core/names.hpp"
+
 namespace vekta::units {
 
 /// Which erythrocyte length serves as the solver's length unit l (docs/method.md §1).
 enum class ErythrocyteLength { a_eq, R0 };
-ErythrocyteLength erythrocyte_length_from_name(const std::string& name);  // throws invalid_argument
-std::string to_string(ErythrocyteLength l);
+inline constexpr auto kErythrocyteLengthNames =
+    names::table<ErythrocyteLength>({{ErythrocyteLength::a_eq, "a_eq"}, {ErythrocyteLength::R0, "R0"}});
+inline std::string to_string(ErythrocyteLength l) { return std::string(names::name_of(kErythrocyteLengthNames, l)); }
 
 struct LengthScales {
   double a_eq_um = 1.0;  // radius of the sphere of equal volume

@@ -99,7 +99,7 @@ void write_steady(io::H5File& h5, const analysis::SteadyState& st) {
   const double periods = st.periods, converged = st.converged ? 1.0 : 0.0;
   h5.replace_doubles("/steady/periods", &periods, {});
   h5.replace_doubles("/steady/converged", &converged, {});
-  h5.set_attribute("/steady", "regime", st.regime);
+  h5.set_attribute("/steady", "regime", analysis::to_string(st.regime));
 }
 
 analysis::SteadyState read_steady(const io::H5File& h5) {
@@ -111,14 +111,14 @@ analysis::SteadyState read_steady(const io::H5File& h5) {
   for (const analysis::SteadyField& f : analysis::kSteadyFields) st.*f.member = value(f.name);
   st.periods = static_cast<int>(value("periods"));
   st.converged = value("converged") != 0.0;
-  st.regime = h5.attribute("/steady", "regime");
+  st.regime = names::value_of(analysis::kRegimeNames, h5.attribute("/steady", "regime"), h5.path(), "/steady regime");
   return st;
 }
 
 nlohmann::json steady_json(const analysis::SteadyState& st) {
   nlohmann::json j;
   for (const analysis::SteadyField& f : analysis::kSteadyFields) j[f.name] = st.*f.member;
-  j["regime"] = st.regime;
+  j["regime"] = analysis::to_string(st.regime);
   j["periods"] = st.periods;
   j["converged"] = st.converged;
   return j;

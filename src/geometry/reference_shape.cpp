@@ -7,23 +7,6 @@
 
 namespace vekta::geometry {
 
-ShapeKind shape_kind_from_name(const std::string& name) {
-  if (name == "sphere") return ShapeKind::sphere;
-  if (name == "ellipsoid") return ShapeKind::ellipsoid;
-  if (name == "biconcave") return ShapeKind::biconcave;
-  if (name == "biconcave_swollen") return ShapeKind::biconcave_swollen;
-  throw std::invalid_argument("expected one of sphere, ellipsoid, biconcave, biconcave_swollen");
-}
-
-std::string to_string(ShapeKind kind) {
-  switch (kind) {
-    case ShapeKind::sphere: return "sphere";
-    case ShapeKind::ellipsoid: return "ellipsoid";
-    case ShapeKind::biconcave: return "biconcave";
-    case ShapeKind::biconcave_swollen: return "biconcave_swollen";
-  }
-  return "?";
-}
 
 bool is_erythrocyte(ShapeKind kind) {
   return kind == ShapeKind::biconcave || kind == ShapeKind::biconcave_swollen;

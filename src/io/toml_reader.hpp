@@ -1,12 +1,14 @@
 #pragma once
 // Schema-checked reading of one TOML table: every key read is recorded, and finish() rejects
 // any key that was not, so a misspelt key is an error rather than silently ignored.
-#include <functional>
+#include <cstddef>
+#include <optional>
 #include <set>
 #include <string>
 #include <toml++/toml.h>
 #include <vector>
 
+#include "core/names.hpp"
 #include "io/errors.hpp"
 
 namespace vekta::io {
@@ -25,9 +27,9 @@ class TableReader {
   int integer(const std::string& key, int fallback, int lo, int hi);
   bool boolean(const std::string& key, bool fallback);
   std::string string(const std::string& key, const std::string& fallback);
-  /// A string parsed by `parse`, which throws std::invalid_argument with the expected values.
-  template <class T>
-  T choice(const std::string& key, T fallback, const std::function<T(const std::string&)>& parse);
+  /// A string that must be one of the names of `table` (core/names.hpp).
+  template <class E, std::size_t N>
+  E choice(const std::string& key, E fallback, const names::NameTable<E, N>& table);
   std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback,
                               double lo, double hi);
   /// An array of [a, b] number pairs, flattened: [[0, 1.5], [10, 1.75]] -> {0, 1.5, 10, 1.75}.
@@ -54,18 +56,14 @@ class TableReader {
   std::set<std::string> read_;
 };
 
-template <class T>
-T TableReader::choice(const std::string& key, T fallback,
-                      const std::function<T(const std::string&)>& parse) {
+template <class E, std::size_t N>
+E TableReader::choice(const std::string& key, E fallback, const names::NameTable<E, N>& table) {
   const toml::node* node = find(key);
   if (!node) return fallback;
   const auto* s = node->as_string();
   if (!s) fail(key, toml_value_text(*node), "expected a string");
-  try {
-    return parse(s->get());
-  } catch (const std::invalid_argument& e) {
-    fail(key, toml_value_text(*node), e.what());
-  }
+  if (const std::optional<E> v = names::find(table, s->get())) return *v;
+  fail(key, toml_value_text(*node), "expected " + names::allowed(table));
 }
 
 /// Parse a TOML document from `path`; a syntax error is an InputError naming line and column.

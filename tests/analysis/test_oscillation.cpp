@@ -33,7 +33,7 @@ ShapeSeries synthetic(double P, double lag, double t_end, double dt, double omeg
 TEST(SteadyState, KnownPeriodPhaseLagRangeAndMeans) {
   const ShapeSeries s = synthetic(8.5, 0.2, 60.0, 0.01, kPi / 8.5);  // half a turn per period
   const auto r = analyse_steady_state(s, 1e-4);
-  EXPECT_EQ(r.regime, "tank_treading");
+  EXPECT_EQ(r.regime, vekta::analysis::Regime::tank_treading);
   EXPECT_TRUE(r.converged);
   EXPECT_NEAR(r.period, 8.5, 1e-4);
   EXPECT_NEAR(r.phase_lag, 0.2, 1e-3);
@@ -53,14 +53,14 @@ TEST(SteadyState, NotConvergedDuringTheTransient) {
   // Three maxima of L by t = 30; the e^{-t} transient still moves the period mean by ~1e-7.
   const ShapeSeries s = synthetic(8.5, 0.2, 30.0, 0.01, kPi / 8.5);
   const auto r = analyse_steady_state(s, 1e-9);
-  EXPECT_EQ(r.regime, "tank_treading");
+  EXPECT_EQ(r.regime, vekta::analysis::Regime::tank_treading);
   EXPECT_FALSE(r.converged);
   EXPECT_GT(r.mean_change, 1e-9);
 }
 
 TEST(SteadyState, TooShortIsTransient) {
   const auto r = analyse_steady_state(synthetic(8.5, 0.2, 12.0, 0.01, kPi / 8.5), 1e-3);
-  EXPECT_EQ(r.regime, "transient");
+  EXPECT_EQ(r.regime, vekta::analysis::Regime::transient);
   EXPECT_FALSE(r.converged);
 }
 
@@ -79,7 +79,7 @@ TEST(SteadyState, TumblingIsDetectedWithItsHalfTurnPeriod) {
     s.D_xy.push_back(0.2 + 0.1 * std::cos(2.0 * kPi * t / half_turn));
   }
   const auto r = analyse_steady_state(s, 1e-4);
-  EXPECT_EQ(r.regime, "tumbling");
+  EXPECT_EQ(r.regime, vekta::analysis::Regime::tumbling);
   EXPECT_NEAR(r.period, half_turn, 0.011);
   EXPECT_TRUE(r.converged);
   EXPECT_NEAR(r.D_xy_mean, 0.2, 1e-3);
@@ -97,7 +97,7 @@ TEST(SteadyState, FlatSignalIsSteady) {
     s.phi_deg.push_back(25.0);
   }
   const auto r = analyse_steady_state(s, 1e-6);
-  EXPECT_EQ(r.regime, "steady");
+  EXPECT_EQ(r.regime, vekta::analysis::Regime::steady);
   EXPECT_TRUE(r.converged);
   EXPECT_NEAR(r.D_xy_mean, 0.2, 1e-12);
   EXPECT_NEAR(r.D_xy_range, 0.0, 1e-12);
@@ -120,7 +120,7 @@ TEST(SteadyState, ShoulderOnTheFallingSideIsNotAMaximum) {
   }
   ASSERT_GT(vekta::analysis::local_maxima(s.t, s.L).size(), 8u);  // the bumps are local maxima
   const auto r = analyse_steady_state(s, 1e-3);
-  EXPECT_EQ(r.regime, "tank_treading");
+  EXPECT_EQ(r.regime, vekta::analysis::Regime::tank_treading);
   EXPECT_NEAR(r.period, 8.3, 0.02);
 }
 
@@ -138,7 +138,7 @@ TEST(SteadyState, RippleAfterACaStepIsTransient) {
   ASSERT_GE(vekta::analysis::local_maxima(s.t, s.L).size(), 2u);
   const auto r = analyse_steady_state(s, 1e-3);
   EXPECT_FALSE(r.converged);
-  EXPECT_EQ(r.regime, "transient");
+  EXPECT_EQ(r.regime, vekta::analysis::Regime::transient);
 }
 
 TEST(SteadyState, PeriodsThatDisagreeAreNotConverged) {
@@ -157,7 +157,7 @@ TEST(SteadyState, PeriodsThatDisagreeAreNotConverged) {
     s.phi_deg.push_back(20.0);
   }
   const auto r = analyse_steady_state(s, 1e-3);
-  EXPECT_EQ(r.regime, "tank_treading");
+  EXPECT_EQ(r.regime, vekta::analysis::Regime::tank_treading);
   EXPECT_NEAR(r.period, 9.0, 0.05);
   EXPECT_FALSE(r.converged);
 }

@@ -165,7 +165,7 @@ TEST(RunFile, SteadyStateRoundTripsEveryField) {
   for (const analysis::SteadyField& f : analysis::kSteadyFields) st.*f.member = (v += 1.0);
   st.periods = 3;
   st.converged = true;
-  st.regime = "tank_treading";
+  st.regime = analysis::Regime::tank_treading;
   const fs::path path = temp_file("steady");
   {
     io::H5File h5(path.string(), io::H5File::Mode::create);
@@ -176,7 +176,7 @@ TEST(RunFile, SteadyStateRoundTripsEveryField) {
   for (const analysis::SteadyField& f : analysis::kSteadyFields) EXPECT_EQ(back.*f.member, st.*f.member) << f.name;
   EXPECT_EQ(back.periods, 3);
   EXPECT_TRUE(back.converged);
-  EXPECT_EQ(back.regime, "tank_treading");
+  EXPECT_EQ(back.regime, analysis::Regime::tank_treading);
   fs::remove(path);
 }
 

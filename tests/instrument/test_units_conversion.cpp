@@ -56,7 +56,7 @@ TEST(UnitsConversion, DimensionlessCaseCollectsEverything) {
 }
 
 TEST(UnitsConversion, GeometryNames) {
-  EXPECT_EQ(cell_geometry_from_name("swollen"), CellGeometry::swollen);
+  EXPECT_EQ(names::find(kCellGeometryNames, "swollen"), CellGeometry::swollen);
   EXPECT_EQ(to_string(CellGeometry::normal), "normal");
-  EXPECT_THROW(cell_geometry_from_name("spherical"), std::invalid_argument);
+  EXPECT_FALSE(names::find(kCellGeometryNames, "spherical").has_value());
 }
