@@ -36,7 +36,7 @@ struct Setting {
   double tolerance = 1e-6;  // adaptive local error
   long measure_steps = 0;   // > 0: time this many RK4 steps only and extrapolate
   double extrapolate_to = 0.0;  // > 0: extrapolate to this time instead of t_end (a steady scene's answer)
-  int singular_radial = 0, singular_angular = 0;  // Duffy rule ([solver]); 0: the scene's
+  int singular_radial = 0, singular_angular = 0;  // Duffy rule ([numerics]); 0: the scene's
   // Levers of the solver and of the time stepping; absent: the scene's.
   std::optional<config::SymmetryMode> symmetry;
   std::optional<bool> preconditioner;  // lu
@@ -151,8 +151,8 @@ Row run_setting(const BenchConfig& b, const Setting& s, const fs::path& dir, boo
   scene.time.dt = s.dt;
   scene.time.tolerance = s.tolerance;
   if (s.singular_radial > 0) {
-    scene.solver.singular_radial = s.singular_radial;
-    scene.solver.singular_angular = s.singular_angular;
+    scene.numerics.singular_radial = s.singular_radial;
+    scene.numerics.singular_angular = s.singular_angular;
   }
   if (s.symmetry) scene.solver.symmetry = *s.symmetry;
   if (s.preconditioner) scene.solver.precondition = *s.preconditioner;
@@ -175,8 +175,8 @@ Row run_setting(const BenchConfig& b, const Setting& s, const fs::path& dir, boo
   note << scene.text << "\n# vekta bench " << b.name << ", setting \"" << s.label << "\": [mesh] elements = "
        << s.elements << ", points = " << s.points << "; [time] scheme = " << config::to_string(s.scheme)
        << ", dt = " << s.dt << ", tolerance = " << s.tolerance << ", t_end = " << scene.time.t_end
-       << "; [solver] singular_radial = " << scene.solver.singular_radial
-       << ", singular_angular = " << scene.solver.singular_angular << ", symmetry = "
+       << "; [numerics] singular_radial = " << scene.numerics.singular_radial
+       << ", singular_angular = " << scene.numerics.singular_angular << "; [solver] symmetry = "
        << config::to_string(scene.solver.symmetry) << ", preconditioner = " << names::name_of(config::kPreconditionerNames, scene.solver.precondition)
        << "; [prestress] controller = " << config::to_string(scene.prestress.controller) << "; [time] fsal = "
        << (scene.time.fsal ? "true" : "false") << "\n";

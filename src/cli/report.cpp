@@ -83,6 +83,11 @@ std::string protocol_section(const CurveFile& curve) {
          element("pre", escape(p.text), "class=\"protocol\"") + "\n";
 }
 
+/// [numerics] hinge_penalty of a resolved scene (in [solver] in files written before [numerics]).
+double hinge_penalty(const Json& r) {
+  return (r.contains("numerics") ? r["numerics"] : r["solver"])["hinge_penalty"].get<double>();
+}
+
 /// "C = 1" (Skalak) or "psi = 0.3" (Mooney-Rivlin) from a resolved scene.
 std::string law_parameter_text(const Json& r) {
   const char* key = r["cell"].contains("psi") ? "psi" : "C";
@@ -99,7 +104,7 @@ std::string assumptions(const ReportInputs& in) {
       "no neighbouring cells. Its membrane is hyperelastic, the " + escape(r["cell"]["law"].get<std::string>()) +
       " law with " + law_parameter_text(r) + ", with <b>no membrane viscosity</b> and "
       "<b>no bending stiffness</b>: it resists only in-plane shear and area change. (The penalty k = " +
-      number(r["solver"]["hinge_penalty"].get<double>()) + " G_s l on normal jumps across element edges keeps "
+      number(hinge_penalty(r)) + " G_s l on normal jumps across element edges keeps "
       "the discretised membrane from folding along them; it vanishes on a smooth surface and is not a bending "
       "modulus.) Cytoplasm and medium are Newtonian with <b>viscosity ratio λ = " +
       number(r["flow"]["viscosity_ratio"].get<double>()) + "</b>; the medium's " + number(p.medium.viscosity_mPa_s) +
@@ -121,7 +126,7 @@ std::string model_section(const ReportInputs& in) {
       {"length unit l of Ca", escape(r["cell"]["length_unit"].get<std::string>())},
       {"prestress", escape(r["prestress"]["mode"].get<std::string>()) + ", area control " +
                         escape(r["prestress"]["controller"].get<std::string>())},
-      {"edge penalty k", number(r["solver"]["hinge_penalty"].get<double>()) + " G_s l"},
+      {"edge penalty k", number(hinge_penalty(r)) + " G_s l"},
       {"time stepping", escape(r["time"]["scheme"].get<std::string>()) + ", tolerance " +
                             number(r["time"]["tolerance"].get<double>())},
       {"steady state", (names::find(analysis::kSteadyTestNames, r["time"]["steady_test"].get<std::string>()) == analysis::SteadyTest::section

@@ -10,6 +10,13 @@ namespace vekta::config {
 
 namespace {
 
+/// A key of kMovedToNumerics set in its old table: the error says where it went.
+void reject_moved_keys(const io::TableReader& r, const std::string& table) {
+  for (const MovedKey& m : kMovedToNumerics)
+    if (table == m.table && r.has(m.key))
+      r.fail(m.key, r.value_text(m.key), std::string("moved to [numerics] ") + m.numerics_key);
+}
+
 CellConfig read_cell(io::TableReader r) {
   CellConfig c;
   c.shape = r.choice("shape", c.shape, geometry::kShapeNames);
@@ -66,12 +73,12 @@ MeshConfig read_mesh(io::TableReader r) {
 }
 
 TimeConfig read_time(io::TableReader r) {
+  reject_moved_keys(r, "time");
   TimeConfig t;
   t.t_end = r.number("t_end", t.t_end, 0.0, 1e6);
   t.scheme = r.choice("scheme", t.scheme, kTimeSchemeNames);
   t.dt = r.positive("dt", t.dt, 1.0);
   t.tolerance = r.positive("tolerance", t.tolerance, 1.0);
-  t.stability = r.positive("stability", t.stability, 100.0);
   t.until = r.choice("until", t.until, kStopRuleNames);
   t.steady_tolerance = r.positive("steady_tolerance", t.steady_tolerance, 1.0);
   t.fsal = r.boolean("fsal", t.fsal);
@@ -81,41 +88,51 @@ TimeConfig read_time(io::TableReader r) {
 }
 
 PrestressConfig read_prestress(io::TableReader r, geometry::ShapeKind shape) {
+  reject_moved_keys(r, "prestress");
   PrestressConfig p;
   p.mode = geometry::is_erythrocyte(shape) ? PrestressMode::adaptive : PrestressMode::off;
   p.mode = r.choice("mode", p.mode, kPrestressModeNames);
   p.alpha = r.number("alpha", p.alpha, -0.5, 1.0);
   p.controller = r.choice("controller", p.controller, kAreaControlNames);
   p.relaxation_time = r.positive("relaxation_time", p.relaxation_time, 1e3);
-  p.max_dt = r.number("max_dt", p.max_dt, 0.0, 1.0);
-  p.max_dt_per_sqrt_ca = r.positive("max_dt_per_sqrt_ca", p.max_dt_per_sqrt_ca, 1.0);
   r.finish();
   return p;
 }
 
-SolverConfig read_solver(io::TableReader r, geometry::ShapeKind shape) {
+SolverConfig read_solver(io::TableReader r) {
+  reject_moved_keys(r, "solver");
   SolverConfig s;
-  if (geometry::is_erythrocyte(shape)) {
-    s.hinge_penalty = kErythrocyteHingePenalty;
-    s.volume_correction = true;
-  }
   s.gmres_tolerance = r.number("gmres_tolerance", s.gmres_tolerance, 1e-15, 1e-2);
   s.symmetry = r.choice("symmetry", s.symmetry, kSymmetryNames);
   s.precondition = r.choice("preconditioner", s.precondition, kPreconditionerNames);
-  s.preconditioner_refresh = r.integer("preconditioner_refresh", s.preconditioner_refresh, 1, 1000);
-  s.gmres_restart = r.integer("gmres_restart", s.gmres_restart, 5, 1000);
-  s.gmres_max_iterations = r.integer("gmres_max_iterations", s.gmres_max_iterations, 10, 100000);
-  s.hinge_penalty = r.number("hinge_penalty", s.hinge_penalty, 0.0, 100.0);
-  s.volume_correction = r.boolean("volume_correction", s.volume_correction);
-  s.smoothing = r.boolean("smoothing", s.smoothing);
-  s.deflate = r.boolean("deflate", s.deflate);
-  s.singular_radial = r.integer("singular_radial", s.singular_radial, 2, 64);
-  s.singular_angular = r.integer("singular_angular", s.singular_angular, 2, 64);
-  if ((s.singular_radial > 0) != (s.singular_angular > 0))
-    r.fail(s.singular_radial > 0 ? "singular_angular" : "singular_radial", "(missing)",
-           "give both singular_radial and singular_angular (the fixed Duffy rule), or neither (the sized rule)");
   r.finish();
   return s;
+}
+
+NumericsConfig read_numerics(io::TableReader r, geometry::ShapeKind shape) {
+  NumericsConfig n;
+  n.stability = r.positive("stability", n.stability, 100.0);
+  n.prestress_max_dt = r.number("prestress_max_dt", n.prestress_max_dt, 0.0, 1.0);
+  n.prestress_max_dt_per_sqrt_ca = r.positive("prestress_max_dt_per_sqrt_ca", n.prestress_max_dt_per_sqrt_ca, 1.0);
+  n.gmres_restart = r.integer("gmres_restart", n.gmres_restart, 5, 1000);
+  n.gmres_max_iterations = r.integer("gmres_max_iterations", n.gmres_max_iterations, 10, 100000);
+  n.preconditioner_refresh = r.integer("preconditioner_refresh", n.preconditioner_refresh, 1, 1000);
+  n.deflate = r.boolean("deflate", n.deflate);
+  n.singular_radial = r.integer("singular_radial", n.singular_radial, 2, 64);
+  n.singular_angular = r.integer("singular_angular", n.singular_angular, 2, 64);
+  if ((n.singular_radial > 0) != (n.singular_angular > 0))
+    r.fail(n.singular_radial > 0 ? "singular_angular" : "singular_radial", "(missing)",
+           "give both singular_radial and singular_angular (the fixed Duffy rule), or neither (the sized rule)");
+  n.smoothing = r.boolean("smoothing", n.smoothing);
+  // The C0 hinge penalty on normal jumps across element edges (mechanics/membrane.hpp).
+  if (geometry::is_erythrocyte(shape)) n.hinge_penalty = kErythrocyteHingePenalty;
+  n.hinge_penalty = r.number("hinge_penalty", n.hinge_penalty, 0.0, 100.0);
+  if (geometry::is_erythrocyte(shape)) n.volume_correction = true;
+  n.volume_correction = r.boolean("volume_correction", n.volume_correction);
+  n.volume_drift = r.positive("volume_drift", n.volume_drift, 1.0);
+  n.area_drift = r.positive("area_drift", n.area_drift, 10.0);
+  r.finish();
+  return n;
 }
 
 OutputConfig read_output(io::TableReader r) {
@@ -124,14 +141,6 @@ OutputConfig read_output(io::TableReader r) {
   o.checkpoint_interval = r.positive("checkpoint_interval", o.checkpoint_interval, 1e6);
   r.finish();
   return o;
-}
-
-MonitorConfig read_monitor(io::TableReader r) {
-  MonitorConfig m;
-  m.volume_drift = r.positive("volume_drift", m.volume_drift, 1.0);
-  m.area_drift = r.positive("area_drift", m.area_drift, 10.0);
-  r.finish();
-  return m;
 }
 
 SceneConfig read_scene(const toml::table& root, const std::string& label) {
@@ -144,9 +153,13 @@ SceneConfig read_scene(const toml::table& root, const std::string& label) {
   s.time = read_time(io::TableReader(label, "time", top.subtable("time")));
   s.prestress =
       read_prestress(io::TableReader(label, "prestress", top.subtable("prestress")), s.cell.shape);
-  s.solver = read_solver(io::TableReader(label, "solver", top.subtable("solver")), s.cell.shape);
+  s.solver = read_solver(io::TableReader(label, "solver", top.subtable("solver")));
+  s.numerics = read_numerics(io::TableReader(label, "numerics", top.subtable("numerics")), s.cell.shape);
   s.output = read_output(io::TableReader(label, "output", top.subtable("output")));
-  s.monitor = read_monitor(io::TableReader(label, "monitor", top.subtable("monitor")));
+  if (top.has("monitor")) {  // removed: its limits are in [numerics]
+    reject_moved_keys(io::TableReader(label, "monitor", top.subtable("monitor")), "monitor");
+    top.fail("monitor", "", "the [monitor] table was removed: volume_drift and area_drift are in [numerics]");
+  }
   top.finish();
   return s;
 }
@@ -185,26 +198,32 @@ nlohmann::json to_json(const SceneConfig& s) {
   j["mesh"] = {{"elements", s.mesh.elements}, {"points", s.mesh.points}};
   j["time"] = {{"t_end", s.time.t_end},   {"scheme", to_string(s.time.scheme)},
                {"dt", s.time.dt},         {"tolerance", s.time.tolerance},
-               {"stability", s.time.stability}, {"until", to_string(s.time.until)}, {"fsal", s.time.fsal},
+               {"until", to_string(s.time.until)}, {"fsal", s.time.fsal},
                {"steady_tolerance", s.time.steady_tolerance},
                {"steady_test", analysis::to_string(s.time.steady_test)}};
   j["prestress"] = {{"mode", to_string(s.prestress.mode)}, {"alpha", s.prestress.alpha},
                     {"controller", to_string(s.prestress.controller)},
-                    {"relaxation_time", s.prestress.relaxation_time},
-                    {"max_dt", s.prestress.max_dt},
-                    {"max_dt_per_sqrt_ca", s.prestress.max_dt_per_sqrt_ca}};
-  j["solver"] = {{"gmres_tolerance", s.solver.gmres_tolerance}, {"gmres_restart", s.solver.gmres_restart},
+                    {"relaxation_time", s.prestress.relaxation_time}};
+  j["solver"] = {{"gmres_tolerance", s.solver.gmres_tolerance},
                  {"symmetry", to_string(s.solver.symmetry)},
-                 {"preconditioner", std::string(names::name_of(kPreconditionerNames, s.solver.precondition))},
-                 {"preconditioner_refresh", s.solver.preconditioner_refresh},
-                 {"gmres_max_iterations", s.solver.gmres_max_iterations}, {"hinge_penalty", s.solver.hinge_penalty},
-                 {"volume_correction", s.solver.volume_correction}, {"smoothing", s.solver.smoothing},
-                 {"deflate", s.solver.deflate},
-                 {"singular_radial", s.solver.singular_radial},
-                 {"singular_angular", s.solver.singular_angular}};
+                 {"preconditioner", std::string(names::name_of(kPreconditionerNames, s.solver.precondition))}};
+  const NumericsConfig& n = s.numerics;
+  j["numerics"] = {{"stability", n.stability},
+                   {"prestress_max_dt", n.prestress_max_dt},
+                   {"prestress_max_dt_per_sqrt_ca", n.prestress_max_dt_per_sqrt_ca},
+                   {"gmres_restart", n.gmres_restart},
+                   {"gmres_max_iterations", n.gmres_max_iterations},
+                   {"preconditioner_refresh", n.preconditioner_refresh},
+                   {"deflate", n.deflate},
+                   {"singular_radial", n.singular_radial},
+                   {"singular_angular", n.singular_angular},
+                   {"smoothing", n.smoothing},
+                   {"hinge_penalty", n.hinge_penalty},
+                   {"volume_correction", n.volume_correction},
+                   {"volume_drift", n.volume_drift},
+                   {"area_drift", n.area_drift}};
   j["output"] = {{"frame_interval", s.output.frame_interval},
                  {"checkpoint_interval", s.output.checkpoint_interval}};
-  j["monitor"] = {{"volume_drift", s.monitor.volume_drift}, {"area_drift", s.monitor.area_drift}};
   return j;
 }
 

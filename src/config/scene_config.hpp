@@ -72,13 +72,7 @@ struct PrestressConfig {
   /// constraint: the time τ over which an area error (of the discretisation) is relaxed; the
   /// explicit step must stay below ~2.5 τ.
   double relaxation_time = 0.1;
-  /// pid: the largest step the PID loop (gains per 5e-4 step) is sampled at; 0 means
-  /// max_dt_per_sqrt_ca * sqrt(Ca). Measured at Ca = 1.5, lambda = 0.1, (10,8), tolerance 1e-5
-  /// (docs/validation.md): 5e-3 and 1e-2 agree (D_xy to 6e-7 at t = 3), 2e-2 is unstable (alpha
-  /// swings by +-0.3). The loop gain per step grows like dt^2 / tau_area with the area
-  /// relaxation time tau_area ~ Ca (1 + lambda), so the stable step grows like sqrt(Ca).
-  double max_dt = 0.0;
-  double max_dt_per_sqrt_ca = 7e-3;  // 8.6e-3 at Ca = 1.5: 0.6 of the measured limit
+  // The pid step caps are expert knobs: NumericsConfig::prestress_max_dt*.
 };
 
 struct MeshConfig {
@@ -104,7 +98,6 @@ struct TimeConfig {
   TimeScheme scheme = TimeScheme::rk4;
   double dt = 5e-4;           // RK4 step; the adaptive scheme's first step
   double tolerance = 1e-6;    // adaptive: local error per step, max-norm, in units of l
-  double stability = 0.5;     // adaptive: dt <= stability * Ca * dx_min (dissertation eq. 3.6)
   StopRule until = StopRule::t_end;  // "steady": stop once the period averages converge
   /// until = "steady": absolute tolerance of the steady test (analysis/oscillation.hpp): on the
   /// shape's change over one period at the maxima of L (section) or on successive period means
@@ -113,7 +106,7 @@ struct TimeConfig {
   analysis::SteadyTest steady_test = analysis::SteadyTest::section;
 };
 
-/// The erythrocyte default of [solver] hinge_penalty. A C0 surface has no resistance to folding
+/// The erythrocyte default of [numerics] hinge_penalty. A C0 surface has no resistance to folding
 /// at element edges and the model has no bending stiffness, so the compressed membrane of a cell
 /// in shear (tau_min down to -0.5 G_s) kinks there without it, until GMRES stalls
 /// (docs/validation.md §E). k = 0.05 bounds the kinks at a cost in D_xy below 4e-4 (§E); it does
@@ -134,17 +127,28 @@ struct SolverConfig {
   double gmres_tolerance = stokes::BieOptions{}.gmres_tolerance;
   SymmetryMode symmetry = SymmetryMode::automatic;
   bool precondition = stokes::BieOptions{}.preconditioner == stokes::Preconditioner::lu;  // "lu" or "none"
-  /// lu: refactor once a solve needed more than this many GMRES iterations (stokes/options.hpp).
-  int preconditioner_refresh = stokes::BieOptions{}.preconditioner_refresh;
+};
+
+/// [numerics]: the expert knobs, in one table (docs/usage.md, "The [numerics] table"). Each
+/// default is a measured choice; a scene that sets one of these keys in the table it used to
+/// belong to is an input error saying where it went (kMovedToNumerics).
+struct NumericsConfig {
+  /// adaptive: dt <= stability * Ca * dx_min (dissertation eq. 3.6).
+  double stability = 0.5;
+  /// pid area control: the largest step the PID loop (gains per 5e-4 step) is sampled at; 0
+  /// means prestress_max_dt_per_sqrt_ca * sqrt(Ca). Measured at Ca = 1.5, lambda = 0.1, (10,8),
+  /// tolerance 1e-5 (docs/validation.md): 5e-3 and 1e-2 agree (D_xy to 6e-7 at t = 3), 2e-2 is
+  /// unstable (alpha swings by +-0.3). The loop gain per step grows like dt^2 / tau_area with
+  /// the area relaxation time tau_area ~ Ca (1 + lambda), so the stable step grows like
+  /// sqrt(Ca).
+  double prestress_max_dt = 0.0;
+  double prestress_max_dt_per_sqrt_ca = 7e-3;  // 8.6e-3 at Ca = 1.5: 0.6 of the measured limit
+  // GMRES and its preconditioner (stokes/options.hpp); the defaults are the solver's own.
   int gmres_restart = stokes::BieOptions{}.gmres_restart;                // Krylov vectors per GMRES cycle
   int gmres_max_iterations = stokes::BieOptions{}.gmres_max_iterations;  // over all cycles, per solve
-  /// k of the C0 interior penalty on normal jumps across element edges, units of G_s l
-  /// (mechanics/membrane.hpp): kErythrocyteHingePenalty for erythrocytes, 0 (off) for capsules.
-  double hinge_penalty = 0.0;
-  /// Subtract the net normal flux (Q/A) n from each solved velocity (dynamics/capsule_model.hpp):
-  /// on for erythrocytes, off for capsules (whose measured results were made without it).
-  bool volume_correction = false;
-  bool deflate = true;  // Wielandt deflation of the flux mode (stokes/options.hpp)
+  /// lu: refactor once a solve needed more than this many GMRES iterations (stokes/options.hpp).
+  int preconditioner_refresh = stokes::BieOptions{}.preconditioner_refresh;
+  bool deflate = stokes::BieOptions{}.deflate_flux;  // Wielandt deflation of the flux mode (stokes/options.hpp)
   /// Duffy rule (stokes/options.hpp, duffy_rule.hpp): 0, 0 the default rule sized per triangle
   /// and N_B; both > 0 the fixed rule of that many radial x angular points (10 x 6 reproduces
   /// the runs of docs/ made before the sized rule).
@@ -154,16 +158,44 @@ struct SolverConfig {
   /// (largest Re of the RHS Jacobian at a resting sphere, (6,8), Ca = 0.01: +1 without, +88
   /// with load smoothing, +25 with geometry smoothing; docs/validation.md).
   bool smoothing = false;
+  /// k of the C0 interior penalty on normal jumps across element edges, units of G_s l
+  /// (mechanics/membrane.hpp): kErythrocyteHingePenalty for erythrocytes, 0 (off) for capsules.
+  double hinge_penalty = 0.0;
+  /// Subtract the net normal flux (Q/A) n from each solved velocity (dynamics/capsule_model.hpp):
+  /// on for erythrocytes, off for capsules (whose measured results were made without it).
+  bool volume_correction = false;
+  // Monitor limits: a run fails as soon as one is exceeded.
+  double volume_drift = 0.02;  // fail when |V/V0 - 1| exceeds this
+  double area_drift = 0.10;    // with adaptive prestress: fail when |A/A0 - 1| exceeds this
+};
+
+/// A key that moved to [numerics]: a scene setting `[table] key` ends with an InputError saying
+/// "moved to [numerics] numerics_key".
+struct MovedKey {
+  const char* table;
+  const char* key;
+  const char* numerics_key;
+};
+inline constexpr MovedKey kMovedToNumerics[] = {
+    {"time", "stability", "stability"},
+    {"prestress", "max_dt", "prestress_max_dt"},
+    {"prestress", "max_dt_per_sqrt_ca", "prestress_max_dt_per_sqrt_ca"},
+    {"solver", "gmres_restart", "gmres_restart"},
+    {"solver", "gmres_max_iterations", "gmres_max_iterations"},
+    {"solver", "preconditioner_refresh", "preconditioner_refresh"},
+    {"solver", "deflate", "deflate"},
+    {"solver", "singular_radial", "singular_radial"},
+    {"solver", "singular_angular", "singular_angular"},
+    {"solver", "smoothing", "smoothing"},
+    {"solver", "hinge_penalty", "hinge_penalty"},
+    {"solver", "volume_correction", "volume_correction"},
+    {"monitor", "volume_drift", "volume_drift"},
+    {"monitor", "area_drift", "area_drift"},
 };
 
 struct OutputConfig {
   double frame_interval = 0.5;       // shape frames every this much time
   double checkpoint_interval = 1.0;  // checkpoints every this much time
-};
-
-struct MonitorConfig {
-  double volume_drift = 0.02;  // fail when |V/V0 - 1| exceeds this
-  double area_drift = 0.10;    // with adaptive prestress: fail when |A/A0 - 1| exceeds this
 };
 
 struct SceneConfig {
@@ -175,8 +207,8 @@ struct SceneConfig {
   TimeConfig time;
   PrestressConfig prestress;
   SolverConfig solver;
+  NumericsConfig numerics;
   OutputConfig output;
-  MonitorConfig monitor;
 };
 
 /// The single parameter of the cell's membrane law (mechanics::MembraneLaw): psi for

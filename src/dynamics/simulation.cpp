@@ -27,17 +27,17 @@ ModelParameters model_parameters(const config::SceneConfig& s, stokes::Symmetry 
                     flow_gradient(s.flow.type),
                     s.flow.ca_schedule.empty() ? CaSchedule(s.flow.capillary_number)
                                                : CaSchedule(s.flow.ca_schedule),
-                    s.solver.smoothing, stokes::BieOptions{}, 0.0, false, std::move(symmetry)};
+                    s.numerics.smoothing, stokes::BieOptions{}, 0.0, false, std::move(symmetry)};
   p.bie.gmres_tolerance = s.solver.gmres_tolerance;
-  p.bie.gmres_restart = s.solver.gmres_restart;
-  p.bie.gmres_max_iterations = s.solver.gmres_max_iterations;
-  p.bie.deflate_flux = s.solver.deflate;
-  p.bie.singular_radial = s.solver.singular_radial;
-  p.bie.singular_angular = s.solver.singular_angular;
+  p.bie.gmres_restart = s.numerics.gmres_restart;
+  p.bie.gmres_max_iterations = s.numerics.gmres_max_iterations;
+  p.bie.deflate_flux = s.numerics.deflate;
+  p.bie.singular_radial = s.numerics.singular_radial;
+  p.bie.singular_angular = s.numerics.singular_angular;
   p.bie.preconditioner = s.solver.precondition ? stokes::Preconditioner::lu : stokes::Preconditioner::none;
-  p.bie.preconditioner_refresh = s.solver.preconditioner_refresh;
-  p.hinge_penalty = s.solver.hinge_penalty;
-  p.volume_correction = s.solver.volume_correction;
+  p.bie.preconditioner_refresh = s.numerics.preconditioner_refresh;
+  p.hinge_penalty = s.numerics.hinge_penalty;
+  p.volume_correction = s.numerics.volume_correction;
   return p;
 }
 
@@ -47,7 +47,7 @@ ModelParameters model_parameters(const config::SceneConfig& s, stokes::Symmetry 
 stokes::Symmetry scene_symmetry(const config::SceneConfig& s, const geometry::SurfaceMesh& mesh,
                                 const Eigen::Matrix3Xd& x) {
   if (s.solver.symmetry == config::SymmetryMode::none || s.flow.viscosity_ratio > kSymmetricViscosityRatio ||
-      s.solver.smoothing)
+      s.numerics.smoothing)
     return stokes::Symmetry::none(mesh);
   return stokes::Symmetry::detect(mesh, x, flow_gradient(s.flow.type));
 }
@@ -107,7 +107,7 @@ Simulation::Simulation(config::SceneConfig scene)
   const config::PrestressConfig& pc = scene_.prestress;
   pid_ = pc.mode == config::PrestressMode::adaptive && pc.controller == config::AreaControl::pid;
   constrained_ = pc.mode == config::PrestressMode::adaptive && pc.controller == config::AreaControl::constraint;
-  reuse_last_stage_ = scene_.time.fsal && !pid_ && !scene_.solver.smoothing;
+  reuse_last_stage_ = scene_.time.fsal && !pid_ && !scene_.numerics.smoothing;
   constraint_.relaxation_time = scene_.prestress.relaxation_time;
 }
 
@@ -157,14 +157,14 @@ StepRecord Simulation::observe(const RunState& s, const StepStats& stats) const 
   if (m.stretch1.cwiseProduct(m.stretch2).minCoeff() < 1e-2)
     throw NumericalError(s.t, "element Jacobian", "a surface element has collapsed (local area ratio < 0.01)",
                          "raise the resolution or reduce the time step");
-  if (std::abs(r.volume_error) > scene_.monitor.volume_drift)
+  if (std::abs(r.volume_error) > scene_.numerics.volume_drift)
     throw NumericalError(s.t, "volume", "drift " + std::to_string(r.volume_error) +
-                                            " exceeds [monitor] volume_drift",
+                                            " exceeds [numerics] volume_drift",
                          "raise the resolution ([mesh] points) or reduce the time step");
   if (scene_.prestress.mode == config::PrestressMode::adaptive &&
-      std::abs(r.area_error) > scene_.monitor.area_drift)
+      std::abs(r.area_error) > scene_.numerics.area_drift)
     throw NumericalError(s.t, "area", "drift " + std::to_string(r.area_error) +
-                                          " exceeds [monitor] area_drift",
+                                          " exceeds [numerics] area_drift",
                          "the prestress control could not hold the area");
   return r;
 }
@@ -206,9 +206,11 @@ StepStats Simulation::advance(RunState& s, double dt_limit) {
   if (scene_.time.scheme == config::TimeScheme::rkc) return advance_chebyshev(s, dt_limit, u, stats, stage_alpha);
   // Adaptive: dt <= stability * Ca * dx_min (eq. 3.6), and the local error <= tolerance.
   const double ca = model_->parameters().capillary_number.at(s.t);
-  double dt_stable = scene_.time.stability * std::max(ca, 1e-3) * min_node_spacing(mesh_, s.x);
+  double dt_stable = scene_.numerics.stability * std::max(ca, 1e-3) * min_node_spacing(mesh_, s.x);
   if (pid_)
-    dt_stable = std::min(dt_stable, pc.max_dt > 0 ? pc.max_dt : pc.max_dt_per_sqrt_ca * std::sqrt(std::max(ca, 1e-3)));
+    dt_stable = std::min(dt_stable, scene_.numerics.prestress_max_dt > 0
+                                        ? scene_.numerics.prestress_max_dt
+                                        : scene_.numerics.prestress_max_dt_per_sqrt_ca * std::sqrt(std::max(ca, 1e-3)));
   StepController control(scene_.time.tolerance, 1e-7, dt_stable, s.step_ratio);
   double dt = std::min({s.dt_next > 0 ? s.dt_next : scene_.time.dt, dt_stable, dt_limit});
   // First same as last: the previous step's last stage is u at this x with this α. It was

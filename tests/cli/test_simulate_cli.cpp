@@ -123,6 +123,9 @@ TEST_F(SimulateCli, BadScenesExitWithCodeTwoNamingTheKey) {
       {"elements = 10", "elements = 7", "[mesh] elements"},
       {"points = 12", "points = 17", "[mesh] points"},  // above stokes::kMaxPoints: not an internal error
       {"law = \"skalak\"", "law = \"mooney_rivlin\"", "[cell] C = 1.0"},  // Mooney-Rivlin takes psi
+      {"[mesh]", "[solver]\nsingular_radial = 10\n[mesh]",  // an expert key in its old table
+       "[solver] singular_radial = 10: moved to [numerics] singular_radial"},
+      {"t_end = 0.0", "t_end = 0.0\nstability = 0.25", "[time] stability = 0.25: moved to [numerics] stability"},
   };
   for (const Bad& b : cases) {
     std::string text = kScene;

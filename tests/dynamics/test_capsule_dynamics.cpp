@@ -180,14 +180,14 @@ TEST(RunFile, SteadyStateRoundTripsEveryField) {
   fs::remove(path);
 }
 
-// [solver] volume_correction removes the discrete velocity's net normal flux with the quadrature
+// [numerics] volume_correction removes the discrete velocity's net normal flux with the quadrature
 // the volume is measured with, so the volume then changes only by the time-integration error:
 // an ellipsoidal capsule in shear at λ = 0.1 on a coarse mesh ((6,6)), 0.2 time units of RK4.
 TEST(VolumeCorrection, HoldsTheVolumeThatTheDiscreteFluxWouldDrift) {
   std::string text = scene_text("shear", 0.1, 0.5, 0.2, 2e-3, 6, 6);
   text.replace(text.find("shape = \"sphere\""), 16, "shape = \"ellipsoid\"\naxes = [1.3, 1.0, 0.7]");
   const dynamics::RunOutcome off = run_discarding(text, "volume");
-  const dynamics::RunOutcome on = run_discarding(text + "[solver]\nvolume_correction = true\n", "volume");
+  const dynamics::RunOutcome on = run_discarding(text + "[numerics]\nvolume_correction = true\n", "volume");
   ASSERT_EQ(off.status, "complete") << off.failure;
   ASSERT_EQ(on.status, "complete") << on.failure;
   EXPECT_GT(std::abs(off.final.volume_error), 1e-6);  // the discretisation's own flux error
@@ -205,7 +205,7 @@ TEST(QuiescentErythrocyte, StaysPutExceptForTheHingeRelaxation) {
       "[cell]\nshape = \"biconcave\"\n[flow]\ntype = \"quiescent\"\n[mesh]\nelements = 10\npoints = 4\n"
       "[time]\nt_end = 0.1\nscheme = \"rk4\"\ndt = 0.01\n"
       "[output]\nframe_interval = 100.0\ncheckpoint_interval = 100.0\n";
-  const dynamics::RunOutcome off = run_discarding(base + "[solver]\nhinge_penalty = 0.0\n", "rest_rbc");
+  const dynamics::RunOutcome off = run_discarding(base + "[numerics]\nhinge_penalty = 0.0\n", "rest_rbc");
   const dynamics::RunOutcome on = run_discarding(base, "rest_rbc");
   ASSERT_EQ(off.status, "complete") << off.failure;
   ASSERT_EQ(on.status, "complete") << on.failure;

@@ -28,7 +28,7 @@ struct Capsule {
   int ne = 6, nb = 10;
   std::string scheme = "rk4";
   int singular_radial = 0, singular_angular = 0;  // Duffy rule: 0, 0 the default sized rule (stokes/options.hpp)
-  double hinge_penalty = 0.0;                       // [solver] hinge_penalty (mechanics/membrane.hpp)
+  double hinge_penalty = 0.0;                       // [numerics] hinge_penalty (mechanics/membrane.hpp)
 };
 
 /// Runs a scene; the run file is removed unless `keep` names where it was written.
@@ -54,7 +54,7 @@ std::string scene_text(const Capsule& c) {
       std::to_string(c.ca) + "\nviscosity_ratio = " + std::to_string(c.lambda) +
       "\n[mesh]\nelements = " + std::to_string(c.ne) + "\npoints = " + std::to_string(c.nb) +
       "\n[time]\nt_end = " + std::to_string(c.t_end) + "\ndt = " + std::to_string(c.dt) +
-      "\nscheme = \"" + c.scheme + "\"\ntolerance = 1e-6\n[solver]\n" +
+      "\nscheme = \"" + c.scheme + "\"\ntolerance = 1e-6\n[numerics]\n" +
       (c.singular_radial > 0 ? "singular_radial = " + std::to_string(c.singular_radial) +
                                    "\nsingular_angular = " + std::to_string(c.singular_angular) + "\n"
                              : std::string()) +

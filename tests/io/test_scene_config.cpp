@@ -59,17 +59,19 @@ TEST(SceneConfig, MissingKeysTakeDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(s.time.t_end, 0.0);
 }
 
-// The scene's [solver] defaults are the solver's own: one value each, written in stokes/options.hpp.
+// The scene's [solver] and [numerics] defaults are the solver's own: one value each, written in
+// stokes/options.hpp.
 TEST(SceneConfig, SolverDefaultsAreTheSolversOwn) {
   const config::SceneConfig s = config::parse_scene("[cell]\nshape = \"sphere\"\n", "d.toml");
   const stokes::BieOptions b;
   EXPECT_EQ(s.solver.gmres_tolerance, b.gmres_tolerance);
-  EXPECT_EQ(s.solver.gmres_restart, b.gmres_restart);
-  EXPECT_EQ(s.solver.gmres_max_iterations, b.gmres_max_iterations);
+  EXPECT_EQ(s.numerics.gmres_restart, b.gmres_restart);
+  EXPECT_EQ(s.numerics.gmres_max_iterations, b.gmres_max_iterations);
   EXPECT_EQ(s.solver.precondition, b.preconditioner == stokes::Preconditioner::lu);
-  EXPECT_EQ(s.solver.preconditioner_refresh, b.preconditioner_refresh);
-  EXPECT_EQ(s.solver.singular_radial, b.singular_radial);
-  EXPECT_EQ(s.solver.singular_angular, b.singular_angular);
+  EXPECT_EQ(s.numerics.preconditioner_refresh, b.preconditioner_refresh);
+  EXPECT_EQ(s.numerics.singular_radial, b.singular_radial);
+  EXPECT_EQ(s.numerics.singular_angular, b.singular_angular);
+  EXPECT_EQ(s.numerics.deflate, b.deflate_flux);
   EXPECT_EQ(error_of("[mesh]\npoints = " + std::to_string(stokes::kMaxPoints + 1) + "\n").key(), "[mesh] points");
 }
 
@@ -146,4 +148,73 @@ TEST(SceneConfig, MooneyRivlinPsiOutsideUnitIntervalIsRejected) {
     EXPECT_EQ(e.key(), "[cell] psi");
     EXPECT_NE(std::string(e.what()).find("out of range [0, 1]"), std::string::npos) << e.what();
   }
+}
+
+// The expert knobs live in [numerics]; each read there, with its documented default.
+TEST(SceneConfig, NumericsTableIsRead) {
+  const config::SceneConfig s = config::parse_scene(
+      std::string(kGood) +
+          "[numerics]\nstability = 0.25\nprestress_max_dt = 4e-3\nprestress_max_dt_per_sqrt_ca = 6e-3\n"
+          "gmres_restart = 30\ngmres_max_iterations = 200\npreconditioner_refresh = 7\ndeflate = false\n"
+          "singular_radial = 10\nsingular_angular = 6\nsmoothing = true\nhinge_penalty = 0.1\n"
+          "volume_correction = false\nvolume_drift = 0.05\narea_drift = 0.2\n",
+      "n.toml");
+  const config::NumericsConfig& n = s.numerics;
+  EXPECT_EQ(n.stability, 0.25);
+  EXPECT_EQ(n.prestress_max_dt, 4e-3);
+  EXPECT_EQ(n.prestress_max_dt_per_sqrt_ca, 6e-3);
+  EXPECT_EQ(n.gmres_restart, 30);
+  EXPECT_EQ(n.gmres_max_iterations, 200);
+  EXPECT_EQ(n.preconditioner_refresh, 7);
+  EXPECT_FALSE(n.deflate);
+  EXPECT_EQ(n.singular_radial, 10);
+  EXPECT_EQ(n.singular_angular, 6);
+  EXPECT_TRUE(n.smoothing);
+  EXPECT_EQ(n.hinge_penalty, 0.1);
+  EXPECT_FALSE(n.volume_correction);
+  EXPECT_EQ(n.volume_drift, 0.05);
+  EXPECT_EQ(n.area_drift, 0.2);
+  // The resolved record holds them under "numerics".
+  const nlohmann::json j = config::to_json(s);
+  EXPECT_EQ(j["numerics"]["hinge_penalty"].get<double>(), 0.1);
+  EXPECT_EQ(j["numerics"]["singular_radial"].get<int>(), 10);
+  EXPECT_FALSE(j["solver"].contains("hinge_penalty"));
+  EXPECT_FALSE(j.contains("monitor"));
+  // Erythrocyte defaults: the hinge penalty and the volume correction are on; capsules: off.
+  const config::SceneConfig rbc = config::parse_scene(kGood, "rbc.toml");
+  EXPECT_EQ(rbc.numerics.hinge_penalty, config::kErythrocyteHingePenalty);
+  EXPECT_TRUE(rbc.numerics.volume_correction);
+  const config::SceneConfig sphere = config::parse_scene("[cell]\nshape = \"sphere\"\n", "s.toml");
+  EXPECT_EQ(sphere.numerics.hinge_penalty, 0.0);
+  EXPECT_FALSE(sphere.numerics.volume_correction);
+  EXPECT_EQ(sphere.numerics.stability, 0.5);
+  EXPECT_EQ(sphere.numerics.volume_drift, 0.02);
+}
+
+// Every key that moved to [numerics] is an error in its old table, saying where it went.
+TEST(SceneConfig, MovedKeyNamesWhereItWent) {
+  for (const config::MovedKey& m : config::kMovedToNumerics) {
+    const std::string value = "0.5";  // rejected before it is read, whatever its type
+    const std::string line = std::string(m.key) + " = " + value;
+    // kGood has a [time] table already; the others are added.
+    const InputError e = error_of(std::string(m.table) == "time" ? replace(kGood, "t_end = 0.0", "t_end = 0.0\n" + line)
+                                                                 : std::string(kGood) + "[" + m.table + "]\n" + line + "\n");
+    EXPECT_EQ(e.file(), "bad.toml");
+    EXPECT_EQ(e.key(), std::string("[") + m.table + "] " + m.key);
+    EXPECT_EQ(e.value(), value);
+    EXPECT_NE(std::string(e.what()).find(std::string("moved to [numerics] ") + m.numerics_key), std::string::npos)
+        << e.what();
+  }
+  const InputError e = error_of(replace(kGood, "t_end = 0.0", "t_end = 0.0\nstability = 0.25"));
+  EXPECT_EQ(std::string(e.what()), "bad.toml: [time] stability = 0.25: moved to [numerics] stability");
+  EXPECT_NE(std::string(error_of(std::string(kGood) + "[prestress]\nmax_dt = 5e-3\n").what())
+                .find("moved to [numerics] prestress_max_dt"),
+            std::string::npos);
+  // The [monitor] table is gone, whatever it holds.
+  EXPECT_EQ(error_of(std::string(kGood) + "[monitor]\n").key(), "monitor");
+  // The user-facing keys of [solver] stay there.
+  EXPECT_EQ(config::parse_scene(std::string(kGood) + "[solver]\ngmres_tolerance = 1e-8\nsymmetry = \"none\"\n"
+                                "preconditioner = \"none\"\n", "ok.toml")
+                .solver.gmres_tolerance,
+            1e-8);
 }
