@@ -93,8 +93,10 @@ std::string assumptions(const ReportInputs& in) {
       " law with C = " + number(r["cell"]["C"].get<double>()) + ", with <b>no membrane viscosity</b> and "
       "<b>no bending stiffness</b>: it resists only in-plane shear and area change. (The penalty k = " +
       number(r["solver"]["hinge_penalty"].get<double>()) + " G_s l on normal jumps across element edges keeps "
-      "the discretised membrane from folding along them; it vanishes on a smooth surface and is not a bending "
-      "modulus.) Cytoplasm and medium are Newtonian with <b>viscosity ratio λ = " +
+      "the discretised membrane from folding along them; it vanishes on " +
+      (r["solver"].value("hinge_reference", "flat") == "rest" ? std::string("the rest shape (it is measured from the rest shape's own jumps)")
+                                                              : std::string("a smooth surface")) +
+      " and is not a bending modulus.) Cytoplasm and medium are Newtonian with <b>viscosity ratio λ = " +
       number(r["flow"]["viscosity_ratio"].get<double>()) + "</b>; the medium's " + number(p.medium.viscosity_mPa_s) +
       " mPa·s sets only the time scale (shear rate = stress / viscosity). The rest shape is the Evans–Fung cell, "
       "tilted " + number(r["cell"]["tilt_deg"].get<double>()) + "° at the start; its area is held by the "
@@ -114,7 +116,8 @@ std::string model_section(const ReportInputs& in) {
       {"length unit l of Ca", escape(r["cell"]["length_unit"].get<std::string>())},
       {"prestress", escape(r["prestress"]["mode"].get<std::string>()) + ", area control " +
                         escape(r["prestress"]["controller"].get<std::string>())},
-      {"edge penalty k", number(r["solver"]["hinge_penalty"].get<double>()) + " G_s l"},
+      {"edge penalty k", number(r["solver"]["hinge_penalty"].get<double>()) + " G_s l, from the " +
+                             escape(r["solver"].value("hinge_reference", "flat")) + " edge"},
       {"time stepping", escape(r["time"]["scheme"].get<std::string>()) + ", tolerance " +
                             number(r["time"]["tolerance"].get<double>())},
       {"steady state", (r["time"]["steady_test"].get<std::string>() == "section"

@@ -78,6 +78,11 @@ bool precondition_from_name(const std::string& name) {
   if (name == "none") return false;
   throw std::invalid_argument("expected lu or none");
 }
+bool hinge_from_rest_from_name(const std::string& name) {
+  if (name == "rest") return true;
+  if (name == "flat") return false;
+  throw std::invalid_argument("expected rest or flat");
+}
 }  // namespace
 
 TimeScheme time_scheme_from_name(const std::string& name) {
@@ -201,6 +206,7 @@ SolverConfig read_solver(io::TableReader r, geometry::ShapeKind shape) {
   s.gmres_restart = r.integer("gmres_restart", s.gmres_restart, 5, 1000);
   s.gmres_max_iterations = r.integer("gmres_max_iterations", s.gmres_max_iterations, 10, 100000);
   s.hinge_penalty = r.number("hinge_penalty", s.hinge_penalty, 0.0, 100.0);
+  s.hinge_from_rest = r.choice<bool>("hinge_reference", s.hinge_from_rest, hinge_from_rest_from_name);
   s.volume_correction = r.boolean("volume_correction", s.volume_correction);
   s.smoothing = r.boolean("smoothing", s.smoothing);
   s.deflate = r.boolean("deflate", s.deflate);
@@ -292,6 +298,7 @@ nlohmann::json to_json(const SceneConfig& s) {
                  {"preconditioner", s.solver.precondition ? "lu" : "none"},
                  {"preconditioner_refresh", s.solver.preconditioner_refresh},
                  {"gmres_max_iterations", s.solver.gmres_max_iterations}, {"hinge_penalty", s.solver.hinge_penalty},
+                 {"hinge_reference", s.solver.hinge_from_rest ? "rest" : "flat"},
                  {"volume_correction", s.solver.volume_correction}, {"smoothing", s.solver.smoothing},
                  {"deflate", s.solver.deflate},
                  {"singular_radial", s.solver.singular_radial},

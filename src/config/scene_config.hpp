@@ -131,6 +131,10 @@ struct SolverConfig {
   /// k of the C0 interior penalty on normal jumps across element edges, units of G_s l
   /// (mechanics/membrane.hpp): kErythrocyteHingePenalty for erythrocytes, 0 (off) for capsules.
   double hinge_penalty = 0.0;
+  /// hinge_reference = "rest": the penalty is measured from the reference shape's own normal
+  /// jumps, so a resting cell carries no hinge load; "flat": from a smooth surface (the runs of
+  /// docs/ made before 2026-12-17).
+  bool hinge_from_rest = true;
   /// Subtract the net normal flux (Q/A) n from each solved velocity (dynamics/capsule_model.hpp):
   /// on for erythrocytes, off for capsules (whose measured results were made without it).
   bool volume_correction = false;

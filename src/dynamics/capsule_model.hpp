@@ -20,7 +20,7 @@ struct ModelParameters {
   CaSchedule capillary_number;
   bool smoothing = false;  // the dissertation's smoothing (docs/method.md §3): off, as the scene's default
   stokes::BieOptions bie;
-  double hinge_penalty = 0.0;  // C0 interior penalty on normal jumps at edges (mechanics/membrane.hpp)
+  mechanics::HingePenalty hinge_penalty;  // C0 interior penalty on normal jumps at edges (mechanics/membrane.hpp)
   /// Remove the net normal flux Q = ∮ u·n dS from the solved velocity, u -= (Q/A) n (the exact
   /// velocity of an incompressible interior has Q = 0; the discrete one has its quadrature error).
   bool volume_correction = false;

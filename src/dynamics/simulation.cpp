@@ -27,7 +27,7 @@ ModelParameters model_parameters(const config::SceneConfig& s, stokes::Symmetry 
                     flow_gradient(s.flow.type),
                     s.flow.ca_schedule.empty() ? CaSchedule(s.flow.capillary_number)
                                                : CaSchedule(s.flow.ca_schedule),
-                    s.solver.smoothing, stokes::BieOptions{}, 0.0, false, std::move(symmetry)};
+                    s.solver.smoothing, stokes::BieOptions{}, mechanics::HingePenalty{}, false, std::move(symmetry)};
   p.bie.gmres_tolerance = s.solver.gmres_tolerance;
   p.bie.gmres_restart = s.solver.gmres_restart;
   p.bie.gmres_max_iterations = s.solver.gmres_max_iterations;
@@ -36,7 +36,7 @@ ModelParameters model_parameters(const config::SceneConfig& s, stokes::Symmetry 
   p.bie.singular_angular = s.solver.singular_angular;
   p.bie.preconditioner = s.solver.precondition ? stokes::Preconditioner::lu : stokes::Preconditioner::none;
   p.bie.preconditioner_refresh = s.solver.preconditioner_refresh;
-  p.hinge_penalty = s.solver.hinge_penalty;
+  p.hinge_penalty = {s.solver.hinge_penalty, s.solver.hinge_from_rest};
   p.volume_correction = s.solver.volume_correction;
   return p;
 }

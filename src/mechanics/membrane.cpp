@@ -66,28 +66,85 @@ void cross(const double* a, const double* b, double* out) {
   out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-/// The C0 interior-penalty ("hinge") force: with ℓ_c the reference length that a copy c of an
-/// edge node carries along its edge (1-D GLL weight times |dX/ds|; half of each direction at
-/// a corner), E_h = (k/2) Σ_groups Σ_{pairs a<b} ½(ℓ_a + ℓ_b) |n_a - n_b|², the discrete
-/// ∫_edges (k/2) |[[n]]|² dS_ref. Adds ∂E_h/∂x to the per-copy nodal forces F, the sign of the
-/// membrane's own F = ∂E/∂x: the load Δf is the jump that balances the membrane, +∇E per area. With
-/// δn = P(δt_1 × t_2 + t_1 × δt_2)/√a, P = I - n n: ∂E/∂t_1 = t_2 × q, ∂E/∂t_2 = q × t_1,
+/// Mean node position of every element, shape [3, n_elements].
+Eigen::Matrix3Xd element_centroids(const geometry::SurfaceMesh& mesh, const Eigen::Matrix3Xd& x) {
+  const int per = mesh.nodes_per_element();
+  Eigen::Matrix3Xd c(3, mesh.n_elements());
+  for (int e = 0; e < mesh.n_elements(); ++e) c.col(e) = x.middleCols(e * per, per).rowwise().mean();
+  return c;
+}
+
+/// The pairs (a, b), a < b in a coincident group, of copies of one edge node, with their weight
+/// ½(ℓ_a + ℓ_b) in the discrete edge integral (ℓ_c: the reference length that copy c carries
+/// along its edge, 1-D GLL weight times |dX/ds|, half of each direction at a corner).
+template <class Visit>
+void for_each_hinge_pair(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& ref, Visit&& visit) {
+  const Eigen::VectorXd& edge_length = ref.edge_lengths();
+  for (const std::vector<int>& group : mesh.coincident_groups())
+    for (size_t i = 0; i < group.size(); ++i)
+      for (size_t j = i + 1; j < group.size(); ++j)
+        visit(group[i], group[j], 0.5 * (edge_length(group[i]) + edge_length(group[j])));
+}
+
+/// The signed fold ψ_ab = (n_a - n_b)·u_ab of a pair, u_ab = (c_a - c_b)/|c_a - c_b| the unit
+/// vector between the centroids of the two copies' elements: |[[n]]| = 2 sin(θ/2) for a fold
+/// angle θ (the jump lies across the edge, along u up to the elements' skew), positive where the
+/// surface is convex across the edge, and a smooth, rigid-motion-invariant function of x.
+struct Fold {
+  double psi;
+  Eigen::Vector3d jump, u;  // n_a - n_b and u_ab
+  double separation;        // |c_a - c_b|
+};
+Fold signed_fold(const Eigen::Matrix3Xd& n, const Eigen::Matrix3Xd& centroid, int per, int a, int b) {
+  Fold f;
+  f.jump = n.col(a) - n.col(b);
+  const Eigen::Vector3d dc = centroid.col(a / per) - centroid.col(b / per);
+  f.separation = dc.norm();
+  f.u = dc / f.separation;
+  f.psi = f.jump.dot(f.u);
+  return f;
+}
+
+/// The C0 interior-penalty ("hinge") force of membrane.hpp's E_h, added as ∂E_h/∂x to the
+/// per-copy nodal forces F, the sign of the membrane's own F = ∂E/∂x: the load Δf is the jump
+/// that balances the membrane, +∇E per area. Discretely, over the pairs of copies of each edge
+/// node with weights w_ab,
+///   from rest: E_h = (k/2) Σ w_ab (ψ_ab - Ψ_ab)², Ψ_ab the signed fold of the reference;
+///              ∂E/∂n_a = -∂E/∂n_b = k w (ψ - Ψ) u, and through u, ∂E/∂c_a = -∂E/∂c_b =
+///              k w (ψ - Ψ) (I - u u)(n_a - n_b)/|c_a - c_b|, spread evenly over each element's
+///              nodes (c is their mean);
+///   flat:      E_h = (k/2) Σ w_ab |n_a - n_b|², ∂E/∂n_a = -∂E/∂n_b = k w (n_a - n_b).
+/// With δn = P(δt_1 × t_2 + t_1 × δt_2)/√a, P = I - n n: ∂E/∂t_1 = t_2 × q, ∂E/∂t_2 = q × t_1,
 /// q = P ∂E/∂n / √a, carried to the nodes by the adjoint of the spectral derivative.
 void add_hinge_force(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& ref,
-                     const geometry::SurfaceGeometry& g, double k, Eigen::MatrixXd& F) {
-  const Eigen::VectorXd& edge_length = ref.edge_lengths();
+                     const geometry::SurfaceGeometry& g, const Eigen::Matrix3Xd& x, const HingePenalty& hinge,
+                     Eigen::MatrixXd& F) {
   Eigen::Matrix3Xd dEdn = Eigen::Matrix3Xd::Zero(3, F.cols());
-  for (const std::vector<int>& group : mesh.coincident_groups())
-    for (size_t a = 0; a < group.size(); ++a)
-      for (size_t b = a + 1; b < group.size(); ++b) {
-        const int ca = group[a], cb = group[b];
-        const double s_ab = k * 0.5 * (edge_length(ca) + edge_length(cb));
-        for (int r = 0; r < 3; ++r) {
-          const double d = s_ab * (g.n(r, ca) - g.n(r, cb));
-          dEdn(r, ca) += d;
-          dEdn(r, cb) -= d;
-        }
+  if (hinge.from_rest) {
+    const int per = mesh.nodes_per_element();
+    const Eigen::Matrix3Xd c = element_centroids(mesh, x), c_ref = element_centroids(mesh, ref.positions());
+    Eigen::Matrix3Xd dEdc = Eigen::Matrix3Xd::Zero(3, mesh.n_elements());
+    for_each_hinge_pair(mesh, ref, [&](int a, int b, double w) {
+      const Fold f = signed_fold(g.n, c, per, a, b);
+      const double s_ab = hinge.k * w * (f.psi - signed_fold(ref.normals(), c_ref, per, a, b).psi);
+      dEdn.col(a) += s_ab * f.u;
+      dEdn.col(b) -= s_ab * f.u;
+      const Eigen::Vector3d dc = s_ab * (f.jump - f.psi * f.u) / f.separation;
+      dEdc.col(a / per) += dc;
+      dEdc.col(b / per) -= dc;
+    });
+    for (int e = 0; e < mesh.n_elements(); ++e)
+      F.middleCols(e * per, per).colwise() += dEdc.col(e) / per;
+  } else {
+    for_each_hinge_pair(mesh, ref, [&](int a, int b, double w) {
+      const double s_ab = hinge.k * w;
+      for (int r = 0; r < 3; ++r) {
+        const double d = s_ab * (g.n(r, a) - g.n(r, b));
+        dEdn(r, a) += d;
+        dEdn(r, b) -= d;
       }
+    });
+  }
   Eigen::MatrixXd G1 = Eigen::MatrixXd::Zero(3, F.cols()), G2 = Eigen::MatrixXd::Zero(3, F.cols());
   for (Eigen::Index c = 0; c < F.cols(); ++c) {
     if (mesh.node_group()[static_cast<size_t>(c)] < 0) continue;
@@ -106,7 +163,7 @@ void add_hinge_force(const geometry::SurfaceMesh& mesh, const ReferenceGeometry&
 
 MembraneState compute_membrane_state(const geometry::SurfaceMesh& mesh,
                                      const ReferenceGeometry& ref, const Eigen::Matrix3Xd& x,
-                                     const MembraneLaw& law, double alpha, double hinge_penalty) {
+                                     const MembraneLaw& law, double alpha, const HingePenalty& hinge_penalty) {
   const Eigen::Index n = x.cols();
   if (n != mesh.n_nodes() || ref.T1().cols() != n)
     throw std::invalid_argument("compute_membrane_state: x, mesh and reference disagree");
@@ -136,9 +193,9 @@ MembraneState compute_membrane_state(const geometry::SurfaceMesh& mesh,
     w2.col(k) = g.jacobian(k) * (t * g.tc2.col(k));
   }
   s.normal = g.n;
-  if (hinge_penalty > 0.0) {
+  if (hinge_penalty.k > 0.0) {
     Eigen::MatrixXd hinge = Eigen::MatrixXd::Zero(3, n);
-    add_hinge_force(mesh, ref, g, hinge_penalty, hinge);
+    add_hinge_force(mesh, ref, g, x, hinge_penalty, hinge);
     s.load = virtual_work_load(mesh, g.jacobian, w1, w2, &hinge);
   } else {
     s.load = virtual_work_load(mesh, g.jacobian, w1, w2, nullptr);
@@ -147,22 +204,27 @@ MembraneState compute_membrane_state(const geometry::SurfaceMesh& mesh,
 }
 
 double hinge_energy(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& ref,
-                    const Eigen::Matrix3Xd& x, double k) {
+                    const Eigen::Matrix3Xd& x, const HingePenalty& hinge) {
   const geometry::SurfaceGeometry g = geometry::compute_first_order_geometry(mesh, x);
+  const int per = mesh.nodes_per_element();
+  const Eigen::Matrix3Xd c = element_centroids(mesh, x), c_ref = element_centroids(mesh, ref.positions());
   double e = 0.0;
-  for (const std::vector<int>& group : mesh.coincident_groups())
-    for (size_t a = 0; a < group.size(); ++a)
-      for (size_t b = a + 1; b < group.size(); ++b)
-        e += 0.5 * k * 0.5 * (ref.edge_lengths()(group[a]) + ref.edge_lengths()(group[b])) *
-             (g.n.col(group[a]) - g.n.col(group[b])).squaredNorm();
+  for_each_hinge_pair(mesh, ref, [&](int a, int b, double w) {
+    if (hinge.from_rest) {
+      const double excess = signed_fold(g.n, c, per, a, b).psi - signed_fold(ref.normals(), c_ref, per, a, b).psi;
+      e += 0.5 * hinge.k * w * excess * excess;
+    } else {
+      e += 0.5 * hinge.k * w * (g.n.col(a) - g.n.col(b)).squaredNorm();
+    }
+  });
   return e;
 }
 
 Eigen::Matrix3Xd hinge_nodal_force(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& ref,
-                                   const Eigen::Matrix3Xd& x, double k) {
+                                   const Eigen::Matrix3Xd& x, const HingePenalty& hinge) {
   const geometry::SurfaceGeometry g = geometry::compute_first_order_geometry(mesh, x);
   Eigen::MatrixXd F = Eigen::MatrixXd::Zero(3, x.cols());
-  add_hinge_force(mesh, ref, g, k, F);
+  add_hinge_force(mesh, ref, g, x, hinge, F);
   return F;
 }
 

@@ -22,27 +22,40 @@ struct MembraneState {
   Eigen::Matrix3Xd normal;         // outward unit normal of each copy (its element's), [3, N]
 };
 
+/// The C0 interior ("hinge") penalty on the normal jumps across element edges (units of G_s l).
+/// A membrane without bending stiffness has no other resistance to the hinge (kink) modes at
+/// edges under compression (docs/validation.md, erythrocyte stability).
+///   from_rest = true:  E_h = (k/2) ∫_edges (ψ - Ψ)² dS_ref, ψ the signed fold across the edge
+///                      (the normal jump's component across it, 2 sin(θ/2) for a fold angle θ,
+///                      positive where convex; membrane.cpp) and Ψ its value on the reference
+///                      shape: the reference carries no hinge load, so a resting cell stays put,
+///                      and the energy is invariant under rigid motions and smooth where a fold
+///                      changes sign (as the dimple's edges do when the cell tank-treads).
+///   from_rest = false: E_h = (k/2) ∫_edges |[[n]]|² dS_ref, measured from a smooth surface
+///                      (the first version), which loads the reference's own small jumps.
+struct HingePenalty {
+  double k = 0.0;         // 0: off
+  bool from_rest = true;  // [numerics] hinge_reference = "rest" (true) or "flat"
+};
+
 /// Δf = -∇s·τ at the nodes of `x` (shape [3, N]). Prestress `alpha` multiplies both principal
 /// stretches by (1 + alpha) (dissertation §6.2, after Lac et al.). The divergence uses the
 /// conservative identity ∇s·τ = (1/√a) ∂_a (√a τ·t^a) (docs/method.md §3) in weak form: the
 /// nodal virtual-work force Σ_q W_q √a τ·t^a ∂_a h_p, summed over coincident copies and
 /// divided by the lumped area, so the load is continuous (the same at every copy) and the
 /// discrete elastic operator is symmetric (membrane.cpp).
-/// `hinge_penalty` k > 0 adds the force of the C0 interior penalty E_h = (k/2) ∫_edges |[[n]]|²
-/// dS_ref (units of G_s l): zero on a surface whose normal is continuous across element edges,
-/// it resists the hinge (kink) modes at edges that a membrane without bending stiffness has no
-/// other resistance to under compression (docs/validation.md, erythrocyte stability).
+/// The force of `hinge` is added when its k > 0.
 MembraneState compute_membrane_state(const geometry::SurfaceMesh& mesh,
                                      const ReferenceGeometry& ref, const Eigen::Matrix3Xd& x,
-                                     const MembraneLaw& law, double alpha, double hinge_penalty = 0.0);
+                                     const MembraneLaw& law, double alpha, const HingePenalty& hinge = {});
 
 /// The hinge penalty energy E_h of `x` and its per-copy gradient ∂E_h/∂x_c (before the
 /// coincident copies are summed; its contribution to the load, which is +∂E/∂x per lumped
 /// area, like the membrane's), shape [3, N]: for tests and diagnostics.
 double hinge_energy(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& ref,
-                    const Eigen::Matrix3Xd& x, double k);
+                    const Eigen::Matrix3Xd& x, const HingePenalty& hinge);
 Eigen::Matrix3Xd hinge_nodal_force(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& ref,
-                                   const Eigen::Matrix3Xd& x, double k);
+                                   const Eigen::Matrix3Xd& x, const HingePenalty& hinge);
 
 /// Extreme principal tension over the surface and where it occurs.
 struct TensionExtreme {

@@ -16,6 +16,7 @@ ReferenceGeometry::ReferenceGeometry(const geometry::SurfaceMesh& mesh,
   T2_ = std::move(g.t2);
   Tc1_ = std::move(g.tc1);
   Tc2_ = std::move(g.tc2);
+  N_ = std::move(g.n);
   const int nb = mesh.n_b();
   const Eigen::VectorXd& w = mesh.gll().weights;
   edge_length_ = Eigen::VectorXd::Zero(mesh.n_nodes());

@@ -21,9 +21,12 @@ class ReferenceGeometry {
   /// GLL weight times |dX/ds|, half of each direction at a corner; 0 for interior nodes): the
   /// edge measure of the hinge penalty (membrane.hpp). Shape [N].
   const Eigen::VectorXd& edge_lengths() const { return edge_length_; }
+  /// Outward unit normal N of each copy (its element's), shape [3, N]: the reference of the
+  /// hinge penalty's normal jumps (membrane.hpp).
+  const Eigen::Matrix3Xd& normals() const { return N_; }
 
  private:
-  Eigen::Matrix3Xd x_ref_, T1_, T2_, Tc1_, Tc2_;
+  Eigen::Matrix3Xd x_ref_, T1_, T2_, Tc1_, Tc2_, N_;
   Eigen::VectorXd edge_length_;
 };
 

@@ -195,24 +195,29 @@ TEST(VolumeCorrection, HoldsTheVolumeThatTheDiscreteFluxWouldDrift) {
   EXPECT_NEAR(on.final.D, off.final.D, 1e-3);        // the shape is otherwise the same
 }
 
-// A resting erythrocyte with no flow, in its reference shape: with the hinge penalty off it
-// carries no load and stays put to round-off; with the default penalty (k = 0.05) it relaxes
-// the small normal jumps that the (10,4) interpolant of the Evans-Fung shape has at element
-// edges, a shape change at the mesh's own resolution level (docs/validation.md §E: 1.4e-4 in L
-// over t = 1 at (10,6)).
-TEST(QuiescentErythrocyte, StaysPutExceptForTheHingeRelaxation) {
+// A resting erythrocyte with no flow, in its reference shape. With the hinge penalty off, and
+// with the default penalty (k = 0.05) measured from the reference's own normal jumps, it carries
+// no load and stays put to round-off. Measured from a flat edge (hinge_reference = "flat", the
+// first version), the penalty relaxes the small jumps that the (10,4) interpolant of the
+// Evans-Fung shape has at element edges, a shape change at the mesh's own resolution level
+// (docs/validation.md §E: 1.4e-4 in L over t = 1 at (10,6)).
+TEST(QuiescentErythrocyte, StaysPutWithTheHingePenaltyMeasuredFromRest) {
   const std::string base =
       "[cell]\nshape = \"biconcave\"\n[flow]\ntype = \"quiescent\"\n[mesh]\nelements = 10\npoints = 4\n"
       "[time]\nt_end = 0.1\nscheme = \"rk4\"\ndt = 0.01\n"
       "[output]\nframe_interval = 100.0\ncheckpoint_interval = 100.0\n";
   const dynamics::RunOutcome off = run_discarding(base + "[solver]\nhinge_penalty = 0.0\n", "rest_rbc");
   const dynamics::RunOutcome on = run_discarding(base, "rest_rbc");
-  ASSERT_EQ(off.status, "complete") << off.failure;
-  ASSERT_EQ(on.status, "complete") << on.failure;
-  EXPECT_LT(std::abs(off.final.L - off.initial.L), 1e-13);
-  EXPECT_LT(std::abs(off.final.S - off.initial.S), 1e-13);
-  EXPECT_LT(std::abs(off.final.area_error), 1e-13);
-  EXPECT_GT(std::abs(on.final.L - on.initial.L), 0.0);  // the penalty does act at rest
-  EXPECT_LT(std::abs(on.final.L - on.initial.L), 1e-3);
-  EXPECT_LT(std::abs(on.final.volume_error), 1e-9);  // volume correction
+  const dynamics::RunOutcome flat = run_discarding(base + "[solver]\nhinge_reference = \"flat\"\n", "rest_rbc");
+  for (const dynamics::RunOutcome* r : {&off, &on}) {
+    ASSERT_EQ(r->status, "complete") << r->failure;
+    EXPECT_LT(std::abs(r->final.L - r->initial.L), 1e-12);
+    EXPECT_LT(std::abs(r->final.S - r->initial.S), 1e-12);
+    EXPECT_LT(std::abs(r->final.area_error), 1e-12);
+    EXPECT_LT(std::abs(r->final.volume_error), 1e-12);
+  }
+  ASSERT_EQ(flat.status, "complete") << flat.failure;
+  EXPECT_GT(std::abs(flat.final.L - flat.initial.L), 1e-7);  // the flat penalty does act at rest
+  EXPECT_LT(std::abs(flat.final.L - flat.initial.L), 1e-3);
+  EXPECT_LT(std::abs(flat.final.volume_error), 1e-9);  // volume correction
 }

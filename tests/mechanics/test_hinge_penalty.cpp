@@ -1,8 +1,11 @@
-// The C0 interior ("hinge") penalty E_h = (k/2) ∫_edges |[[n]]|² dS_ref: its load term is the
-// exact gradient of its energy, it vanishes where the normal is continuous, and it
-// pushes a seeded kink back (the energy falls along the force).
+// The C0 interior ("hinge") penalty E_h = (k/2) ∫_edges (|[[n]]| - |[[N]]|)² dS_ref (or, from a
+// flat edge, (k/2) ∫ |[[n]]|²): its load term is the exact gradient of its energy in both forms,
+// it vanishes where the normal is continuous, and on the reference shape when measured from it,
+// it is unchanged by a rigid rotation, and it pushes a seeded kink back (the energy falls along
+// the force).
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "geometry/build.hpp"
@@ -43,22 +46,24 @@ TEST(HingePenalty, LoadTermIsTheEnergyGradient) {
   const SurfaceMesh mesh(Topology::with_elements(6), 8);
   const ReferenceGeometry ref(mesh, ellipsoid(mesh, 1.0, 1.0, 1.0));
   const Eigen::Matrix3Xd x = kinked(mesh, ellipsoid(mesh, 1.2, 0.9, 0.8), 0.05);
-  const double k = 0.3;
-  const Eigen::Matrix3Xd F = hinge_nodal_force(mesh, ref, x, k);
-  const double h = 1e-6;
-  double worst = 0.0, scale = F.cwiseAbs().maxCoeff();
-  for (int node : {mesh.node(0, 0, 3), mesh.node(0, 2, 0), mesh.node(1, 0, 0), mesh.node(3, 7, 4),
-                   mesh.node(0, 3, 3)}) {
-    for (int r = 0; r < 3; ++r) {
-      Eigen::Matrix3Xd xp = x, xm = x;
-      xp(r, node) += h;
-      xm(r, node) -= h;
-      const double fd = (hinge_energy(mesh, ref, xp, k) - hinge_energy(mesh, ref, xm, k)) / (2 * h);
-      worst = std::max(worst, std::abs(fd - F(r, node)));
+  for (const bool from_rest : {true, false}) {
+    const HingePenalty k{0.3, from_rest};
+    const Eigen::Matrix3Xd F = hinge_nodal_force(mesh, ref, x, k);
+    const double h = 1e-6;
+    double worst = 0.0, scale = F.cwiseAbs().maxCoeff();
+    for (int node : {mesh.node(0, 0, 3), mesh.node(0, 2, 0), mesh.node(1, 0, 0), mesh.node(3, 7, 4),
+                     mesh.node(0, 3, 3)}) {
+      for (int r = 0; r < 3; ++r) {
+        Eigen::Matrix3Xd xp = x, xm = x;
+        xp(r, node) += h;
+        xm(r, node) -= h;
+        const double fd = (hinge_energy(mesh, ref, xp, k) - hinge_energy(mesh, ref, xm, k)) / (2 * h);
+        worst = std::max(worst, std::abs(fd - F(r, node)));
+      }
     }
+    EXPECT_GT(scale, 1e-3);          // the kink is felt
+    EXPECT_LT(worst / scale, 1e-6);  // central differences, h = 1e-6: O(h²) + round-off/h
   }
-  EXPECT_GT(scale, 1e-3);          // the kink is felt
-  EXPECT_LT(worst / scale, 1e-6);  // central differences, h = 1e-6: O(h²) + round-off/h
 }
 
 TEST(HingePenalty, VanishesOnASmoothSurfaceAndResistsAKink) {
@@ -67,13 +72,52 @@ TEST(HingePenalty, VanishesOnASmoothSurfaceAndResistsAKink) {
   const Eigen::Matrix3Xd smooth = ellipsoid(mesh, 1.2, 0.9, 0.8);
   // The normals of the exact shape's interpolant agree across edges to its truncation error
   // (~1e-6 at N_B = 12, so E_h ~ 1e-12; measured 1.8e-12), against 1e-4 for the seeded kink.
-  EXPECT_LT(hinge_energy(mesh, ref, smooth, 1.0), 1e-10);
-  const Eigen::Matrix3Xd x = kinked(mesh, smooth, 0.05);
-  const double e0 = hinge_energy(mesh, ref, x, 1.0);
-  EXPECT_GT(e0, 1e-4);
-  // A small step against the summed gradient (along the force the penalty exerts) lowers it.
-  Eigen::Matrix3Xd F = hinge_nodal_force(mesh, ref, x, 1.0);
-  mesh.average_coincident(F);  // mean of the copies: the same move for every copy
-  const double step = 1e-4 * e0 / F.squaredNorm();
-  EXPECT_LT(hinge_energy(mesh, ref, x - step * F, 1.0), e0);
+  for (const bool from_rest : {true, false}) {
+    const HingePenalty k{1.0, from_rest};
+    EXPECT_LT(hinge_energy(mesh, ref, smooth, k), 1e-10);
+    const Eigen::Matrix3Xd x = kinked(mesh, smooth, 0.05);
+    const double e0 = hinge_energy(mesh, ref, x, k);
+    EXPECT_GT(e0, 1e-4);
+    // A small step against the summed gradient (along the force the penalty exerts) lowers it.
+    Eigen::Matrix3Xd F = hinge_nodal_force(mesh, ref, x, k);
+    mesh.average_coincident(F);  // mean of the copies: the same move for every copy
+    const double step = 1e-4 * e0 / F.squaredNorm();
+    EXPECT_LT(hinge_energy(mesh, ref, x - step * F, k), e0);
+  }
+}
+
+// A reference shape with kinks of its own (element 0 bulged, jumps of order 0.1 at its edges):
+// measured from the reference, the penalty has no energy and exerts no force there, bitwise, and
+// none after a rigid rotation; measured from a flat edge it loads the reference's own kinks.
+TEST(HingePenalty, MeasuredFromTheReferenceLeavesItAndItsRotationsUnloaded) {
+  const SurfaceMesh mesh(Topology::with_elements(6), 8);
+  const Eigen::Matrix3Xd x_ref = kinked(mesh, ellipsoid(mesh, 1.2, 0.9, 0.8), 0.1);
+  const ReferenceGeometry ref(mesh, x_ref);
+  const HingePenalty rest{1.0, true}, flat{1.0, false};
+  EXPECT_EQ(hinge_energy(mesh, ref, x_ref, rest), 0.0);
+  EXPECT_EQ(hinge_nodal_force(mesh, ref, x_ref, rest).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_GT(hinge_energy(mesh, ref, x_ref, flat), 1e-4);
+  EXPECT_GT(hinge_nodal_force(mesh, ref, x_ref, flat).cwiseAbs().maxCoeff(), 1e-3);
+  const Eigen::Matrix3d R =
+      (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()) * Eigen::AngleAxisd(-1.1, Eigen::Vector3d::UnitZ()))
+          .toRotationMatrix();
+  const Eigen::Matrix3Xd turned = R * x_ref;
+  EXPECT_LT(hinge_energy(mesh, ref, turned, rest), 1e-26);  // round-off of the rotated normals
+  EXPECT_LT(hinge_nodal_force(mesh, ref, turned, rest).cwiseAbs().maxCoeff(), 1e-12);
+  // A further kink costs energy from there, and the force is its gradient where the factor
+  // 1 - |[[N]]|/|[[n]]| of the reference's own jumps is far from 1.
+  const Eigen::Matrix3Xd x = kinked(mesh, x_ref, 0.05);
+  EXPECT_GT(hinge_energy(mesh, ref, x, rest), 1e-5);
+  const Eigen::Matrix3Xd F = hinge_nodal_force(mesh, ref, x, rest);
+  const double h = 1e-6;
+  double worst = 0.0;
+  for (int node : {mesh.node(0, 0, 3), mesh.node(0, 7, 7), mesh.node(1, 0, 0), mesh.node(0, 3, 3)})
+    for (int r = 0; r < 3; ++r) {
+      Eigen::Matrix3Xd xp = x, xm = x;
+      xp(r, node) += h;
+      xm(r, node) -= h;
+      const double fd = (hinge_energy(mesh, ref, xp, rest) - hinge_energy(mesh, ref, xm, rest)) / (2 * h);
+      worst = std::max(worst, std::abs(fd - F(r, node)));
+    }
+  EXPECT_LT(worst / F.cwiseAbs().maxCoeff(), 1e-6);
 }
