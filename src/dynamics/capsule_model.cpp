@@ -26,6 +26,12 @@ void CapsuleModel::throw_if_unconverged(double t, const stokes::BieResult& r) co
   throw NumericalError(t, "GMRES", what, "reduce the time step or raise [solver] gmres_tolerance");
 }
 
+void CapsuleModel::throw_symmetry_broken(double t, const stokes::SymmetryBroken& e) const {
+  throw NumericalError(t, "symmetry", e.what(),
+                       "a symmetry-breaking mode has grown, or the state is near-singular; [solver] symmetry = "
+                       "\"none\" solves without the reduction");
+}
+
 void CapsuleModel::remove_normal_flux(const Eigen::Matrix3Xd& x, const mechanics::MembraneState& m,
                                       Eigen::Matrix3Xd& u) const {
   // dV/dt = ∮ u·n dS on the interpolated surface, with the quadrature the volume is measured
@@ -47,7 +53,11 @@ CapsuleModel::Evaluation CapsuleModel::evaluate(double t, const Eigen::Matrix3Xd
   stokes::LinearFlow flow;
   flow.grad = params_.flow_gradient;
   const double ca = params_.capillary_number.at(t);
-  ev.bie = bie_.solve(x, ev.membrane.load, flow, params_.viscosity_ratio, ca, guess, near);
+  try {
+    ev.bie = bie_.solve(x, ev.membrane.load, flow, params_.viscosity_ratio, ca, guess, near);
+  } catch (const stokes::SymmetryBroken& e) {
+    throw_symmetry_broken(t, e);
+  }
   throw_if_unconverged(t, ev.bie);
   ev.iterations = ev.bie.iterations;
   ev.u = std::move(ev.bie.u);
@@ -76,8 +86,12 @@ CapsuleModel::Evaluation CapsuleModel::evaluate_constrained(double t, const Eige
   stokes::LinearFlow flow;
   flow.grad = params_.flow_gradient;
   const double ca = params_.capillary_number.at(t);
-  stokes::BiePair pair = bie_.solve_with_response(x, ev.membrane.load, dload, flow, params_.viscosity_ratio, ca,
-                                                  guess, dguess, near);
+  stokes::BiePair pair;
+  try {
+    pair = bie_.solve_with_response(x, ev.membrane.load, dload, flow, params_.viscosity_ratio, ca, guess, dguess, near);
+  } catch (const stokes::SymmetryBroken& e) {
+    throw_symmetry_broken(t, e);
+  }
   throw_if_unconverged(t, pair.u);
   throw_if_unconverged(t, pair.du);
   ev.iterations = pair.u.iterations + pair.du.iterations;

@@ -90,6 +90,8 @@ class CapsuleModel {
   /// u -= (Q(u)/Q(n)) n: the velocity's net normal flux removed (volume_correction).
   void remove_normal_flux(const Eigen::Matrix3Xd& x, const mechanics::MembraneState& m, Eigen::Matrix3Xd& u) const;
   void throw_if_unconverged(double t, const stokes::BieResult& r) const;
+  /// The solver's SymmetryBroken as the run's numerical failure at time t (exit 3).
+  [[noreturn]] void throw_symmetry_broken(double t, const stokes::SymmetryBroken& e) const;
 
   const geometry::SurfaceMesh& mesh_;
   ModelParameters params_;

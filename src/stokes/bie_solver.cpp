@@ -92,7 +92,7 @@ void BoundaryIntegralSolver::check(const Eigen::Matrix3Xd& x, const Eigen::Matri
       std::snprintf(what, sizeof what,
                     "BoundaryIntegralSolver: the shape or load breaks the solver's symmetry (relative asymmetry "
                     "%.2e of the shape, %.2e of the load)", ax, af);
-      throw std::invalid_argument(what);
+      throw SymmetryBroken(what);
     }
   }
 }

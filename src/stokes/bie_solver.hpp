@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <array>
+#include <stdexcept>
 
 #include "geometry/surface_mesh.hpp"
 #include "stokes/gmres.hpp"
@@ -59,6 +60,14 @@ struct BieCounters {
   int iteration_quantile(double q) const;
   /// The counts since `start` (an earlier copy).
   BieCounters since(const BieCounters& start) const;
+};
+
+/// A symmetric solve given a shape or load that has lost the solver's symmetry beyond round-off
+/// (a symmetry-breaking mode has grown, or a near-singular state amplifies the round-off): a
+/// property of the run's state, which the dynamics reports as a numerical failure.
+class SymmetryBroken : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 class BoundaryIntegralSolver {

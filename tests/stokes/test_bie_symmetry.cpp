@@ -95,8 +95,9 @@ TEST(Symmetry, SolverRejectsAFieldThatBreaksIt) {
   const stokes::Symmetry s = stokes::Symmetry::detect(mesh, x, stokes_test::shear_flow().grad);
   stokes::BoundaryIntegralSolver solver(mesh, {}, &s);
   Eigen::Matrix3Xd load = Eigen::Matrix3Xd::Zero(3, mesh.n_nodes());
-  load(1, 0) = 1.0;  // a y-force at one node only
-  EXPECT_THROW(solver.solve(x, load, stokes_test::shear_flow(), 0.1, 1.0, nullptr), std::invalid_argument);
+  load(1, 0) = 1.0;  // a y-force at one node only: a state's failure (the run's exit 3)
+  EXPECT_THROW(solver.solve(x, load, stokes_test::shear_flow(), 0.1, 1.0, nullptr), stokes::SymmetryBroken);
+  // a flow without the symmetry is the caller's error
   stokes::LinearFlow xy_shear;  // u = (y, 0, 0): not invariant under y -> -y
   xy_shear.grad(0, 1) = 1.0;
   EXPECT_THROW(solver.solve(x, 0.0 * load, xy_shear, 0.1, 1.0, nullptr), std::invalid_argument);
