@@ -88,6 +88,12 @@ double hinge_penalty(const Json& r) {
   return (r.contains("numerics") ? r["numerics"] : r["solver"])["hinge_penalty"].get<double>();
 }
 
+/// [numerics] hinge_reference of a resolved scene: "rest" or "flat" ("flat" in files written
+/// before the key existed).
+std::string hinge_reference(const Json& r) {
+  return (r.contains("numerics") ? r["numerics"] : r["solver"]).value("hinge_reference", "flat");
+}
+
 /// "C = 1" (Skalak) or "psi = 0.3" (Mooney-Rivlin) from a resolved scene.
 std::string law_parameter_text(const Json& r) {
   const char* key = r["cell"].contains("psi") ? "psi" : "C";
@@ -105,8 +111,10 @@ std::string assumptions(const ReportInputs& in) {
       " law with " + law_parameter_text(r) + ", with <b>no membrane viscosity</b> and "
       "<b>no bending stiffness</b>: it resists only in-plane shear and area change. (The penalty k = " +
       number(hinge_penalty(r)) + " G_s l on normal jumps across element edges keeps "
-      "the discretised membrane from folding along them; it vanishes on a smooth surface and is not a bending "
-      "modulus.) Cytoplasm and medium are Newtonian with <b>viscosity ratio λ = " +
+      "the discretised membrane from folding along them; it vanishes on " +
+      (hinge_reference(r) == "rest" ? std::string("the rest shape (it is measured from the rest shape's own jumps)")
+                                    : std::string("a smooth surface")) +
+      " and is not a bending modulus.) Cytoplasm and medium are Newtonian with <b>viscosity ratio λ = " +
       number(r["flow"]["viscosity_ratio"].get<double>()) + "</b>; the medium's " + number(p.medium.viscosity_mPa_s) +
       " mPa·s sets only the time scale (shear rate = stress / viscosity). The rest shape is the Evans–Fung cell, "
       "tilted " + number(r["cell"]["tilt_deg"].get<double>()) + "° at the start; its area is held by the "
@@ -126,7 +134,7 @@ std::string model_section(const ReportInputs& in) {
       {"length unit l of Ca", escape(r["cell"]["length_unit"].get<std::string>())},
       {"prestress", escape(r["prestress"]["mode"].get<std::string>()) + ", area control " +
                         escape(r["prestress"]["controller"].get<std::string>())},
-      {"edge penalty k", number(hinge_penalty(r)) + " G_s l"},
+      {"edge penalty k", number(hinge_penalty(r)) + " G_s l, from the " + escape(hinge_reference(r)) + " edge"},
       {"time stepping", escape(r["time"]["scheme"].get<std::string>()) + ", tolerance " +
                             number(r["time"]["tolerance"].get<double>())},
       {"steady state", (names::find(analysis::kSteadyTestNames, r["time"]["steady_test"].get<std::string>()) == analysis::SteadyTest::section

@@ -127,6 +127,7 @@ NumericsConfig read_numerics(io::TableReader r, geometry::ShapeKind shape) {
   // The C0 hinge penalty on normal jumps across element edges (mechanics/membrane.hpp).
   if (geometry::is_erythrocyte(shape)) n.hinge_penalty = kErythrocyteHingePenalty;
   n.hinge_penalty = r.number("hinge_penalty", n.hinge_penalty, 0.0, 100.0);
+  n.hinge_from_rest = r.choice("hinge_reference", n.hinge_from_rest, kHingeReferenceNames);
   if (geometry::is_erythrocyte(shape)) n.volume_correction = true;
   n.volume_correction = r.boolean("volume_correction", n.volume_correction);
   n.volume_drift = r.positive("volume_drift", n.volume_drift, 1.0);
@@ -219,6 +220,7 @@ nlohmann::json to_json(const SceneConfig& s) {
                    {"singular_angular", n.singular_angular},
                    {"smoothing", n.smoothing},
                    {"hinge_penalty", n.hinge_penalty},
+                   {"hinge_reference", std::string(names::name_of(kHingeReferenceNames, n.hinge_from_rest))},
                    {"volume_correction", n.volume_correction},
                    {"volume_drift", n.volume_drift},
                    {"area_drift", n.area_drift}};

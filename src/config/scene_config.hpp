@@ -121,6 +121,8 @@ inline constexpr auto kSymmetryNames =
 inline std::string to_string(SymmetryMode m) { return std::string(names::name_of(kSymmetryNames, m)); }
 /// [solver] preconditioner: "lu" (true) or "none" (false), SolverConfig::precondition.
 inline constexpr auto kPreconditionerNames = names::table<bool>({{true, "lu"}, {false, "none"}});
+/// [numerics] hinge_reference: "rest" (true) or "flat" (false), NumericsConfig::hinge_from_rest.
+inline constexpr auto kHingeReferenceNames = names::table<bool>({{true, "rest"}, {false, "flat"}});
 
 /// The [solver] defaults are the solver's own (stokes::BieOptions), written once there.
 struct SolverConfig {
@@ -161,6 +163,10 @@ struct NumericsConfig {
   /// k of the C0 interior penalty on normal jumps across element edges, units of G_s l
   /// (mechanics/membrane.hpp): kErythrocyteHingePenalty for erythrocytes, 0 (off) for capsules.
   double hinge_penalty = 0.0;
+  /// hinge_reference = "rest": the penalty is measured from the reference shape's own normal
+  /// jumps, so a resting cell carries no hinge load; "flat": from a smooth surface (the runs of
+  /// docs/ made before 2026-12-17).
+  bool hinge_from_rest = true;
   /// Subtract the net normal flux (Q/A) n from each solved velocity (dynamics/capsule_model.hpp):
   /// on for erythrocytes, off for capsules (whose measured results were made without it).
   bool volume_correction = false;
@@ -188,6 +194,7 @@ inline constexpr MovedKey kMovedToNumerics[] = {
     {"solver", "singular_angular", "singular_angular"},
     {"solver", "smoothing", "smoothing"},
     {"solver", "hinge_penalty", "hinge_penalty"},
+    {"solver", "hinge_reference", "hinge_reference"},
     {"solver", "volume_correction", "volume_correction"},
     {"monitor", "volume_drift", "volume_drift"},
     {"monitor", "area_drift", "area_drift"},

@@ -20,7 +20,7 @@ struct ModelParameters {
   CaSchedule capillary_number;
   bool smoothing = false;  // the dissertation's smoothing (docs/method.md §3): off, as the scene's default
   stokes::BieOptions bie;
-  double hinge_penalty = 0.0;  // C0 interior penalty on normal jumps at edges (mechanics/membrane.hpp)
+  mechanics::HingePenalty hinge_penalty;  // C0 interior penalty on normal jumps at edges (mechanics/membrane.hpp)
   /// Remove the net normal flux Q = ∮ u·n dS from the solved velocity, u -= (Q/A) n (the exact
   /// velocity of an incompressible interior has Q = 0; the discrete one has its quadrature error).
   bool volume_correction = false;
@@ -90,6 +90,8 @@ class CapsuleModel {
   /// u -= (Q(u)/Q(n)) n: the velocity's net normal flux removed (volume_correction).
   void remove_normal_flux(const Eigen::Matrix3Xd& x, const mechanics::MembraneState& m, Eigen::Matrix3Xd& u) const;
   void throw_if_unconverged(double t, const stokes::BieResult& r) const;
+  /// The solver's SymmetryBroken as the run's numerical failure at time t (exit 3).
+  [[noreturn]] void throw_symmetry_broken(double t, const stokes::SymmetryBroken& e) const;
 
   const geometry::SurfaceMesh& mesh_;
   ModelParameters params_;

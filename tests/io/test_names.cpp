@@ -69,6 +69,7 @@ TEST(Names, EveryTableRoundTrips) {
   expect_round_trip(config::kStopRuleNames, "stop rule");
   expect_round_trip(config::kSymmetryNames, "symmetry");
   expect_round_trip(config::kPreconditionerNames, "preconditioner");
+  expect_round_trip(config::kHingeReferenceNames, "hinge reference");
   expect_round_trip(analysis::kSteadyTestNames, "steady test");
   expect_round_trip(analysis::kRegimeNames, "regime");
   expect_round_trip(instrument::kCellGeometryNames, "cell geometry");

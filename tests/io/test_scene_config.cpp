@@ -156,7 +156,7 @@ TEST(SceneConfig, NumericsTableIsRead) {
       std::string(kGood) +
           "[numerics]\nstability = 0.25\nprestress_max_dt = 4e-3\nprestress_max_dt_per_sqrt_ca = 6e-3\n"
           "gmres_restart = 30\ngmres_max_iterations = 200\npreconditioner_refresh = 7\ndeflate = false\n"
-          "singular_radial = 10\nsingular_angular = 6\nsmoothing = true\nhinge_penalty = 0.1\n"
+          "singular_radial = 10\nsingular_angular = 6\nsmoothing = true\nhinge_penalty = 0.1\nhinge_reference = \"flat\"\n"
           "volume_correction = false\nvolume_drift = 0.05\narea_drift = 0.2\n",
       "n.toml");
   const config::NumericsConfig& n = s.numerics;
@@ -171,12 +171,14 @@ TEST(SceneConfig, NumericsTableIsRead) {
   EXPECT_EQ(n.singular_angular, 6);
   EXPECT_TRUE(n.smoothing);
   EXPECT_EQ(n.hinge_penalty, 0.1);
+  EXPECT_FALSE(n.hinge_from_rest);
   EXPECT_FALSE(n.volume_correction);
   EXPECT_EQ(n.volume_drift, 0.05);
   EXPECT_EQ(n.area_drift, 0.2);
   // The resolved record holds them under "numerics".
   const nlohmann::json j = config::to_json(s);
   EXPECT_EQ(j["numerics"]["hinge_penalty"].get<double>(), 0.1);
+  EXPECT_EQ(j["numerics"]["hinge_reference"].get<std::string>(), "flat");
   EXPECT_EQ(j["numerics"]["singular_radial"].get<int>(), 10);
   EXPECT_FALSE(j["solver"].contains("hinge_penalty"));
   EXPECT_FALSE(j.contains("monitor"));
@@ -184,6 +186,7 @@ TEST(SceneConfig, NumericsTableIsRead) {
   const config::SceneConfig rbc = config::parse_scene(kGood, "rbc.toml");
   EXPECT_EQ(rbc.numerics.hinge_penalty, config::kErythrocyteHingePenalty);
   EXPECT_TRUE(rbc.numerics.volume_correction);
+  EXPECT_TRUE(rbc.numerics.hinge_from_rest);
   const config::SceneConfig sphere = config::parse_scene("[cell]\nshape = \"sphere\"\n", "s.toml");
   EXPECT_EQ(sphere.numerics.hinge_penalty, 0.0);
   EXPECT_FALSE(sphere.numerics.volume_correction);
