@@ -17,6 +17,8 @@ file(GLOB VEKTA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.
 list(FILTER VEKTA_CLI_SOURCES EXCLUDE REGEX "/main\\.cpp$")
 add_library(vekta_cli ${VEKTA_CLI_SOURCES})
 target_link_libraries(vekta_cli PUBLIC vekta_core CLI11::CLI11 PRIVATE vekta_options)
+# The shipped master curves (data/model/) are read from the source tree, or from $VEKTA_DATA_DIR.
+target_compile_definitions(vekta_cli PRIVATE VEKTA_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 if(TARGET vekta_render)
   target_link_libraries(vekta_cli PUBLIC vekta_render)
   target_compile_definitions(vekta_cli PUBLIC VEKTA_HAVE_RENDER)

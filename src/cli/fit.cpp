@@ -145,15 +145,20 @@ nlohmann::json model_lorca_parameters(const std::string& curve_path) {
 }
 
 nlohmann::json fit_summary(const FitOptions& opt) {
-  if (opt.model_path.empty() && !opt.lb)
-    throw InputError("command line", "--model", "", "required (or --lb for EI_max and SS½ of the curve alone)");
+  if (opt.geometry != "normal" && opt.geometry != "swollen")
+    throw InputError("command line", "--geometry", opt.geometry, "expected normal or swollen");
   const instrument::MeasuredCurve all = instrument::read_curve_csv(opt.csv_path);
   nlohmann::json j{{"status", "complete"}, {"data", opt.csv_path}};
-  const std::string model = opt.model_path.empty() ? "" : model_file(opt);
-  if (!model.empty()) add_shear_modulus_fit(j, opt, all, model);
+  // Without --model: the shipped master curve of --geometry and --viscosity-ratio.
+  const bool master = opt.model_path.empty();
+  const std::string model =
+      master ? master_curve_path(opt.geometry, opt.viscosity_ratio, "--viscosity-ratio") : model_file(opt);
+  add_shear_modulus_fit(j, opt, all, model);
+  j["model_kind"] = master ? "master curve" : "curve file";
   // The instrument's parameters are of the whole scan: every point, whatever --stress-range.
   j["lorca_parameters"] = {{"confidence", 0.95}, {"data", lorca_json(all)}};
-  if (!model.empty()) j["lorca_parameters"]["model"] = model_lorca_parameters(model);
+  // A master curve's stresses and G_s only label its capillary numbers: no simulated LORCA curve.
+  if (!master) j["lorca_parameters"]["model"] = model_lorca_parameters(model);
   return j;
 }
 
@@ -169,6 +174,10 @@ int run_fit_command(const FitOptions& opt) {
               << ", " << ci[1].get<double>() << "] (reduced chi2 " << j["reduced_chi2"] << ", "
               << j["residuals"].size() << " of " << j["residuals"].size() + j["excluded"].size()
               << " points); model " << j["model"].get<std::string>() << "\n";
+    if (j["model_kind"] == "master curve" && !opt.quiet)
+      std::cerr << "vekta fit: model: the shipped master curve of the " << opt.geometry << " cell at lambda = "
+                << opt.viscosity_ratio << " (" << j["model"].get<std::string>()
+                << ", data/SOURCES.md); --model takes a protocol or a curve file instead\n";
     const auto at_end = j["ci_at_range_end"], range = j["admissible_range_uN_per_m"];
     if (at_end[0].get<bool>() || at_end[1].get<bool>())
       std::cerr << "vekta fit: note: the interval reaches the end of the admissible range [" << range[0].get<double>()

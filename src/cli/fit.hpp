@@ -7,11 +7,15 @@ namespace vekta::cli {
 struct FitOptions {
   std::string csv_path;
   std::string model_path;  // a curve file (HDF5) or a protocol (TOML) whose sweep is run/reused
+  /// Without model_path: the shipped master curve of this geometry and viscosity ratio
+  /// (data/model/, cli/model_curve.hpp).
+  std::string geometry = "normal";
+  double viscosity_ratio = 0.1;
   /// Fit only the points with stress in [stress_min, stress_max] (Pa); the others are listed
   /// as excluded. 0 and +inf: every point.
   double stress_min_Pa = 0.0, stress_max_Pa = 1e300;
   bool per_point = false;
-  bool lb = false;  // EI_max and SS½ (Lineweaver-Burk) in the text output; --model optional
+  bool lb = false;  // EI_max and SS½ (Lineweaver-Burk) in the text output
   bool json = false;
   bool quiet = false;
 };

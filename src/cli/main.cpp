@@ -65,7 +65,12 @@ int main(int argc, char** argv) {
   cli::FitOptions fit;
   CLI::App* fit_cmd = app.add_subcommand("fit", "Fit G_s to a measured EI curve (CSV)");
   fit_cmd->add_option("curve", fit.csv_path, "Measured curve: shear_stress_Pa,EI[,EI_sd]")->required();
-  fit_cmd->add_option("--model", fit.model_path, "Curve file (HDF5) or protocol (TOML); optional with --lb");
+  fit_cmd->add_option("--model", fit.model_path,
+                      "Curve file (HDF5) or protocol (TOML); default: the shipped master curve (data/model/)");
+  fit_cmd->add_option("--geometry", fit.geometry, "Without --model: the master curve's cell, normal or swollen")
+      ->capture_default_str();
+  fit_cmd->add_option("--viscosity-ratio", fit.viscosity_ratio, "Without --model: the master curve's lambda")
+      ->capture_default_str();
   fit_cmd->add_flag("--lb", fit.lb, "EI_max and SS½ (Lineweaver-Burk, linear and non-linear), 95 % intervals");
   fit_cmd->add_flag("--per-point", fit.per_point, "Also invert each point: G_s against stress");
   add_stress_range(fit_cmd, fit.stress_min_Pa, fit.stress_max_Pa);

@@ -1,6 +1,9 @@
 #include "cli/model_curve.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <map>
 
 #include "instrument/protocol_config.hpp"
@@ -8,6 +11,31 @@
 #include "io/h5file.hpp"
 
 namespace vekta::cli {
+
+std::string data_dir() {
+  if (const char* d = std::getenv("VEKTA_DATA_DIR"); d && *d) return d;
+  return VEKTA_DATA_DIR;
+}
+
+std::string master_curve_path(const std::string& geometry, double lambda, const std::string& key) {
+  char name[96];
+  std::snprintf(name, sizeof name, "%s_lambda%g.curve.h5", geometry.c_str(), lambda);
+  const std::filesystem::path dir = std::filesystem::path(data_dir()) / "model";
+  const std::filesystem::path file = dir / name;
+  if (std::filesystem::exists(file)) return file.string();
+  std::vector<std::string> shipped;
+  if (std::filesystem::is_directory(dir))
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      if (e.path().filename().string().ends_with(".curve.h5")) shipped.push_back(e.path().filename().string());
+  std::sort(shipped.begin(), shipped.end());
+  std::string list;
+  for (const std::string& f : shipped) list += (list.empty() ? "" : ", ") + f;
+  char value[64];
+  std::snprintf(value, sizeof value, "%s cell, lambda = %g", geometry.c_str(), lambda);
+  throw InputError(key, "master curve", value,
+                   "no shipped master curve " + file.string() + " (shipped: " + (list.empty() ? "none" : list) +
+                       "); give --model with a protocol or a curve file");
+}
 
 ModelFromFile read_model_curve(const std::string& path) {
   const io::H5File h5(path, io::H5File::Mode::read_only);

@@ -17,6 +17,15 @@ struct ModelFromFile {
 /// The converged cases of the curve file (one geometry); InputError if fewer than two.
 ModelFromFile read_model_curve(const std::string& path);
 
+/// The project's data folder: $VEKTA_DATA_DIR when set, else the source tree's data/.
+std::string data_dir();
+
+/// The shipped master curve (data/model/, data/SOURCES.md) of a geometry ("normal" or
+/// "swollen") at viscosity ratio `lambda`: data/model/<geometry>_lambda<lambda>.curve.h5, a curve
+/// file of `vekta protocol` (protocols/master/). InputError naming `key` (the option that chose
+/// it) and listing the shipped curves when there is none.
+std::string master_curve_path(const std::string& geometry, double lambda, const std::string& key);
+
 /// One simulated EI curve of a curve file: the converged cases of one (geometry, G_s), read as
 /// the instrument would report them, at the protocol's stresses (CSV line = case row + 1).
 struct SimulatedCurves {

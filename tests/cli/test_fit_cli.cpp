@@ -17,7 +17,9 @@ namespace {
 double model_D(double ca) { return 0.7 * ca / (ca + 2.0); }
 
 using Result = vekta::testing::RunResult;
-Result run(const std::string& args, const fs::path& dir) { return vekta::testing::run_vekta(args, dir); }
+Result run(const std::string& args, const fs::path& dir, const std::string& launcher = "") {
+  return vekta::testing::run_vekta(args, dir, launcher);
+}
 
 class FitCli : public ::testing::Test {
  protected:
@@ -140,10 +142,12 @@ TEST_F(FitCli, PlotWritesAPngWithMeasuredPointsAndFit) {
 
 TEST_F(FitCli, LbGivesEImaxAndSSHalfOfTheLorrcaCurveInBothFormsWithoutAModel) {
   const std::string csv = std::string(VEKTA_SOURCE_DIR) + "/data/published/lorrca_healthy_blank_2024.csv";
-  const Result r = run("fit " + csv + " --lb --json", dir_);
+  // (The G_s fit needs a window inside the master curve's Ca span; the LB parameters take every point.)
+  const Result r = run("fit " + csv + " --lb --stress-range 0.3 9.5 --json", dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  EXPECT_FALSE(j.contains("G_s_uN_per_m"));  // no model, no G_s fit
+  EXPECT_EQ(j["model_kind"], "master curve");  // no --model: the shipped curve
+  EXPECT_FALSE(j["lorca_parameters"].contains("model"));  // a master curve has no simulated LORCA curve
   const nlohmann::json& data = j["lorca_parameters"]["data"];
   for (const char* form : {"linear", "nonlinear"}) {
     const nlohmann::json& f = data[form];
@@ -158,12 +162,42 @@ TEST_F(FitCli, LbGivesEImaxAndSSHalfOfTheLorrcaCurveInBothFormsWithoutAModel) {
                 f["SS_half_Pa"].get<double>() / f["EI_max"].get<double>(), 1e-12) << form;
   }
   EXPECT_TRUE(data["nonlinear"]["weighted"].get<bool>());  // the CSV has EI_sd
-  const Result text = run("fit " + csv + " --lb", dir_);
+  const Result text = run("fit " + csv + " --lb --stress-range 0.3 9.5", dir_);
   ASSERT_EQ(text.code, 0) << text.err;
   EXPECT_NE(text.out.find("SS½"), std::string::npos) << text.out;
-  const Result no_model = run("fit " + csv, dir_);
-  EXPECT_EQ(no_model.code, 2);
-  EXPECT_NE(no_model.err.find("--model"), std::string::npos) << no_model.err;
+}
+
+// Without --model, vekta fit reads the shipped master curve of --geometry and --viscosity-ratio
+// (data/model/, data/SOURCES.md) and runs no simulation; a pair with no shipped curve, or an
+// empty data folder, ends with exit 2 naming the option and listing what is shipped.
+TEST_F(FitCli, WithoutAModelFitsTheShippedMasterCurveAndSaysSo) {
+  const std::string csv = std::string(VEKTA_SOURCE_DIR) + "/data/published/lorrca_healthy_blank_2024.csv";
+  // 0.3-9.49 Pa: the stresses span a factor 32, inside the curve's Ca span (0.45-35, 78x) with room.
+  const Result r = run("fit " + csv + " --stress-range 0.3 9.5 --json", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["model_kind"], "master curve");
+  EXPECT_NE(j["model"].get<std::string>().find("data/model/normal_lambda0.1.curve.h5"), std::string::npos) << j["model"];
+  const double G_s = j["G_s_uN_per_m"].get<double>();
+  EXPECT_GT(G_s, j["ci95_uN_per_m"][0].get<double>());
+  EXPECT_LT(G_s, j["ci95_uN_per_m"][1].get<double>());
+  EXPECT_EQ(j["residuals"].size(), 7u);  // 0.3 ... 9.49 Pa
+  EXPECT_FALSE(fs::exists(dir_ / "lorca_standard.curve.h5"));  // no sweep was run
+  const Result text = run("fit " + csv + " --stress-range 0.3 9.5", dir_);
+  ASSERT_EQ(text.code, 0) << text.err;
+  EXPECT_NE(text.err.find("shipped master curve of the normal cell at lambda = 0.1"), std::string::npos) << text.err;
+
+  const Result other = run("fit " + csv + " --stress-range 0.3 9.5 --viscosity-ratio 0.37", dir_);
+  EXPECT_EQ(other.code, 2);
+  EXPECT_NE(other.err.find("--viscosity-ratio"), std::string::npos) << other.err;
+  EXPECT_NE(other.err.find("lambda = 0.37"), std::string::npos) << other.err;
+  EXPECT_NE(other.err.find("normal_lambda0.1.curve.h5"), std::string::npos) << other.err;  // what is shipped
+  const Result none = run("fit " + csv + " --stress-range 0.3 9.5", dir_, "VEKTA_DATA_DIR=" + dir_.string() + " ");
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.err.find("shipped: none"), std::string::npos) << none.err;
+  const Result bad = run("fit " + csv + " --geometry flat", dir_);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--geometry = flat"), std::string::npos) << bad.err;
 }
 
 TEST_F(FitCli, JsonGivesTheLbParametersOfTheModelsSimulatedCurves) {

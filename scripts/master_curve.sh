@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Regenerates the shipped master curves data/model/<geometry>_lambda0.1.curve.h5 (data/SOURCES.md)
+# from protocols/master/: the normal (and, once computed, the swollen) cell at lambda = 0.1,
+# Ca 0.2-35, D_xy +-0.002 (mesh (10,6)).
+#   1. the seed: one case at Ca 3.3 from rest (protocols/master/seed_<geometry>.toml);
+#   2. the sweep with every case its own chain (mpirun -n 14, one thread each), each started from
+#      the converged shape nearest in Ca: the seed's, or one this output already holds.
+# Cases run in build/master/ (reused and resumed when run again); only the curve table is copied
+# into data/. A case that fails (exit 3 inside the sweep) is recorded as not converged and left
+# out of every fit. Usage: scripts/master_curve.sh [normal|swollen ...] (default: normal).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+geometries=("$@")
+[ ${#geometries[@]} -gt 0 ] || geometries=(normal)
+mpi=(mpirun -n 14 --oversubscribe --bind-to none)
+[ "$(id -u)" -ne 0 ] || mpi+=(--allow-run-as-root)
+mkdir -p build/master data/model
+for g in "${geometries[@]}"; do
+  name="${g}_lambda0.1"
+  start=$(date +%s)
+  ./build/vekta protocol "protocols/master/seed_$g.toml" -o "build/master/seed_$g.curve.h5" --threads "$(nproc)" --quiet
+  "${mpi[@]}" ./build/vekta protocol "protocols/master/$name.toml" -o "build/master/$name.curve.h5" \
+    --seed "build/master/seed_$g.curve.h5" --threads 1 || true  # failed cases: see the curve's converged column
+  cp "build/master/$name.curve.h5" "data/model/$name.curve.h5"
+  echo "master curve: data/model/$name.curve.h5 ($(( $(date +%s) - start )) s wall on $(nproc) cores)"
+done
