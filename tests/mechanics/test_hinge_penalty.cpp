@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 #include "geometry/build.hpp"
 #include "geometry/surface_geometry.hpp"
@@ -40,6 +42,24 @@ Eigen::Matrix3Xd kinked(const SurfaceMesh& mesh, const Eigen::Matrix3Xd& x, doub
   return y;
 }
 
+/// The largest difference between the penalty's nodal force and central differences (h = 1e-6)
+/// of its energy, over the three coordinates of `nodes`.
+double gradient_error(const SurfaceMesh& mesh, const ReferenceGeometry& ref, const Eigen::Matrix3Xd& x,
+                      const HingePenalty& k, std::initializer_list<int> nodes) {
+  const Eigen::Matrix3Xd F = hinge_nodal_force(mesh, ref, x, k);
+  const double h = 1e-6;
+  double worst = 0.0;
+  for (int node : nodes)
+    for (int r = 0; r < 3; ++r) {
+      Eigen::Matrix3Xd xp = x, xm = x;
+      xp(r, node) += h;
+      xm(r, node) -= h;
+      const double fd = (hinge_energy(mesh, ref, xp, k) - hinge_energy(mesh, ref, xm, k)) / (2 * h);
+      worst = std::max(worst, std::abs(fd - F(r, node)));
+    }
+  return worst;
+}
+
 }  // namespace
 
 TEST(HingePenalty, LoadTermIsTheEnergyGradient) {
@@ -48,19 +68,9 @@ TEST(HingePenalty, LoadTermIsTheEnergyGradient) {
   const Eigen::Matrix3Xd x = kinked(mesh, ellipsoid(mesh, 1.2, 0.9, 0.8), 0.05);
   for (const bool from_rest : {true, false}) {
     const HingePenalty k{0.3, from_rest};
-    const Eigen::Matrix3Xd F = hinge_nodal_force(mesh, ref, x, k);
-    const double h = 1e-6;
-    double worst = 0.0, scale = F.cwiseAbs().maxCoeff();
-    for (int node : {mesh.node(0, 0, 3), mesh.node(0, 2, 0), mesh.node(1, 0, 0), mesh.node(3, 7, 4),
-                     mesh.node(0, 3, 3)}) {
-      for (int r = 0; r < 3; ++r) {
-        Eigen::Matrix3Xd xp = x, xm = x;
-        xp(r, node) += h;
-        xm(r, node) -= h;
-        const double fd = (hinge_energy(mesh, ref, xp, k) - hinge_energy(mesh, ref, xm, k)) / (2 * h);
-        worst = std::max(worst, std::abs(fd - F(r, node)));
-      }
-    }
+    const double scale = hinge_nodal_force(mesh, ref, x, k).cwiseAbs().maxCoeff();
+    const double worst = gradient_error(mesh, ref, x, k, {mesh.node(0, 0, 3), mesh.node(0, 2, 0), mesh.node(1, 0, 0),
+                                                          mesh.node(3, 7, 4), mesh.node(0, 3, 3)});
     EXPECT_GT(scale, 1e-3);          // the kink is felt
     EXPECT_LT(worst / scale, 1e-6);  // central differences, h = 1e-6: O(h²) + round-off/h
   }
@@ -104,20 +114,11 @@ TEST(HingePenalty, MeasuredFromTheReferenceLeavesItAndItsRotationsUnloaded) {
   const Eigen::Matrix3Xd turned = R * x_ref;
   EXPECT_LT(hinge_energy(mesh, ref, turned, rest), 1e-26);  // round-off of the rotated normals
   EXPECT_LT(hinge_nodal_force(mesh, ref, turned, rest).cwiseAbs().maxCoeff(), 1e-12);
-  // A further kink costs energy from there, and the force is its gradient where the factor
-  // 1 - |[[N]]|/|[[n]]| of the reference's own jumps is far from 1.
+  // A further kink costs energy from there, and the force is its gradient where the reference's
+  // own signed folds are far from 0.
   const Eigen::Matrix3Xd x = kinked(mesh, x_ref, 0.05);
   EXPECT_GT(hinge_energy(mesh, ref, x, rest), 1e-5);
-  const Eigen::Matrix3Xd F = hinge_nodal_force(mesh, ref, x, rest);
-  const double h = 1e-6;
-  double worst = 0.0;
-  for (int node : {mesh.node(0, 0, 3), mesh.node(0, 7, 7), mesh.node(1, 0, 0), mesh.node(0, 3, 3)})
-    for (int r = 0; r < 3; ++r) {
-      Eigen::Matrix3Xd xp = x, xm = x;
-      xp(r, node) += h;
-      xm(r, node) -= h;
-      const double fd = (hinge_energy(mesh, ref, xp, rest) - hinge_energy(mesh, ref, xm, rest)) / (2 * h);
-      worst = std::max(worst, std::abs(fd - F(r, node)));
-    }
-  EXPECT_LT(worst / F.cwiseAbs().maxCoeff(), 1e-6);
+  const double worst =
+      gradient_error(mesh, ref, x, rest, {mesh.node(0, 0, 3), mesh.node(0, 7, 7), mesh.node(1, 0, 0), mesh.node(0, 3, 3)});
+  EXPECT_LT(worst / hinge_nodal_force(mesh, ref, x, rest).cwiseAbs().maxCoeff(), 1e-6);
 }
