@@ -87,9 +87,10 @@ void for_each_hinge_pair(const geometry::SurfaceMesh& mesh, const ReferenceGeome
 }
 
 /// The signed fold ψ_ab = (n_a - n_b)·u_ab of a pair, u_ab = (c_a - c_b)/|c_a - c_b| the unit
-/// vector between the centroids of the two copies' elements: |[[n]]| = 2 sin(θ/2) for a fold
-/// angle θ (the jump lies across the edge, along u up to the elements' skew), positive where the
-/// surface is convex across the edge, and a smooth, rigid-motion-invariant function of x.
+/// vector between the centroids of the two copies' elements. Along an edge the jump n_a - n_b
+/// lies across it, so ψ = ±2 sin(θ/2) cos β for a fold angle θ (β: the angle between u and the
+/// edge's normal in the surface, the elements' skew); it is positive where the surface is convex
+/// across the edge, and a smooth, rigid-motion-invariant function of x.
 struct Fold {
   double psi;
   Eigen::Vector3d jump, u;  // n_a - n_b and u_ab
