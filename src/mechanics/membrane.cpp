@@ -123,7 +123,8 @@ void add_hinge_force(const geometry::SurfaceMesh& mesh, const ReferenceGeometry&
   Eigen::Matrix3Xd dEdn = Eigen::Matrix3Xd::Zero(3, F.cols());
   if (hinge.from_rest) {
     const int per = mesh.nodes_per_element();
-    const Eigen::Matrix3Xd c = element_centroids(mesh, x), c_ref = element_centroids(mesh, ref.positions());
+    const Eigen::Matrix3Xd c = element_centroids(mesh, x);
+    const Eigen::Matrix3Xd& c_ref = ref.element_centroids();
     Eigen::Matrix3Xd dEdc = Eigen::Matrix3Xd::Zero(3, mesh.n_elements());
     for_each_hinge_pair(mesh, ref, [&](int a, int b, double w) {
       const Fold f = signed_fold(g.n, c, per, a, b);
@@ -208,7 +209,8 @@ double hinge_energy(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& 
                     const Eigen::Matrix3Xd& x, const HingePenalty& hinge) {
   const geometry::SurfaceGeometry g = geometry::compute_first_order_geometry(mesh, x);
   const int per = mesh.nodes_per_element();
-  const Eigen::Matrix3Xd c = element_centroids(mesh, x), c_ref = element_centroids(mesh, ref.positions());
+  const Eigen::Matrix3Xd c = element_centroids(mesh, x);
+  const Eigen::Matrix3Xd& c_ref = ref.element_centroids();
   double e = 0.0;
   for_each_hinge_pair(mesh, ref, [&](int a, int b, double w) {
     if (hinge.from_rest) {

@@ -17,6 +17,9 @@ ReferenceGeometry::ReferenceGeometry(const geometry::SurfaceMesh& mesh,
   Tc1_ = std::move(g.tc1);
   Tc2_ = std::move(g.tc2);
   N_ = std::move(g.n);
+  const int per = mesh.nodes_per_element();
+  centroid_.resize(3, mesh.n_elements());
+  for (int e = 0; e < mesh.n_elements(); ++e) centroid_.col(e) = x_ref.middleCols(e * per, per).rowwise().mean();
   const int nb = mesh.n_b();
   const Eigen::VectorXd& w = mesh.gll().weights;
   edge_length_ = Eigen::VectorXd::Zero(mesh.n_nodes());

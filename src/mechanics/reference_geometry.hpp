@@ -24,9 +24,12 @@ class ReferenceGeometry {
   /// Outward unit normal N of each copy (its element's), shape [3, N]: the reference of the
   /// hinge penalty's normal jumps (membrane.hpp).
   const Eigen::Matrix3Xd& normals() const { return N_; }
+  /// Mean node position of each element, shape [3, n_elements]: the reference of the hinge
+  /// penalty's signed folds (membrane.cpp).
+  const Eigen::Matrix3Xd& element_centroids() const { return centroid_; }
 
  private:
-  Eigen::Matrix3Xd x_ref_, T1_, T2_, Tc1_, Tc2_, N_;
+  Eigen::Matrix3Xd x_ref_, T1_, T2_, Tc1_, Tc2_, N_, centroid_;
   Eigen::VectorXd edge_length_;
 };
 
