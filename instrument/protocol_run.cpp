@@ -37,6 +37,12 @@ namespace {
 /// evaluations (docs/method.md §6).
 constexpr double kCaseTolerance = 1e-4;
 
+/// Shape frames every this much time (units of 1/G): about 35 per period at Ca 1.5-3.5 serve
+/// the diffraction EI and the case images. The rheoscope's distribution is its frames' own
+/// silhouettes, sampled at random phases; it takes 5 times as many, so that a histogram of bins
+/// 0.01 does not show the frame spacing (docs/validation.md, "Rheoscope populations").
+constexpr double kFrameInterval = 0.25, kRheoscopeFrameInterval = 0.05;
+
 /// The scene of one case: an Evans-Fung cell, Skalak C = 1, tilted 20° in shear (§6.3),
 /// adaptive prestress, run until its shape repeats over a period to half the tolerance.
 std::string case_scene(const Case& c, const ProtocolConfig& p, Resolution r, double t_max) {
@@ -52,7 +58,9 @@ std::string case_scene(const Case& c, const ProtocolConfig& p, Resolution r, dou
      << "[mesh]\nelements = " << r.elements << "\npoints = " << r.points << "\n"
      << "[time]\nt_end = " << t_max << "\nscheme = \"rkc\"\ntolerance = " << kCaseTolerance << "\n"
      << "until = \"steady\"\nsteady_tolerance = " << 0.5 * p.accuracy.D_xy_abs_tol << "\n"
-     << "[output]\nframe_interval = 0.25\ncheckpoint_interval = 2.0\n";
+     << "[output]\nframe_interval = "
+     << (p.instrument == InstrumentKind::rheoscope ? kRheoscopeFrameInterval : kFrameInterval)
+     << "\ncheckpoint_interval = 2.0\n";
   return os.str();
 }
 
@@ -308,6 +316,9 @@ void write_curve(const std::string& path, const ProtocolConfig& p, const std::ve
     rcol("D_xy_sd", [](const RheoscopeDistribution& d) { return d.sd; });
     rcol("D_xy_p025", [](const RheoscopeDistribution& d) { return d.p025; });
     rcol("D_xy_p975", [](const RheoscopeDistribution& d) { return d.p975; });
+    std::vector<double> converged;
+    for (const RheoscopeReading& r : readings) converged.push_back(r.converged ? 1.0 : 0.0);
+    h5.write_doubles("/rheoscope/converged", converged.data(), {m});
     for (size_t k = 0; k < readings.size(); ++k) {
       const RheoscopeDistribution& d = readings[k].distribution;
       char group[48];
@@ -384,15 +395,18 @@ std::vector<RheoscopeReading> rheoscope_readings(const ProtocolConfig& p,
   const std::vector<double>& stresses = p.sweep.shear_stress_Pa;
   for (size_t k = 0; k < stresses.size(); ++k) {
     std::vector<RheoscopeStratum> strata;
-    bool all = true;
+    bool all = true, converged = true;
     for (const CaseResult& r : rs) {
       if (r.c.shear_stress_Pa != stresses[k]) continue;  // the same number from the same list
       all = all && (r.status == "complete" || r.status == "reused") && !r.frame_D_xy.empty();
+      converged = converged && r.steady.converged;
       strata.push_back({r.c.geometry == CellGeometry::swollen, r.frame_D_xy});
     }
     if (!all || strata.empty()) continue;
-    out.push_back({stresses[k], sample_rheoscope(strata, p.rheoscope->cells, p.rheoscope->swollen_fraction,
-                                                 static_cast<std::uint64_t>(p.rheoscope->seed) + k)});
+    out.push_back({stresses[k],
+                   sample_rheoscope(strata, p.rheoscope->cells, p.rheoscope->swollen_fraction,
+                                    static_cast<std::uint64_t>(p.rheoscope->seed) + k),
+                   converged});
   }
   return out;
 }

@@ -59,6 +59,7 @@ struct CaseResult {
 struct RheoscopeReading {
   double shear_stress_Pa = 0.0;
   RheoscopeDistribution distribution;
+  bool converged = false;  // every stratum reached its periodic state (a --t-max cap may stop one short)
 };
 
 /// The readings of a rheoscope protocol at each stress whose cases all finished: the cases of

@@ -30,4 +30,13 @@ inline RunResult run_vekta(const std::string& args, const std::filesystem::path&
   return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out), slurp(err)};
 }
 
+/// Whether `path` starts with the PNG signature and holds more than `min_bytes` (a plot with
+/// axes and text, not an empty canvas).
+inline bool is_png_picture(const std::filesystem::path& path, std::uintmax_t min_bytes = 10000) {
+  std::ifstream png(path, std::ios::binary);
+  char sig[8] = {};
+  png.read(sig, 8);
+  return png && std::string(sig + 1, 3) == "PNG" && std::filesystem::file_size(path) > min_bytes;
+}
+
 }  // namespace vekta::testing

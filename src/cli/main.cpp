@@ -78,8 +78,10 @@ int main(int argc, char** argv) {
   fit_cmd->add_flag("--quiet", fit.quiet, "No progress on stderr");
 
   cli::PlotOptions plot;
-  CLI::App* plot_cmd = app.add_subcommand("plot", "Plot an EI-against-shear-stress curve (gnuplot)");
-  plot_cmd->add_option("curve", plot.curve_path, "Curve file written by vekta protocol")->required();
+  CLI::App* plot_cmd = app.add_subcommand("plot", "Plot an EI curve, or rheoscope D_xy distributions (gnuplot)");
+  plot_cmd->add_option("curve", plot.curve_paths,
+                       "Curve file written by vekta protocol; or rheoscope files, drawn side by side")
+      ->required();
   plot_cmd->add_option("--data", plot.data_path, "Measured curve (CSV): points, error bars, fit");
   plot_cmd->add_option("-o,--output", plot.output_path, "Output PNG");
   add_stress_range(plot_cmd, plot.stress_min_Pa, plot.stress_max_Pa);

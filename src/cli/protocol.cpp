@@ -88,6 +88,7 @@ int run_protocol_command(const ProtocolOptions& opt) {
   for (const instrument::RheoscopeReading& r : instrument::rheoscope_readings(protocol, results)) {
     const instrument::RheoscopeDistribution& d = r.distribution;
     rheoscope.push_back({{"shear_stress_Pa", r.shear_stress_Pa},
+                         {"converged", r.converged},
                          {"cells", d.cells},
                          {"D_xy_mean", d.mean},
                          {"D_xy_sd", d.sd},
@@ -99,9 +100,10 @@ int run_protocol_command(const ProtocolOptions& opt) {
                          {"histogram", {{"bin_edges", d.bin_edges}, {"counts", d.counts}}}});
     if (!opt.json && !opt.quiet)
       std::printf("rheoscope %.4g Pa: %d cells, D_xy %.4f +- %.4f (SD); 2-SD interval [%.4f, %.4f], width %.4f; "
-                  "2.5-97.5 %% [%.4f, %.4f]\n",
+                  "2.5-97.5 %% [%.4f, %.4f]%s\n",
                   r.shear_stress_Pa, d.cells, d.mean, d.sd, d.mean - 2 * d.sd, d.mean + 2 * d.sd, 4 * d.sd,
-                  d.p025, d.p975);
+                  d.p025, d.p975,
+                  r.converged ? "" : " (not converged: a case stopped before its periodic state)");
   }
   const std::string status = failed ? "failed" : interrupted ? "interrupted" : "complete";
   if (opt.json) {

@@ -179,16 +179,28 @@ std::string curve_section(const ReportOptions& opt, const CurveFile& curve, cons
   std::string out = element("h2", "4. Elongation-index curve") + "\n";
   if (!any) return out + element("p", "No case converged: there is no curve to draw.") + "\n";
   PlotOptions po;
-  po.curve_path = opt.curve_path;
+  po.curve_paths = {opt.curve_path};
   po.data_path = opt.data_path;
   po.output_path = (scratch / "curve.png").string();
   po.stress_min_Pa = opt.stress_min_Pa;
   po.stress_max_Pa = opt.stress_max_Pa;
   run_plot_command(po);
-  return out + element("figure", html::png_image(po.output_path, "EI against shear stress", 900) +
-                                     element("figcaption", "The simulated curve (converged cases) against wall shear "
-                                             "stress; with data: the measured points (±SD), the model at the fitted "
-                                             "G_s and the Lineweaver–Burk fit of the data.")) + "\n";
+  out += element("figure", html::png_image(po.output_path, "EI against shear stress", 900) +
+                               element("figcaption", "The simulated curve (converged cases) against wall shear "
+                                       "stress; with data: the measured points (±SD), the model at the fitted "
+                                       "G_s and the Lineweaver–Burk fit of the data.")) + "\n";
+  if (curve.protocol.instrument != instrument::InstrumentKind::rheoscope) return out;
+  const io::H5File h5(opt.curve_path, io::H5File::Mode::read_only);
+  if (!h5.exists("/rheoscope/shear_stress_Pa") || h5.read_doubles("/rheoscope/shear_stress_Pa").empty())
+    return out + element("p", "No stress has all its cases finished: there is no rheoscope distribution.") + "\n";
+  PlotOptions rheo;
+  rheo.curve_paths = {opt.curve_path};
+  rheo.output_path = (scratch / "rheoscope.png").string();
+  run_plot_command(rheo);
+  return out + element("figure", html::png_image(rheo.output_path, "rheoscope D_xy distribution", 900) +
+                                     element("figcaption", "The rheoscope's view: the D_xy of each sampled cell, seen "
+                                             "once at a random phase of its oscillation, as a probability density "
+                                             "per stress (bins of 0.01).")) + "\n";
 }
 
 std::string fit_tables(const Json& f) {

@@ -124,11 +124,7 @@ TEST_F(FitCli, PlotWritesAPngWithMeasuredPointsAndFit) {
   const Result r = run("plot " + (dir_ / "model.h5").string() + " --data " + std::string(VEKTA_SOURCE_DIR) +
                            "/data/published/lorrca_healthy_blank_2024.csv -o " + (dir_ / "c.png").string(), dir_);
   ASSERT_EQ(r.code, 0) << r.err;
-  std::ifstream png(dir_ / "c.png", std::ios::binary);
-  char sig[8];
-  png.read(sig, 8);
-  EXPECT_EQ(std::string(sig + 1, 3), "PNG");
-  EXPECT_GT(fs::file_size(dir_ / "c.png"), 10000u);
+  EXPECT_TRUE(vekta::testing::is_png_picture(dir_ / "c.png"));
   // A fitting window: all points drawn, two or more fitted; fewer than two is a clear error.
   const std::string base = "plot " + (dir_ / "model.h5").string() + " --data " + std::string(VEKTA_SOURCE_DIR) +
                            "/data/published/lorrca_healthy_blank_2024.csv -o " + (dir_ / "w.png").string();

@@ -113,6 +113,28 @@ TEST(ProtocolCli, RheoscopePopulationGivesADistributionPerStress) {
   vekta::io::H5File h5(curve.string(), vekta::io::H5File::Mode::read_only);
   EXPECT_NEAR(h5.read_doubles("/rheoscope/D_xy_mean")[0], d["D_xy_mean"].get<double>(), 1e-15);
   EXPECT_EQ(h5.read_doubles("/rheoscope/stress_000/samples").size(), 50u);
+  // Capped after a few steps, no case has its periodic state: the reading says so.
+  EXPECT_FALSE(d["converged"].get<bool>());
+  EXPECT_EQ(h5.read_doubles("/rheoscope/converged")[0], 0.0);
+  // vekta plot draws rheoscope files side by side, and refuses to mix them with a curve's data.
+  const Result plot = run("plot " + curve.string() + " " + curve.string() + " -o " + (dir / "h.png").string(), dir);
+  ASSERT_EQ(plot.code, 0) << plot.err;
+  EXPECT_TRUE(vekta::testing::is_png_picture(dir / "h.png"));
+  const std::string csv = std::string(VEKTA_SOURCE_DIR) + "/data/published/lorrca_healthy_blank_2024.csv";
+  const Result with_data = run("plot " + curve.string() + " --data " + csv + " -o " + (dir / "d.png").string(), dir);
+  EXPECT_EQ(with_data.code, 2);
+  EXPECT_NE(with_data.err.find("--data"), std::string::npos) << with_data.err;
+  const std::string master = std::string(VEKTA_SOURCE_DIR) + "/data/model/normal_lambda0.1.curve.h5";
+  const Result mixed = run("plot " + curve.string() + " " + master + " -o " + (dir / "m.png").string(), dir);
+  EXPECT_EQ(mixed.code, 2);
+  EXPECT_NE(mixed.err.find("cannot share a plot"), std::string::npos) << mixed.err;
+  const Result two = run("plot " + master + " " + master + " -o " + (dir / "t.png").string(), dir);
+  EXPECT_EQ(two.code, 2);
+  EXPECT_NE(two.err.find("one ektacytometer curve per plot"), std::string::npos) << two.err;
+  const Result not_hdf5 = run("plot " + p.string() + " -o " + (dir / "n.png").string(), dir);
+  EXPECT_EQ(not_hdf5.code, 2);
+  EXPECT_NE(not_hdf5.err.find("not an HDF5 file"), std::string::npos) << not_hdf5.err;
+  for (const char* name : {"d.png", "m.png", "t.png", "n.png"}) EXPECT_FALSE(fs::exists(dir / name)) << name;
   fs::remove_all(dir);
 }
 

@@ -102,3 +102,31 @@ TEST_F(ReportCli, WithoutDataAndOnBadInput) {
   EXPECT_EQ(window.code, 2);
   EXPECT_NE(window.err.find("--stress-range"), std::string::npos) << window.err;
 }
+
+TEST(ReportCliRheoscope, DrawsThePopulationBesideTheCurve) {
+  const fs::path dir = fs::temp_directory_path() / ("vekta_report_rheo_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  ::setenv("OMP_NUM_THREADS", "1", 1);
+  std::ofstream(dir / "r.toml") << "[protocol]\nname = \"rheo_report\"\ninstrument = \"rheoscope\"\n"
+                                   "[sweep]\nshear_stress_Pa = [3.0]\n[accuracy]\nD_xy_abs_tol = 0.05\n"
+                                   "[rheoscope]\ncells = 40\n";
+  const fs::path curve = dir / "r.h5";
+  const Result r = run("protocol " + (dir / "r.toml").string() + " -o " + curve.string() +
+                           " --t-max 0.3 --threads 1 --quiet", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  {  // as if converged, so that the curve section draws (the reading itself stays flagged)
+    vekta::io::H5File h5(curve.string(), vekta::io::H5File::Mode::read_write);
+    const std::vector<double> one(h5.read_doubles("/curve/converged").size(), 1.0);
+    h5.replace_doubles("/curve/converged", one.data(), {one.size()});
+  }
+  const Result rep = run("report " + curve.string() + " -o " + (dir / "r.html").string(), dir);
+  ASSERT_EQ(rep.code, 0) << rep.err;
+  std::ifstream in(dir / "r.html");
+  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(page.find("alt=\"rheoscope D_xy distribution\""), std::string::npos);
+  size_t images = 0;
+  for (size_t at = page.find("data:image/png"); at != std::string::npos; at = page.find("data:image/png", at + 1))
+    ++images;
+  EXPECT_EQ(images, 1u + 1u + 2u);  // the curve, the distribution, and xy and 3-D of the one case
+  fs::remove_all(dir);
+}
