@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Regenerates the shipped master curves data/model/<geometry>_lambda0.1.curve.h5 (data/SOURCES.md)
-# from protocols/master/: the normal (and, once computed, the swollen) cell at lambda = 0.1,
+# from protocols/master/: the normal and the swollen cell at lambda = 0.1,
 # Ca 0.2-35, D_xy +-0.002 (mesh (10,6)).
 #   1. the seed: one case at Ca 3.3 from rest (protocols/master/seed_<geometry>.toml);
 #   2. the sweep with every case its own chain (mpirun -n 14, one thread each), each started from
 #      the converged shape nearest in Ca: the seed's, or one this output already holds.
 # Cases run in build/master/ (reused and resumed when run again); only the curve table is copied
 # into data/. A case that fails (exit 3 inside the sweep) is recorded as not converged and left
-# out of every fit. Usage: scripts/master_curve.sh [normal|swollen ...] (default: normal).
+# out of every fit; a re-run keeps it (remove its case file to try it again, from the converged
+# shape nearest in Ca). Usage: scripts/master_curve.sh [normal|swollen ...] (default: normal).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 geometries=("$@")

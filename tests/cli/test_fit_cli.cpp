@@ -183,6 +183,11 @@ TEST_F(FitCli, WithoutAModelFitsTheShippedMasterCurveAndSaysSo) {
   ASSERT_EQ(text.code, 0) << text.err;
   EXPECT_NE(text.err.find("shipped master curve of the normal cell at lambda = 0.1"), std::string::npos) << text.err;
 
+  const Result swollen = run("fit " + csv + " --stress-range 0.3 3.1 --geometry swollen --json", dir_);
+  ASSERT_EQ(swollen.code, 0) << swollen.err;
+  EXPECT_NE(nlohmann::json::parse(swollen.out)["model"].get<std::string>().find("swollen_lambda0.1.curve.h5"),
+            std::string::npos);
+
   const Result other = run("fit " + csv + " --stress-range 0.3 9.5 --viscosity-ratio 0.37", dir_);
   EXPECT_EQ(other.code, 2);
   EXPECT_NE(other.err.find("--viscosity-ratio"), std::string::npos) << other.err;
