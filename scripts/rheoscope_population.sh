@@ -29,7 +29,7 @@ for tol in "${tolerances[@]}"; do
       > "$out/swollen$f.toml"
     "${mpi[@]}" ./build/vekta protocol "$out/swollen$f.toml" -o "$out/swollen.h5" --threads 1 --quiet --json \
       > "$out/swollen$f.json"
-    cp "$out/swollen.h5" "$out/swollen$f.h5"
+    cp "$out/swollen.h5" "$out/swollen$f.h5"  # this population's readings (its cases: swollen.h5.cases/)
   done
   cvs=(0.05 0.1 0.15 0.2)
   [ "$tol" != 0.0005 ] || cvs=(0.05 0.1)

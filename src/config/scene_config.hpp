@@ -163,10 +163,12 @@ struct NumericsConfig {
   /// k of the C0 interior penalty on normal jumps across element edges, units of G_s l
   /// (mechanics/membrane.hpp): kErythrocyteHingePenalty for erythrocytes, 0 (off) for capsules.
   double hinge_penalty = 0.0;
-  /// hinge_reference = "rest": the penalty is measured from the reference shape's own normal
-  /// jumps, so a resting cell carries no hinge load; "flat": from a smooth surface (the runs of
-  /// docs/ made before 2026-12-17).
-  bool hinge_from_rest = true;
+  /// hinge_reference = "flat" (the default): the penalty is measured from a smooth surface, so
+  /// it also smooths the reference interpolant's own jumps at element edges; "rest": from the
+  /// reference shape's own jumps, so a resting cell carries no hinge load, but a compressed one
+  /// folds at those jumps (the normal cell at Ca 0.35 from rest, (10,6), collapses at t = 5.18;
+  /// docs/validation.md §E).
+  bool hinge_from_rest = false;
   /// Subtract the net normal flux (Q/A) n from each solved velocity (dynamics/capsule_model.hpp):
   /// on for erythrocytes, off for capsules (whose measured results were made without it).
   bool volume_correction = false;

@@ -32,10 +32,13 @@ struct MembraneState {
 ///                      and the energy is invariant under rigid motions and smooth where a fold
 ///                      changes sign (as the dimple's edges do when the cell tank-treads).
 ///   from_rest = false: E_h = (k/2) ∫_edges |[[n]]|² dS_ref, measured from a smooth surface
-///                      (the first version), which loads the reference's own small jumps.
+///                      (the default), which loads the reference's own small jumps and so
+///                      smooths them; measured from them instead, a compressed membrane folds
+///                      where they are (the normal cell at Ca 0.35 from rest, (10,6), collapses
+///                      at t = 5.18 with from_rest, converges without; docs/validation.md §E).
 struct HingePenalty {
-  double k = 0.0;         // 0: off
-  bool from_rest = true;  // [numerics] hinge_reference = "rest" (true) or "flat"
+  double k = 0.0;          // 0: off
+  bool from_rest = false;  // [numerics] hinge_reference = "rest" (true) or "flat" (the default)
 };
 
 /// Δf = -∇s·τ at the nodes of `x` (shape [3, N]). Prestress `alpha` multiplies both principal

@@ -196,10 +196,10 @@ TEST(VolumeCorrection, HoldsTheVolumeThatTheDiscreteFluxWouldDrift) {
 }
 
 // A resting erythrocyte with no flow, in its reference shape. With the hinge penalty off, and
-// with the default penalty (k = 0.05) measured from the reference's own normal jumps, it carries
-// no load and stays put to round-off. Measured from a flat edge (hinge_reference = "flat", the
-// first version), the penalty relaxes the small jumps that the (10,4) interpolant of the
-// Evans-Fung shape has at element edges, a shape change at the mesh's own resolution level
+// with the penalty (k = 0.05) measured from the reference's own normal jumps (hinge_reference =
+// "rest"), it carries no load and stays put to round-off. Measured from a flat edge (the
+// default), the penalty relaxes the small jumps that the (10,4) interpolant of the Evans-Fung
+// shape has at element edges, a shape change at the mesh's own resolution level
 // (docs/validation.md §E: 1.4e-4 in L over t = 1 at (10,6)).
 TEST(QuiescentErythrocyte, StaysPutWithTheHingePenaltyMeasuredFromRest) {
   const std::string base =
@@ -207,8 +207,8 @@ TEST(QuiescentErythrocyte, StaysPutWithTheHingePenaltyMeasuredFromRest) {
       "[time]\nt_end = 0.1\nscheme = \"rk4\"\ndt = 0.01\n"
       "[output]\nframe_interval = 100.0\ncheckpoint_interval = 100.0\n";
   const dynamics::RunOutcome off = run_discarding(base + "[numerics]\nhinge_penalty = 0.0\n", "rest_rbc");
-  const dynamics::RunOutcome on = run_discarding(base, "rest_rbc");
-  const dynamics::RunOutcome flat = run_discarding(base + "[numerics]\nhinge_reference = \"flat\"\n", "rest_rbc");
+  const dynamics::RunOutcome on = run_discarding(base + "[numerics]\nhinge_reference = \"rest\"\n", "rest_rbc");
+  const dynamics::RunOutcome flat = run_discarding(base, "rest_rbc");
   for (const dynamics::RunOutcome* r : {&off, &on}) {
     ASSERT_EQ(r->status, "complete") << r->failure;
     EXPECT_LT(std::abs(r->final.L - r->initial.L), 1e-12);

@@ -186,7 +186,7 @@ TEST(SceneConfig, NumericsTableIsRead) {
   const config::SceneConfig rbc = config::parse_scene(kGood, "rbc.toml");
   EXPECT_EQ(rbc.numerics.hinge_penalty, config::kErythrocyteHingePenalty);
   EXPECT_TRUE(rbc.numerics.volume_correction);
-  EXPECT_TRUE(rbc.numerics.hinge_from_rest);
+  EXPECT_FALSE(rbc.numerics.hinge_from_rest);  // "flat" (the rest form folds at low Ca)
   const config::SceneConfig sphere = config::parse_scene("[cell]\nshape = \"sphere\"\n", "s.toml");
   EXPECT_EQ(sphere.numerics.hinge_penalty, 0.0);
   EXPECT_FALSE(sphere.numerics.volume_correction);

@@ -1,0 +1,40 @@
+// The normal cell at the LORCA scan's lowest stress (0.3 Pa at G_s = 2.43 µN/m: Ca 0.348, the
+// case scene of protocols/lorca_standard.toml) from rest to its periodic state on (10,6), with
+// the default hinge penalty. Measured from the rest shape's own jumps (hinge_reference =
+// "rest") the compressed membrane folded at them and an element collapsed at t = 5.18, which
+// failed the protocol; the default ("flat") converges at t ≈ 34 with D_xy mean 0.0357 (docs/
+// validation.md §E). About 80 s on one core. Run with scripts/validate.sh -R LowCa.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "run_vekta.hpp"
+
+namespace fs = std::filesystem;
+
+TEST(LowCa, NormalCellAtTheLorcaScansLowestStressConvergesFromRest) {
+  const fs::path dir = fs::temp_directory_path() / ("vekta_low_ca_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "ca0.35.toml") << "[cell]\nshape = \"biconcave\"\nlaw = \"skalak\"\nC = 1.0\ntilt_deg = 20.0\n"
+                                        "length_unit = \"a_eq\"\n"
+                                        "[flow]\ntype = \"shear\"\ncapillary_number = 0.34833857541359015\n"
+                                        "viscosity_ratio = 0.1\n[mesh]\nelements = 10\npoints = 6\n"
+                                        "[time]\nt_end = 200\nscheme = \"rkc\"\ntolerance = 0.0001\n"
+                                        "until = \"steady\"\nsteady_tolerance = 0.001\n"
+                                        "[output]\nframe_interval = 0.25\ncheckpoint_interval = 2.0\n";
+  const vekta::testing::RunResult r = vekta::testing::run_vekta(
+      "simulate " + (dir / "ca0.35.toml").string() + " -o " + (dir / "run.h5").string() + " --json --quiet",
+      dir, "OMP_NUM_THREADS=2 ");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j["steady"]["converged"].get<bool>());
+  std::printf("Ca 0.348, (10,6), from rest: D_xy mean %.5f, range %.5f, steady at t = %.2f\n",
+              j["steady"]["D_xy_mean"].get<double>(), j["steady"]["D_xy_range"].get<double>(),
+              j["final"]["t"].get<double>());
+  // The (10,6) value of docs/validation.md §I (0.0358) within the protocol's D_xy tolerance.
+  EXPECT_NEAR(j["steady"]["D_xy_mean"].get<double>(), 0.0358, 0.002);
+  fs::remove_all(dir);
+}
