@@ -215,7 +215,7 @@ CaseResult run_case(const Case& c, const ProtocolConfig& p, const ProtocolRunOpt
   const std::string text = case_scene(c, p, r.resolution, opt.t_max);
   const config::SceneConfig scene = config::parse_scene(text, r.run_file + ":/scene/text");
   if (finished(r.run_file, scene, &r.steady)) {
-    r.status = "reused";
+    r.status = CaseStatus::reused;
     read_instruments(r);
     const io::H5File h5(r.run_file, io::H5File::Mode::read_only);
     const std::vector<double> x = h5.read_doubles("/checkpoint/x");
@@ -257,10 +257,12 @@ CaseResult run_case(const Case& c, const ProtocolConfig& p, const ProtocolRunOpt
   }
   dynamics::Simulation sim(config::parse_scene(case_text, r.run_file + ":/scene/text"));
   const dynamics::RunOutcome out = sim.run(ro);
-  r.status = out.status;
+  r.status = out.status == dynamics::RunStatus::complete ? CaseStatus::complete
+              : out.status == dynamics::RunStatus::failed ? CaseStatus::failed
+                                                          : CaseStatus::interrupted;
   r.failure = out.failure;
   r.steady = out.steady;
-  if (out.status == "complete") {
+  if (out.status == dynamics::RunStatus::complete) {
     read_instruments(r);
     r.final_x = out.final_x;
     r.final_alpha = out.final_alpha;
@@ -330,7 +332,7 @@ void write_curve(const std::string& path, const ProtocolConfig& p, const std::ve
     }
   }
   bool all = true;
-  for (const CaseResult& r : rs) all = all && (r.status == "complete" || r.status == "reused");
+  for (const CaseResult& r : rs) all = all && has_result(r.status);
   h5.set_attribute("/", "status", all ? "complete" : "incomplete");
 }
 
@@ -340,7 +342,7 @@ nlohmann::json result_json(const CaseResult& r) {
   return {{"index", r.c.index},
           {"elements", r.resolution.elements},
           {"points", r.resolution.points},
-          {"status", r.status},
+          {"status", to_string(r.status)},
           {"failure", r.failure},
           {"steady", dynamics::steady_json(r.steady)},
           {"EI_diffraction", r.EI_diffraction},
@@ -354,7 +356,7 @@ CaseResult result_from_json(const nlohmann::json& j, const Case& c) {
   CaseResult r;
   r.c = c;
   r.resolution = {j.at("elements").get<int>(), j.at("points").get<int>()};
-  r.status = j.at("status").get<std::string>();
+  r.status = names::value_of(kCaseStatusNames, j.at("status").get<std::string>(), "rank message", "status");
   r.failure = j.at("failure").get<std::string>();
   const nlohmann::json& st = j.at("steady");
   for (const analysis::SteadyField& f : analysis::kSteadyFields) r.steady.*f.member = st.at(f.name).get<double>();
@@ -374,7 +376,7 @@ CaseResult result_from_json(const nlohmann::json& j, const Case& c) {
 void gather_results(const mpi::Session& mpi, std::vector<CaseResult>& results, const std::vector<Case>& cases) {
   nlohmann::json mine = nlohmann::json::array();
   for (const CaseResult& r : results)
-    if (!r.status.empty()) mine.push_back(result_json(r));
+    if (r.status != CaseStatus::pending) mine.push_back(result_json(r));
   const std::vector<std::uint8_t> bytes = nlohmann::json::to_msgpack(mine);
   const std::vector<std::string> all = mpi.all_gather({bytes.begin(), bytes.end()});
   for (size_t rank = 0; rank < all.size(); ++rank) {
@@ -398,7 +400,7 @@ std::vector<RheoscopeReading> rheoscope_readings(const ProtocolConfig& p,
     bool all = true, converged = true;
     for (const CaseResult& r : rs) {
       if (r.c.shear_stress_Pa != stresses[k]) continue;  // the same number from the same list
-      all = all && (r.status == "complete" || r.status == "reused") && !r.frame_D_xy.empty();
+      all = all && has_result(r.status) && !r.frame_D_xy.empty();
       converged = converged && r.steady.converged;
       strata.push_back({r.c.geometry == CellGeometry::swollen, r.frame_D_xy});
     }
@@ -542,10 +544,10 @@ std::vector<CaseResult> run_protocol(const ProtocolConfig& p, const ProtocolRunO
           if (stopped()) break;
           results[k] = run_case(cases[k], p, case_opt, opt.ramp ? previous : nullptr, seeds, share);
           previous = &results[k];
-          if (dealer && (results[k].status == "complete" || results[k].status == "reused")) dealer->report(k);
+          if (dealer && has_result(results[k].status)) dealer->report(k);
           const std::lock_guard<std::mutex> lock(progress);
           ++done;
-          if (results[k].status != "reused") {
+          if (results[k].status != CaseStatus::reused) {
             run_seconds += results[k].wall_seconds;
             ++run_cases;
           }
@@ -567,7 +569,7 @@ std::vector<CaseResult> run_protocol(const ProtocolConfig& p, const ProtocolRunO
                        "elapsed %.1f min%s\n",
                        case_opt.case_progress ? "\n" : "", mpi ? rank_prefix.c_str() : " ", k + 1,
                        cases.size(), done, mpi ? " here" : "", cases[k].shear_stress_Pa, cases[k].G_s_uN_per_m,
-                       cases[k].capillary_number, results[k].status.c_str(), reading, results[k].wall_seconds,
+                       cases[k].capillary_number, to_string(results[k].status).c_str(), reading, results[k].wall_seconds,
                        results[k].start.c_str(), elapsed / 60.0, eta);
         }
       }
@@ -604,11 +606,11 @@ std::vector<CaseResult> run_protocol(const ProtocolConfig& p, const ProtocolRunO
     if (e) std::rethrow_exception(e);
   if (mpi) gather_results(*mpi, results, cases);
   for (size_t k = 0; k < cases.size(); ++k)
-    if (results[k].status.empty()) {  // a chain not taken: the sweep was stopped first
+    if (results[k].status == CaseStatus::pending) {  // a chain not taken: the sweep was stopped first
       results[k].c = cases[k];
       results[k].resolution = resolution_for(p.accuracy.D_xy_abs_tol, p.output.images);
       results[k].run_file = own[k];
-      results[k].status = "interrupted";
+      results[k].status = CaseStatus::interrupted;
     }
   if (root) write_curve(opt.output_path, p, results);
   return results;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "analysis/oscillation.hpp"
+#include "core/names.hpp"
 #include "instrument/protocol_config.hpp"
 #include "instrument/rheoscope.hpp"
 
@@ -40,10 +41,22 @@ struct Resolution {
 };
 Resolution resolution_for(double D_xy_abs_tol, bool images);
 
+/// Where a case of a sweep stands: not run (yet), run to its end (complete), taken from an
+/// earlier invocation's finished case file (reused), stopped by a numerical failure, or
+/// interrupted (resumable).
+enum class CaseStatus { pending, complete, reused, failed, interrupted };
+inline constexpr auto kCaseStatusNames =
+    names::table<CaseStatus>({{CaseStatus::pending, "pending"}, {CaseStatus::complete, "complete"},
+                              {CaseStatus::reused, "reused"}, {CaseStatus::failed, "failed"},
+                              {CaseStatus::interrupted, "interrupted"}});
+inline std::string to_string(CaseStatus s) { return std::string(names::name_of(kCaseStatusNames, s)); }
+/// Whether the case has its answer: complete or reused.
+inline bool has_result(CaseStatus s) { return s == CaseStatus::complete || s == CaseStatus::reused; }
+
 struct CaseResult {
   Case c;
   Resolution resolution{10, 12};
-  std::string status;               // "complete", "failed", "interrupted", or "reused"
+  CaseStatus status = CaseStatus::pending;
   std::string failure;
   analysis::SteadyState steady;
   double EI_diffraction = 0.0;      // EI of the incoherent sum of the frames' diffraction patterns

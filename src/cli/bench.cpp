@@ -132,7 +132,8 @@ bool is_dissertation_setting(const Setting& s) {
 
 struct Row {
   Setting setting;
-  std::string status, failure;
+  dynamics::RunStatus status = dynamics::RunStatus::complete;
+  std::string failure;
   double t_reached = 0;
   long steps = 0, steps_full = 0, evaluations = 0;
   double wall = 0, wall_per_step = 0, wall_per_evaluation = 0;
@@ -205,7 +206,7 @@ Row run_setting(const BenchConfig& b, const Setting& s, const fs::path& dir, boo
     row.wall = row.wall_per_step * static_cast<double>(row.steps_full);
     return row;  // no error: the run did not reach t_end
   }
-  if (out.status != "complete") return row;
+  if (out.status != dynamics::RunStatus::complete) return row;
   row.D = out.final.D;
   row.D_xy = out.final.D_xy;
   if (out.steady.converged && out.steady.period > 0) {
@@ -236,7 +237,7 @@ void write_csv(const std::string& path, const BenchConfig& b, const Row& ref, co
     const Setting& s = r.setting;
     f << '"' << s.label << "\"," << s.elements << "," << s.points << "," << s.elements * s.points * s.points << ","
       << config::to_string(s.scheme) << "," << csv_number(s.dt) << "," << csv_number(s.tolerance) << ",\""
-      << r.symmetry << "\"," << r.status << "," << (r.extrapolated ? r.steps_full : r.steps) << "," << r.evaluations
+      << r.symmetry << "\"," << dynamics::to_string(r.status) << "," << (r.extrapolated ? r.steps_full : r.steps) << "," << r.evaluations
       << "," << csv_number(r.wall) << "," << csv_number(r.wall_per_step) << "," << csv_number(r.wall_per_evaluation)
       << "," << r.solver.iterations << "," << r.solver.factorisations << "," << (r.extrapolated ? 1 : 0) << ","
       << csv_number(r.D) << "," << csv_number(r.err_D) << "," << csv_number(r.D_xy) << "," << csv_number(r.err_D_xy)
@@ -311,9 +312,9 @@ int run_bench_command(const BenchOptions& opt) {
   const fs::path dir = fs::path(opt.csv_path).replace_extension(".runs");
   fs::create_directories(dir);
   const Row ref = run_setting(b, b.reference, dir, opt.quiet);
-  if (ref.status != "complete")
+  if (ref.status != dynamics::RunStatus::complete)
     throw NumericalError(ref.t_reached, "bench reference " + ref.setting.label,
-                         ref.status + (ref.failure.empty() ? "" : ": " + ref.failure),
+                         dynamics::to_string(ref.status) + (ref.failure.empty() ? "" : ": " + ref.failure),
                          "choose a finer or more stable reference");
   std::vector<Row> rows;
   for (const Setting& s : b.settings) {
@@ -340,7 +341,7 @@ int run_bench_command(const BenchOptions& opt) {
                     {"wall_s", ref.wall}, {"steps", ref.steps}};
   for (const Row& r : rows)
     j["settings"].push_back({{"label", r.setting.label},
-                             {"status", r.status},
+                             {"status", dynamics::to_string(r.status)},
                              {"wall_s", num(r.wall)},
                              {"extrapolated", r.extrapolated},
                              {"steps", r.extrapolated ? r.steps_full : r.steps},

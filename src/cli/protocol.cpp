@@ -48,15 +48,15 @@ int run_protocol_command(const ProtocolOptions& opt) {
   const std::vector<instrument::CaseResult> results = instrument::run_protocol(protocol, ro);
   bool failed = false, interrupted = false;
   for (const instrument::CaseResult& r : results) {
-    failed = failed || r.status == "failed";
-    interrupted = interrupted || r.status == "interrupted";
+    failed = failed || r.status == instrument::CaseStatus::failed;
+    interrupted = interrupted || r.status == instrument::CaseStatus::interrupted;
   }
   const int code = failed ? kExitNumerical : interrupted ? kExitInterrupted : kExitOk;
   if (!root) return code;
 
   if (protocol.output.images)
     for (const instrument::CaseResult& r : results)
-      if (r.status == "complete" || r.status == "reused") write_case_images(r);
+      if (instrument::has_result(r.status)) write_case_images(r);
 
   nlohmann::json cases = nlohmann::json::array();
   for (const instrument::CaseResult& r : results) {
@@ -76,7 +76,7 @@ int run_protocol_command(const ProtocolOptions& opt) {
                      {"tank_treading_Hz", r.steady.tank_treading_frequency / (2.0 * 3.141592653589793 * tu)},
                      {"regime", analysis::to_string(r.steady.regime)},
                      {"converged", r.steady.converged},
-                     {"status", r.status},
+                     {"status", instrument::to_string(r.status)},
                      {"failure", r.failure},
                      {"mesh", {{"elements", r.resolution.elements}, {"points", r.resolution.points}}},
                      {"wall_seconds", r.wall_seconds},

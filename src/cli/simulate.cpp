@@ -97,7 +97,7 @@ int run_dynamic(const config::SceneConfig& scene, const SimulateOptions& opt, bo
   const dynamics::RunOutcome out = sim.run(ro);
   const std::string unit = report_unit(scene.cell);
   nlohmann::json summary;
-  summary["status"] = out.status;
+  summary["status"] = dynamics::to_string(out.status);
   if (out.already_complete) summary["already_complete"] = true;
   summary["output"] = ro.output_path;
   summary["xdmf"] = write_xdmf_after_run(ro.output_path);
@@ -122,12 +122,12 @@ int run_dynamic(const config::SceneConfig& scene, const SimulateOptions& opt, bo
     summary["steady"]["length_unit"] = unit;
   }
   if (opt.json) std::cout << summary.dump(2) << "\n";
-  if (out.status == "failed") {
+  if (out.status == dynamics::RunStatus::failed) {
     std::cerr << "vekta: " << out.failure << "\n  results up to t = " << out.final.t
               << " are kept in " << ro.output_path << " (marked incomplete)\n";
     return kExitNumerical;
   }
-  if (out.status == "interrupted") {
+  if (out.status == dynamics::RunStatus::interrupted) {
     std::cerr << "vekta: interrupted at t = " << out.final.t << "; resume with: vekta simulate --resume "
               << ro.output_path << "\n";
     return kExitInterrupted;

@@ -10,6 +10,7 @@
 #include "analysis/oscillation.hpp"
 #include "analysis/shape_diagnostics.hpp"
 #include "config/scene_config.hpp"
+#include "core/names.hpp"
 #include "dynamics/capsule_model.hpp"
 #include "dynamics/integrators.hpp"
 #include "dynamics/prestress_controller.hpp"
@@ -52,11 +53,18 @@ struct RunOptions {
   std::function<int()> threads;
 };
 
+/// How a run ended: at its end or with its question answered; stopped by a numerical failure
+/// (the last good state kept); or interrupted by a signal (resumable).
+enum class RunStatus { complete, failed, interrupted };
+inline constexpr auto kRunStatusNames = names::table<RunStatus>(
+    {{RunStatus::complete, "complete"}, {RunStatus::failed, "failed"}, {RunStatus::interrupted, "interrupted"}});
+inline std::string to_string(RunStatus s) { return std::string(names::name_of(kRunStatusNames, s)); }
+
 struct RunOutcome {
   Eigen::Matrix3Xd final_x;      // the last good shape
   double final_alpha = 0.0;      // and its prestress
-  std::string status;       // "complete", "failed" or "interrupted"
-  std::string failure;      // what failed and when (status "failed")
+  RunStatus status = RunStatus::complete;
+  std::string failure;      // what failed and when (status failed)
   StepRecord initial, final;
   analysis::SteadyState steady;  // whole-period analysis of the run (shear flow)
   long steps = 0;

@@ -196,7 +196,7 @@ RunOutcome Simulation::finish(Run& run) {
   write_checkpoint(run.h5, run.s);
   run.out.steady = analyse(run.records);  // "transient" when the run is too short to tell
   write_steady(run.h5, run.out.steady);
-  run.h5.set_attribute("/", "status", run.out.status == "complete" ? "complete" : "incomplete");
+  run.h5.set_attribute("/", "status", run.out.status == RunStatus::complete ? "complete" : "incomplete");
   run.out.steps = run.s.step;
   run.out.final_x = run.s.x;
   run.out.final_alpha = run.s.prestress.alpha;
@@ -219,7 +219,7 @@ std::optional<RunOutcome> Simulation::answered_before(const RunOptions& opt) con
   if (!at_end && !(scene_.time.until == config::StopRule::steady && steady.converged)) return std::nullopt;
   RunOutcome out;
   out.already_complete = true;
-  out.status = "complete";
+  out.status = RunStatus::complete;
   out.initial = records.front();
   out.final = records.back();
   out.steady = steady;
@@ -239,7 +239,7 @@ RunOutcome Simulation::run(const RunOptions& opt) {
   try {
     while (t_end - s.t > 1e-12 * std::max(1.0, t_end)) {
       if (opt.interrupted && opt.interrupted->load()) {
-        run.out.status = "interrupted";
+        run.out.status = RunStatus::interrupted;
         break;
       }
       if (opt.threads) omp_set_num_threads(std::max(1, opt.threads()));
@@ -256,9 +256,8 @@ RunOutcome Simulation::run(const RunOptions& opt) {
       output(run, r);
       if (answered(run)) break;  // the question is answered: stop here
     }
-    if (run.out.status.empty()) run.out.status = "complete";
   } catch (const NumericalError& e) {
-    run.out.status = "failed";
+    run.out.status = RunStatus::failed;
     run.out.failure = e.what();
     run.h5.set_attribute("/", "failure", run.out.failure);
     s = run.last_good;  // keep the last good state so that nothing computed is lost

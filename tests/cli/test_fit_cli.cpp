@@ -168,7 +168,7 @@ TEST_F(FitCli, LbGivesEImaxAndSSHalfOfTheLorrcaCurveInBothFormsWithoutAModel) {
 // empty data folder, ends with exit 2 naming the option and listing what is shipped.
 TEST_F(FitCli, WithoutAModelFitsTheShippedMasterCurveAndSaysSo) {
   const std::string csv = std::string(VEKTA_SOURCE_DIR) + "/data/published/lorrca_healthy_blank_2024.csv";
-  // 0.3-9.49 Pa: the stresses span a factor 32, inside the curve's Ca span (0.45-35, 78x) with room.
+  // 0.3-9.49 Pa: the stresses span a factor 32, inside the curve's Ca span (0.45-50, 111x) with room.
   const Result r = run("fit " + csv + " --stress-range 0.3 9.5 --json", dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);

@@ -54,7 +54,7 @@ dynamics::RunOutcome run_discarding(const std::string& text, const std::string& 
 // A sphere at rest in its reference shape carries no load: it must stay put to round-off.
 TEST(QuiescentCapsule, UnloadedSphereStaysPutToRoundOff) {
   const dynamics::RunOutcome r = run_discarding(scene_text("quiescent", 1.0, 1.0, 0.02, 1e-3, 6, 6), "quiescent0");
-  ASSERT_EQ(r.status, "complete") << r.failure;
+  ASSERT_EQ(r.status, dynamics::RunStatus::complete) << r.failure;
   EXPECT_EQ(r.steps, 20);
   EXPECT_LT(std::abs(r.final.L - r.initial.L), 1e-14);
   EXPECT_LT(std::abs(r.final.volume_error), 1e-14);
@@ -67,7 +67,7 @@ TEST(QuiescentCapsule, PrestressedSphereStaysPut) {
   std::string text = scene_text("quiescent", 1.0, 1.0, 0.02, 1e-3, 6, 8);
   text.replace(text.find("[mesh]"), 6, "[prestress]\nmode = \"fixed\"\nalpha = 0.05\n[mesh]");
   const dynamics::RunOutcome r = run_discarding(text, "quiescent");
-  ASSERT_EQ(r.status, "complete") << r.failure;
+  ASSERT_EQ(r.status, dynamics::RunStatus::complete) << r.failure;
   EXPECT_LT(std::abs(r.final.L - r.initial.L), 1e-7);
   EXPECT_LT(std::abs(r.final.S - r.initial.S), 1e-7);
   EXPECT_LT(std::abs(r.final.volume_error), 1e-7);
@@ -80,7 +80,7 @@ TEST(InitialDeformationRate, MatchesEshelbyForThreeViscosityRatios) {
   for (double lambda : {0.1, 1.0, 5.0}) {
     const double t = 0.01;
     const dynamics::RunOutcome r = run_discarding(scene_text("shear", lambda, 1.0, t, 2e-3, 6, 6), "rate");
-    ASSERT_EQ(r.status, "complete") << r.failure;
+    ASSERT_EQ(r.status, dynamics::RunStatus::complete) << r.failure;
     const double expected = 5.0 / (2.0 * (2.0 * lambda + 3.0));
     // D(t) = rate t + O(t^2/Ca): at t = 0.01, Ca = 1 the relative deviation is ~1e-2.
     EXPECT_NEAR(r.final.D / t, expected, 0.02 * expected) << "lambda = " << lambda;
@@ -93,11 +93,11 @@ TEST(CapsuleRun, CheckpointResumeMatchesUninterruptedRun) {
   with_ckpt.replace(with_ckpt.find("checkpoint_interval = 100.0"), 27, "checkpoint_interval = 0.01");
   const fs::path a = temp_file("full"), b = temp_file("part");
   const dynamics::RunOutcome full = run(with_ckpt, a);
-  ASSERT_EQ(full.status, "complete");
+  ASSERT_EQ(full.status, dynamics::RunStatus::complete);
   // A run stopped after its first checkpoint (t = 0.01), then resumed to t = 0.02.
   std::string part = with_ckpt;
   part.replace(part.find("t_end = "), std::string("t_end = 0.020000").size(), "t_end = 0.010000");
-  ASSERT_EQ(run(part, b).status, "complete");
+  ASSERT_EQ(run(part, b).status, dynamics::RunStatus::complete);
   {
     // Put back the full t_end in the stored scene so that resume continues to 0.02.
     io::H5File h5(b.string(), io::H5File::Mode::read_write);
@@ -110,7 +110,7 @@ TEST(CapsuleRun, CheckpointResumeMatchesUninterruptedRun) {
   opt.resume = true;
   opt.quiet = true;
   const dynamics::RunOutcome resumed = sim.run(opt);
-  ASSERT_EQ(resumed.status, "complete");
+  ASSERT_EQ(resumed.status, dynamics::RunStatus::complete);
   EXPECT_DOUBLE_EQ(resumed.final.t, full.final.t);
   EXPECT_NEAR(resumed.final.D, full.final.D, 1e-13);
   EXPECT_NEAR(resumed.final.L, full.final.L, 1e-13);
@@ -127,7 +127,7 @@ TEST(CapsuleRun, RepeatedRunIsBitwiseIdentical) {
   const dynamics::RunOutcome ra = run(text, a), rb = run(text, b);
   fs::remove(a);
   fs::remove(b);
-  ASSERT_EQ(ra.status, "complete");
+  ASSERT_EQ(ra.status, dynamics::RunStatus::complete);
   EXPECT_EQ(ra.final.D, rb.final.D);
   EXPECT_EQ(ra.final.L, rb.final.L);
   EXPECT_EQ(ra.final.tau_max, rb.final.tau_max);
@@ -149,7 +149,7 @@ TEST(CapsuleRun, ResultsDoNotDependOnTheThreadCount) {
     omp_set_num_threads(2);
     const dynamics::RunOutcome two = run_discarding(text, "threads2");
     omp_set_num_threads(threads);
-    ASSERT_EQ(one.status, "complete");
+    ASSERT_EQ(one.status, dynamics::RunStatus::complete);
     EXPECT_EQ(one.steps, two.steps);
     EXPECT_EQ((one.final_x - two.final_x).cwiseAbs().maxCoeff(), 0.0);
     EXPECT_EQ(one.final_alpha, two.final_alpha);
@@ -188,8 +188,8 @@ TEST(VolumeCorrection, HoldsTheVolumeThatTheDiscreteFluxWouldDrift) {
   text.replace(text.find("shape = \"sphere\""), 16, "shape = \"ellipsoid\"\naxes = [1.3, 1.0, 0.7]");
   const dynamics::RunOutcome off = run_discarding(text, "volume");
   const dynamics::RunOutcome on = run_discarding(text + "[numerics]\nvolume_correction = true\n", "volume");
-  ASSERT_EQ(off.status, "complete") << off.failure;
-  ASSERT_EQ(on.status, "complete") << on.failure;
+  ASSERT_EQ(off.status, dynamics::RunStatus::complete) << off.failure;
+  ASSERT_EQ(on.status, dynamics::RunStatus::complete) << on.failure;
   EXPECT_GT(std::abs(off.final.volume_error), 1e-6);  // the discretisation's own flux error
   EXPECT_LT(std::abs(on.final.volume_error), 1e-3 * std::abs(off.final.volume_error));
   EXPECT_NEAR(on.final.D, off.final.D, 1e-3);        // the shape is otherwise the same
@@ -210,13 +210,13 @@ TEST(QuiescentErythrocyte, StaysPutWithTheHingePenaltyMeasuredFromRest) {
   const dynamics::RunOutcome on = run_discarding(base + "[numerics]\nhinge_reference = \"rest\"\n", "rest_rbc");
   const dynamics::RunOutcome flat = run_discarding(base, "rest_rbc");
   for (const dynamics::RunOutcome* r : {&off, &on}) {
-    ASSERT_EQ(r->status, "complete") << r->failure;
+    ASSERT_EQ(r->status, dynamics::RunStatus::complete) << r->failure;
     EXPECT_LT(std::abs(r->final.L - r->initial.L), 1e-12);
     EXPECT_LT(std::abs(r->final.S - r->initial.S), 1e-12);
     EXPECT_LT(std::abs(r->final.area_error), 1e-12);
     EXPECT_LT(std::abs(r->final.volume_error), 1e-12);
   }
-  ASSERT_EQ(flat.status, "complete") << flat.failure;
+  ASSERT_EQ(flat.status, dynamics::RunStatus::complete) << flat.failure;
   EXPECT_GT(std::abs(flat.final.L - flat.initial.L), 1e-7);  // the flat penalty does act at rest
   EXPECT_LT(std::abs(flat.final.L - flat.initial.L), 1e-3);
   EXPECT_LT(std::abs(flat.final.volume_error), 1e-9);  // volume correction

@@ -112,7 +112,7 @@ TEST(SmallDeformation, TaylorDeformationPerCaMatchesTheoryAndDeviationVanishesWi
         c.dt = 1e-4;
         c.hinge_penalty = 0.05;
         const dynamics::RunOutcome r = run(c);
-        ASSERT_EQ(r.status, "complete") << r.failure;
+        ASSERT_EQ(r.status, dynamics::RunStatus::complete) << r.failure;
         dev[k] = r.final.D / cas[k] / theory - 1.0;
         std::printf("%s C=%g %s Ca=%.3f (t=%.2f): D/Ca = %.5f, theory %.5f, relative deviation %+.5f\n",
                     law.name.c_str(), law.C, flow.c_str(), cas[k], c.t_end, r.final.D / cas[k], theory,
@@ -150,7 +150,7 @@ TEST(SpectralConvergence, DeformationAtFixedTimeDecaysExponentiallyWithNB) {
   c.dt = 5e-4;
   c.nb = 16;
   const dynamics::RunOutcome ref = run(c);
-  ASSERT_EQ(ref.status, "complete") << ref.failure;
+  ASSERT_EQ(ref.status, dynamics::RunStatus::complete) << ref.failure;
   const double reference = ref.final.D;
   std::printf("reference D(0.15) = %.12f (N_B = 16, default Duffy rule)\n", reference);
   EXPECT_NEAR(reference, 0.14, 0.01);  // dissertation: D ≈ 0.14
@@ -158,7 +158,7 @@ TEST(SpectralConvergence, DeformationAtFixedTimeDecaysExponentiallyWithNB) {
   for (int nb = 6; nb <= 14; nb += 2) {
     c.nb = nb;
     const dynamics::RunOutcome r = run(c);
-    ASSERT_EQ(r.status, "complete") << r.failure;
+    ASSERT_EQ(r.status, dynamics::RunStatus::complete) << r.failure;
     n.push_back(nb);
     err.push_back(std::abs(r.final.D / reference - 1.0));
     std::printf("default Duffy rule, N_B = %d: D(0.15) = %.12f, relative error %.3e, %.0f s\n", nb, r.final.D,
@@ -195,7 +195,7 @@ TEST(VolumeLeak, NeoHookeanExtensionCa02LeaksLessThanTheOldDefaultRule) {
   c.nb = 10;
   std::string path;
   const dynamics::RunOutcome r = run_text(scene_text(c), &path);
-  ASSERT_EQ(r.status, "complete") << r.failure;
+  ASSERT_EQ(r.status, dynamics::RunStatus::complete) << r.failure;
   const io::H5File h5(path, io::H5File::Mode::read_only);
   const std::vector<double> t = h5.read_doubles("/timeseries/t"), dv = h5.read_doubles("/timeseries/volume_error");
   fs::remove(path);
@@ -230,7 +230,7 @@ TEST(NeoHookeanShear, SteadyDeformationMatchesPublishedNumerics) {
     c.scheme = "adaptive";
     c.dt = 1e-3;
     const dynamics::RunOutcome r = run(c);
-    ASSERT_EQ(r.status, "complete") << r.failure;
+    ASSERT_EQ(r.status, dynamics::RunStatus::complete) << r.failure;
     std::printf("neo-Hookean shear Ca = %.3f: D(t=12) = %.4f (band %.3f-%.3f), steps %ld, %.0f s\n",
                 t.ca, r.final.D, t.lo, t.hi, r.steps, r.wall_seconds);
     EXPECT_GT(r.final.D, t.lo);
@@ -259,7 +259,7 @@ TEST(QuiescentCapsule, PrestressedSphereStaysPutOverTenThousandSteps) {
   opt.output_path = out.string();
   opt.quiet = true;
   const dynamics::RunOutcome r = sim.run(opt);
-  ASSERT_EQ(r.status, "complete") << r.failure;
+  ASSERT_EQ(r.status, dynamics::RunStatus::complete) << r.failure;
   const io::H5File h5(out.string(), io::H5File::Mode::read_only);
   const std::vector<double> t = h5.read_doubles("/timeseries/t"), dv = h5.read_doubles("/timeseries/volume_error");
   const std::vector<double> u_end = h5.read_doubles("/checkpoint/u");  // the last velocity solved

@@ -7,10 +7,12 @@
 
 #include "analysis/oscillation.hpp"
 #include "config/scene_config.hpp"
+#include "dynamics/simulation.hpp"
 #include "core/names.hpp"
 #include "core/units.hpp"
 #include "geometry/reference_shape.hpp"
 #include "instrument/protocol_config.hpp"
+#include "instrument/protocol_run.hpp"
 #include "instrument/units_conversion.hpp"
 #include "io/errors.hpp"
 #ifdef VEKTA_HAVE_RENDER
@@ -74,6 +76,8 @@ TEST(Names, EveryTableRoundTrips) {
   expect_round_trip(analysis::kRegimeNames, "regime");
   expect_round_trip(instrument::kCellGeometryNames, "cell geometry");
   expect_round_trip(instrument::kInstrumentNames, "instrument");
+  expect_round_trip(dynamics::kRunStatusNames, "run status");
+  expect_round_trip(instrument::kCaseStatusNames, "case status");
 #ifdef VEKTA_HAVE_RENDER
   expect_round_trip(render::kViewNames, "view");
   expect_round_trip(render::kColorFieldNames, "color field");
