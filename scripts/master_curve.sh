@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Regenerates the shipped master curves data/model/<geometry>_lambda0.1.curve.h5 (data/SOURCES.md)
 # from protocols/master/: the normal and the swollen cell at lambda = 0.1,
-# Ca 0.2-35, D_xy +-0.002 (mesh (10,6)).
+# Ca 0.2-170 (normal) and 0.2-35 (swollen), D_xy +-0.002 (mesh (10,6)).
 #   1. the seed: one case at Ca 3.3 from rest (protocols/master/seed_<geometry>.toml);
-#   2. the sweep with every case its own chain (mpirun -n 14, one thread each), each started from
+#   2. the sweep with every case its own chain (mpirun, a rank per stress, one thread each), each started from
 #      the converged shape nearest in Ca: the seed's, or one this output already holds.
 # Cases run in build/master/ (reused and resumed when run again); only the curve table is copied
 # into data/. A case that fails (exit 3 inside the sweep) is recorded as not converged and left
@@ -13,12 +13,15 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 geometries=("$@")
 [ ${#geometries[@]} -gt 0 ] || geometries=(normal)
-mpi=(mpirun -n 14 --oversubscribe --bind-to none)
-[ "$(id -u)" -ne 0 ] || mpi+=(--allow-run-as-root)
 mkdir -p build/master data/model
 for g in "${geometries[@]}"; do
   name="${g}_lambda0.1"
   start=$(date +%s)
+  # one rank per stress, so that every case is its own chain
+  ranks=$(/usr/bin/python3 -c "import sys, tomllib; print(len(tomllib.load(open(sys.argv[1], 'rb'))['sweep']['shear_stress_Pa']))" \
+          "protocols/master/$name.toml")
+  mpi=(mpirun -n "$ranks" --oversubscribe --bind-to none)
+  [ "$(id -u)" -ne 0 ] || mpi+=(--allow-run-as-root)
   ./build/vekta protocol "protocols/master/seed_$g.toml" -o "build/master/seed_$g.curve.h5" --threads "$(nproc)" --quiet
   "${mpi[@]}" ./build/vekta protocol "protocols/master/$name.toml" -o "build/master/$name.curve.h5" \
     --seed "build/master/seed_$g.curve.h5" --threads 1 || true  # failed cases: see the curve's converged column
