@@ -1,7 +1,7 @@
 // The shipped master curve against a freshly computed protocol curve (issue 15): a new run of
 // protocols/lorca_standard.toml at the same accuracy (D_xy +-0.002, mesh (10,6)).
 //  1. The master curve's interpolant reproduces every fresh converged case's D_xy mean within
-//     the accuracy, 2e-3 (measured 2026-12-17: 1.0e-3 at Ca 0.615, at most 3e-4 elsewhere).
+//     the accuracy, 2e-3 (measured 2026-12-17: 1.1e-3 at Ca 0.615, at most 2.3e-4 elsewhere).
 //  2. `vekta fit` of the LoRRca healthy curve with no --model answers in under a second, and its
 //     G_s agrees with the fit against the fresh curve within 1 %. The issue asked for 1e-3; the
 //     measured difference is 6.6e-3 and comes from the fresh curve, not the master: its 9 cases
@@ -9,7 +9,7 @@
 //     6e-4 in D_xy at Ca 0.7-1 (3e-3 at 0.45), where the well-measured low-stress points sit
 //     (docs/validation.md, "Master curve"). 1 % is the G_s that +-0.002 in D_xy allows
 //     (0.002 / (dD/dln Ca ~ 0.16) ~ 1.2 %).
-// Slow: the protocol takes about 7 min on 2 cores. Run with scripts/validate.sh -R MasterCurve.
+// Slow: the protocol takes about 4.5 min on 2 cores. Run with scripts/validate.sh -R MasterCurve.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
