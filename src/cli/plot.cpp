@@ -136,7 +136,9 @@ std::vector<std::string> write_rheoscope_tables(const std::vector<std::string>& 
   return clauses;
 }
 
-int plot_rheoscope(const PlotOptions& opt) {
+}  // namespace
+
+int plot_rheoscope_distributions(const PlotOptions& opt) {
   if (!opt.data_path.empty())
     throw InputError(opt.curve_paths.front(), "--data", opt.data_path,
                      "a measured EI curve goes with an ektacytometer curve file, not with rheoscope files");
@@ -147,7 +149,9 @@ int plot_rheoscope(const PlotOptions& opt) {
      << "set output '" << fs::absolute(opt.output_path).string() << "'\n"
      << "set xlabel 'D_xy of the silhouette ellipse'\nset ylabel 'probability density'\n"
      << "set title 'Rheoscope: D_xy of cells seen once each, at random phases of their oscillation'\n"
-     << "set key top left Left reverse font ',9'\nset grid\nset yrange [0:*]\nset offsets 0, 0, graph 0.35, 0\n"
+     // x margins, so that the outer steps do not fall on the border; room above for the key
+     << "set key top left Left reverse font ',9'\nset grid\nset yrange [0:*]\n"
+     << "set offsets graph 0.03, graph 0.03, graph 0.35, 0\n"
      << "plot ";
   for (size_t k = 0; k < clauses.size(); ++k) gp << (k ? ", \\\n     " : "") << clauses[k];
   gp << "\n";
@@ -156,19 +160,21 @@ int plot_rheoscope(const PlotOptions& opt) {
   return kExitOk;
 }
 
-}  // namespace
-
 int run_plot_command(const PlotOptions& opt) {
   if (opt.curve_paths.empty()) throw InputError("vekta plot", "curve", "", "give a curve file");
   size_t rheoscope = 0;
   for (const std::string& path : opt.curve_paths)
     if (is_rheoscope_file(path)) ++rheoscope;
-  if (rheoscope == opt.curve_paths.size()) return plot_rheoscope(opt);
+  if (rheoscope == opt.curve_paths.size()) return plot_rheoscope_distributions(opt);
   if (rheoscope > 0)
     throw InputError(opt.curve_paths.front(), "curve", "", "rheoscope files and ektacytometer curves cannot share a plot");
   if (opt.curve_paths.size() > 1)
     throw InputError(opt.curve_paths[1], "curve", opt.curve_paths[1],
                      "one ektacytometer curve per plot (several files: rheoscope populations only)");
+  return plot_ei_curve(opt);
+}
+
+int plot_ei_curve(const PlotOptions& opt) {
   const std::string& curve_path = opt.curve_paths.front();
   const fs::path dir = plot_scratch_directory("plot");
   write_model_table(curve_path, dir / "model.txt");

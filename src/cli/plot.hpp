@@ -22,4 +22,10 @@ struct PlotOptions {
 /// curves, or `--data` with rheoscope files is an input error (exit 2).
 int run_plot_command(const PlotOptions& opt);
 
+/// The two drawings of run_plot_command, for a caller that knows which one it wants (a
+/// rheoscope protocol's file has both an EI curve and distributions): the EI curve of
+/// curve_paths.front(), and the D_xy distributions of every file in curve_paths.
+int plot_ei_curve(const PlotOptions& opt);
+int plot_rheoscope_distributions(const PlotOptions& opt);
+
 }  // namespace vekta::cli

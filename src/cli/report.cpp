@@ -184,7 +184,7 @@ std::string curve_section(const ReportOptions& opt, const CurveFile& curve, cons
   po.output_path = (scratch / "curve.png").string();
   po.stress_min_Pa = opt.stress_min_Pa;
   po.stress_max_Pa = opt.stress_max_Pa;
-  run_plot_command(po);
+  plot_ei_curve(po);
   out += element("figure", html::png_image(po.output_path, "EI against shear stress", 900) +
                                element("figcaption", "The simulated curve (converged cases) against wall shear "
                                        "stress; with data: the measured points (±SD), the model at the fitted "
@@ -196,7 +196,7 @@ std::string curve_section(const ReportOptions& opt, const CurveFile& curve, cons
   PlotOptions rheo;
   rheo.curve_paths = {opt.curve_path};
   rheo.output_path = (scratch / "rheoscope.png").string();
-  run_plot_command(rheo);
+  plot_rheoscope_distributions(rheo);
   return out + element("figure", html::png_image(rheo.output_path, "rheoscope D_xy distribution", 900) +
                                      element("figcaption", "The rheoscope's view: the D_xy of each sampled cell, seen "
                                              "once at a random phase of its oscillation, as a probability density "

@@ -66,46 +66,6 @@ void cross(const double* a, const double* b, double* out) {
   out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-/// Mean node position of every element, shape [3, n_elements].
-Eigen::Matrix3Xd element_centroids(const geometry::SurfaceMesh& mesh, const Eigen::Matrix3Xd& x) {
-  const int per = mesh.nodes_per_element();
-  Eigen::Matrix3Xd c(3, mesh.n_elements());
-  for (int e = 0; e < mesh.n_elements(); ++e) c.col(e) = x.middleCols(e * per, per).rowwise().mean();
-  return c;
-}
-
-/// The pairs (a, b), a < b in a coincident group, of copies of one edge node, with their weight
-/// ½(ℓ_a + ℓ_b) in the discrete edge integral (ℓ_c: the reference length that copy c carries
-/// along its edge, 1-D GLL weight times |dX/ds|, half of each direction at a corner).
-template <class Visit>
-void for_each_hinge_pair(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& ref, Visit&& visit) {
-  const Eigen::VectorXd& edge_length = ref.edge_lengths();
-  for (const std::vector<int>& group : mesh.coincident_groups())
-    for (size_t i = 0; i < group.size(); ++i)
-      for (size_t j = i + 1; j < group.size(); ++j)
-        visit(group[i], group[j], 0.5 * (edge_length(group[i]) + edge_length(group[j])));
-}
-
-/// The signed fold ψ_ab = (n_a - n_b)·u_ab of a pair, u_ab = (c_a - c_b)/|c_a - c_b| the unit
-/// vector between the centroids of the two copies' elements. Along an edge the jump n_a - n_b
-/// lies across it, so ψ = ±2 sin(θ/2) cos β for a fold angle θ (β: the angle between u and the
-/// edge's normal in the surface, the elements' skew); it is positive where the surface is convex
-/// across the edge, and a smooth, rigid-motion-invariant function of x.
-struct Fold {
-  double psi;
-  Eigen::Vector3d jump, u;  // n_a - n_b and u_ab
-  double separation;        // |c_a - c_b|
-};
-Fold signed_fold(const Eigen::Matrix3Xd& n, const Eigen::Matrix3Xd& centroid, int per, int a, int b) {
-  Fold f;
-  f.jump = n.col(a) - n.col(b);
-  const Eigen::Vector3d dc = centroid.col(a / per) - centroid.col(b / per);
-  f.separation = dc.norm();
-  f.u = dc / f.separation;
-  f.psi = f.jump.dot(f.u);
-  return f;
-}
-
 /// The C0 interior-penalty ("hinge") force of membrane.hpp's E_h, added as ∂E_h/∂x to the
 /// per-copy nodal forces F, the sign of the membrane's own F = ∂E/∂x: the load Δf is the jump
 /// that balances the membrane, +∇E per area. Discretely, over the pairs of copies of each edge
@@ -124,28 +84,27 @@ void add_hinge_force(const geometry::SurfaceMesh& mesh, const ReferenceGeometry&
   if (hinge.from_rest) {
     const int per = mesh.nodes_per_element();
     const Eigen::Matrix3Xd c = element_centroids(mesh, x);
-    const Eigen::Matrix3Xd& c_ref = ref.element_centroids();
     Eigen::Matrix3Xd dEdc = Eigen::Matrix3Xd::Zero(3, mesh.n_elements());
-    for_each_hinge_pair(mesh, ref, [&](int a, int b, double w) {
-      const Fold f = signed_fold(g.n, c, per, a, b);
-      const double s_ab = hinge.k * w * (f.psi - signed_fold(ref.normals(), c_ref, per, a, b).psi);
-      dEdn.col(a) += s_ab * f.u;
-      dEdn.col(b) -= s_ab * f.u;
+    for (const HingePair& p : ref.hinge_pairs()) {
+      const Fold f = signed_fold(g.n, c, per, p.a, p.b);
+      const double s_ab = hinge.k * p.weight * (f.psi - p.rest_fold);
+      dEdn.col(p.a) += s_ab * f.u;
+      dEdn.col(p.b) -= s_ab * f.u;
       const Eigen::Vector3d dc = s_ab * (f.jump - f.psi * f.u) / f.separation;
-      dEdc.col(a / per) += dc;
-      dEdc.col(b / per) -= dc;
-    });
+      dEdc.col(p.a / per) += dc;
+      dEdc.col(p.b / per) -= dc;
+    }
     for (int e = 0; e < mesh.n_elements(); ++e)
       F.middleCols(e * per, per).colwise() += dEdc.col(e) / per;
   } else {
-    for_each_hinge_pair(mesh, ref, [&](int a, int b, double w) {
-      const double s_ab = hinge.k * w;
+    for (const HingePair& p : ref.hinge_pairs()) {
+      const double s_ab = hinge.k * p.weight;
       for (int r = 0; r < 3; ++r) {
-        const double d = s_ab * (g.n(r, a) - g.n(r, b));
-        dEdn(r, a) += d;
-        dEdn(r, b) -= d;
+        const double d = s_ab * (g.n(r, p.a) - g.n(r, p.b));
+        dEdn(r, p.a) += d;
+        dEdn(r, p.b) -= d;
       }
-    });
+    }
   }
   Eigen::MatrixXd G1 = Eigen::MatrixXd::Zero(3, F.cols()), G2 = Eigen::MatrixXd::Zero(3, F.cols());
   for (Eigen::Index c = 0; c < F.cols(); ++c) {
@@ -210,16 +169,15 @@ double hinge_energy(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& 
   const geometry::SurfaceGeometry g = geometry::compute_first_order_geometry(mesh, x);
   const int per = mesh.nodes_per_element();
   const Eigen::Matrix3Xd c = element_centroids(mesh, x);
-  const Eigen::Matrix3Xd& c_ref = ref.element_centroids();
   double e = 0.0;
-  for_each_hinge_pair(mesh, ref, [&](int a, int b, double w) {
+  for (const HingePair& p : ref.hinge_pairs()) {
     if (hinge.from_rest) {
-      const double excess = signed_fold(g.n, c, per, a, b).psi - signed_fold(ref.normals(), c_ref, per, a, b).psi;
-      e += 0.5 * hinge.k * w * excess * excess;
+      const double excess = signed_fold(g.n, c, per, p.a, p.b).psi - p.rest_fold;
+      e += 0.5 * hinge.k * p.weight * excess * excess;
     } else {
-      e += 0.5 * hinge.k * w * (g.n.col(a) - g.n.col(b)).squaredNorm();
+      e += 0.5 * hinge.k * p.weight * (g.n.col(p.a) - g.n.col(p.b)).squaredNorm();
     }
-  });
+  }
   return e;
 }
 

@@ -6,6 +6,23 @@
 
 namespace vekta::mechanics {
 
+Eigen::Matrix3Xd element_centroids(const geometry::SurfaceMesh& mesh, const Eigen::Matrix3Xd& x) {
+  const int per = mesh.nodes_per_element();
+  Eigen::Matrix3Xd c(3, mesh.n_elements());
+  for (int e = 0; e < mesh.n_elements(); ++e) c.col(e) = x.middleCols(e * per, per).rowwise().mean();
+  return c;
+}
+
+Fold signed_fold(const Eigen::Matrix3Xd& n, const Eigen::Matrix3Xd& centroid, int per, int a, int b) {
+  Fold f;
+  f.jump = n.col(a) - n.col(b);
+  const Eigen::Vector3d dc = centroid.col(a / per) - centroid.col(b / per);
+  f.separation = dc.norm();
+  f.u = dc / f.separation;
+  f.psi = f.jump.dot(f.u);
+  return f;
+}
+
 ReferenceGeometry::ReferenceGeometry(const geometry::SurfaceMesh& mesh,
                                      const Eigen::Matrix3Xd& x_ref)
     : x_ref_(x_ref) {
@@ -16,24 +33,29 @@ ReferenceGeometry::ReferenceGeometry(const geometry::SurfaceMesh& mesh,
   T2_ = std::move(g.t2);
   Tc1_ = std::move(g.tc1);
   Tc2_ = std::move(g.tc2);
-  N_ = std::move(g.n);
-  const int per = mesh.nodes_per_element();
-  centroid_.resize(3, mesh.n_elements());
-  for (int e = 0; e < mesh.n_elements(); ++e) centroid_.col(e) = x_ref.middleCols(e * per, per).rowwise().mean();
   const int nb = mesh.n_b();
   const Eigen::VectorXd& w = mesh.gll().weights;
-  edge_length_ = Eigen::VectorXd::Zero(mesh.n_nodes());
+  Eigen::VectorXd edge_length = Eigen::VectorXd::Zero(mesh.n_nodes());
   for (int e = 0; e < mesh.n_elements(); ++e)
     for (int j = 0; j < nb; ++j)
       for (int i = 0; i < nb; ++i) {
         const int c = mesh.node(e, i, j);
         const bool on_i = i == 0 || i == nb - 1, on_j = j == 0 || j == nb - 1;
         if (on_i && on_j)
-          edge_length_(c) = 0.5 * w(0) * (T1_.col(c).norm() + T2_.col(c).norm());
+          edge_length(c) = 0.5 * w(0) * (T1_.col(c).norm() + T2_.col(c).norm());
         else if (on_i)
-          edge_length_(c) = w(j) * T2_.col(c).norm();  // the edge ξ = ±1 runs along η
+          edge_length(c) = w(j) * T2_.col(c).norm();  // the edge ξ = ±1 runs along η
         else if (on_j)
-          edge_length_(c) = w(i) * T1_.col(c).norm();
+          edge_length(c) = w(i) * T1_.col(c).norm();
+      }
+  const int per = mesh.nodes_per_element();
+  const Eigen::Matrix3Xd centroid = element_centroids(mesh, x_ref);
+  for (const std::vector<int>& group : mesh.coincident_groups())
+    for (size_t i = 0; i < group.size(); ++i)
+      for (size_t j = i + 1; j < group.size(); ++j) {
+        const int a = group[i], b = group[j];
+        hinge_pairs_.push_back(
+            {a, b, 0.5 * (edge_length(a) + edge_length(b)), signed_fold(g.n, centroid, per, a, b).psi});
       }
 }
 

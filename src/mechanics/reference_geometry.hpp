@@ -2,10 +2,36 @@
 // The elastic reference shape's tangent bases, computed once (dissertation §2.2: capital
 // letters denote the reference, T_a and T^a).
 #include <Eigen/Core>
+#include <vector>
 
 #include "geometry/surface_mesh.hpp"
 
 namespace vekta::mechanics {
+
+/// Mean node position of every element of `x` (shape [3, N]), shape [3, n_elements].
+Eigen::Matrix3Xd element_centroids(const geometry::SurfaceMesh& mesh, const Eigen::Matrix3Xd& x);
+
+/// The signed fold ψ_ab = (n_a - n_b)·u_ab of a pair of copies a, b of an edge node, u_ab =
+/// (c_a - c_b)/|c_a - c_b| the unit vector between the centroids of their elements. Along an
+/// edge the jump n_a - n_b lies across it, so ψ = ±2 sin(θ/2) cos β for a fold angle θ (β: the
+/// angle between u and the edge's normal in the surface, the elements' skew); it is positive
+/// where the surface is convex across the edge, and a smooth, rigid-motion-invariant function
+/// of x. `n`: unit normals of the copies [3, N]; `centroid`: element_centroids; `per`: nodes per
+/// element.
+struct Fold {
+  double psi;
+  Eigen::Vector3d jump, u;  // n_a - n_b and u_ab
+  double separation;        // |c_a - c_b|
+};
+Fold signed_fold(const Eigen::Matrix3Xd& n, const Eigen::Matrix3Xd& centroid, int per, int a, int b);
+
+/// One pair (a, b), a < b in a coincident group, of copies of an edge node: its weight
+/// ½(ℓ_a + ℓ_b) in the discrete edge integral of the hinge penalty (membrane.hpp) and the
+/// reference shape's signed fold Ψ_ab across the edge.
+struct HingePair {
+  int a, b;
+  double weight, rest_fold;
+};
 
 class ReferenceGeometry {
  public:
@@ -17,20 +43,15 @@ class ReferenceGeometry {
   const Eigen::Matrix3Xd& T2() const { return T2_; }             // T_2 = dX/dη, shape [3, N]
   const Eigen::Matrix3Xd& T1_contra() const { return Tc1_; }     // T^1, shape [3, N]
   const Eigen::Matrix3Xd& T2_contra() const { return Tc2_; }     // T^2, shape [3, N]
-  /// The reference length ℓ_c that copy c of an edge node carries along its element edge (1-D
-  /// GLL weight times |dX/ds|, half of each direction at a corner; 0 for interior nodes): the
-  /// edge measure of the hinge penalty (membrane.hpp). Shape [N].
-  const Eigen::VectorXd& edge_lengths() const { return edge_length_; }
-  /// Outward unit normal N of each copy (its element's), shape [3, N]: the reference of the
-  /// hinge penalty's normal jumps (membrane.hpp).
-  const Eigen::Matrix3Xd& normals() const { return N_; }
-  /// Mean node position of each element, shape [3, n_elements]: the reference of the hinge
-  /// penalty's signed folds (membrane.cpp).
-  const Eigen::Matrix3Xd& element_centroids() const { return centroid_; }
+  /// Every pair of copies of every edge node with its weight and its reference fold, in the
+  /// order of the mesh's coincident groups: the hinge penalty's terms, fixed by the reference.
+  /// ℓ_c is the reference length that copy c carries along its element edge (1-D GLL weight
+  /// times |dX/ds|, half of each direction at a corner); Ψ uses the reference normals N.
+  const std::vector<HingePair>& hinge_pairs() const { return hinge_pairs_; }
 
  private:
-  Eigen::Matrix3Xd x_ref_, T1_, T2_, Tc1_, Tc2_, N_, centroid_;
-  Eigen::VectorXd edge_length_;
+  Eigen::Matrix3Xd x_ref_, T1_, T2_, Tc1_, Tc2_;
+  std::vector<HingePair> hinge_pairs_;
 };
 
 }  // namespace vekta::mechanics

@@ -128,5 +128,15 @@ TEST(ReportCliRheoscope, DrawsThePopulationBesideTheCurve) {
   for (size_t at = page.find("data:image/png"); at != std::string::npos; at = page.find("data:image/png", at + 1))
     ++images;
   EXPECT_EQ(images, 1u + 1u + 2u);  // the curve, the distribution, and xy and 3-D of the one case
+  // The curve figure is the EI curve, not a second copy of the distribution.
+  const auto image_of = [&](const std::string& alt) {
+    const size_t end = page.find("\" alt=\"" + alt + "\"");
+    const size_t begin = page.rfind("data:image/png;base64,", end);
+    return end == std::string::npos || begin == std::string::npos ? std::string() : page.substr(begin, end - begin);
+  };
+  const std::string curve_png = image_of("EI against shear stress"), rheo_png = image_of("rheoscope D_xy distribution");
+  ASSERT_FALSE(curve_png.empty());
+  ASSERT_FALSE(rheo_png.empty());
+  EXPECT_NE(curve_png, rheo_png);
   fs::remove_all(dir);
 }
