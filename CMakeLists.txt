@@ -18,16 +18,13 @@ option(VEKTA_BUILD_RENDER "Build the OSMesa renderer (render/)" ON)
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 
-# Layers above the engine are built first so that the command line can link them.
-foreach(layer render instrument)
-  if(layer STREQUAL "render" AND NOT VEKTA_BUILD_RENDER)
-    continue()
-  endif()
-  if(EXISTS ${PROJECT_SOURCE_DIR}/${layer}/CMakeLists.txt)
-    add_subdirectory(${layer})
-  endif()
-endforeach()
+# The engine's layers (src/), the instruments and the renderer over them, then the command line.
 add_subdirectory(src)
+add_subdirectory(instrument)
+if(VEKTA_BUILD_RENDER)
+  add_subdirectory(render)
+endif()
+add_subdirectory(src/cli)
 
 if(VEKTA_BUILD_TESTS)
   enable_testing()

@@ -5,7 +5,7 @@
 #include <map>
 #include <sstream>
 
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 
 namespace vekta::instrument {
 namespace {

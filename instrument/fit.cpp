@@ -9,7 +9,7 @@
 
 #include "instrument/least_squares.hpp"
 #include "instrument/units_conversion.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 
 namespace vekta::instrument {
 namespace {

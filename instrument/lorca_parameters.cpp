@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "instrument/least_squares.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 
 namespace vekta::instrument {
 namespace {

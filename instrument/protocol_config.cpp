@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "instrument/rheoscope.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 #include "io/toml_reader.hpp"
 #include "stokes/options.hpp"
 

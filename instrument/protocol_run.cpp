@@ -26,7 +26,7 @@
 #include "instrument/rheoscope.hpp"
 #include "instrument/silhouette.hpp"
 #include "dynamics/run_file.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 #include "io/h5file.hpp"
 
 namespace vekta::instrument {

@@ -3,7 +3,7 @@
 #include <iostream>
 #include <regex>
 
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 #include "render/render_error.hpp"
 #include "render/views.hpp"
 

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 #include "io/h5file.hpp"
 
 namespace vekta::render {

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Dissertation Fig. 6.8 / Table 6.1 comparison of a `vekta protocol` curve (validation.md §F).
+"""Dissertation Fig. 6.8 / Table 6.1 comparison of a `vekta protocol` curve (docs/validation.md §F).
 
 For each case: the time-averaged D_xy and its range against the regression
 D_xy = 0.3663 log10(Ca) + 0.1133 under both readings of the dissertation's Ca = l sigma / G_s
@@ -15,7 +15,7 @@ import sys
 import h5py
 import numpy as np
 
-R0_OVER_AEQ = 3.91 / 2.82154  # Evans-Fung normal cell (validation.md §A)
+R0_OVER_AEQ = 3.91 / 2.82154  # Evans-Fung normal cell (docs/validation.md §A)
 TABLE_6_1 = {1.25: 0.127, 1.5: 0.128, 1.75: 0.128, 2.0: 0.127, 2.25: 0.126}
 
 

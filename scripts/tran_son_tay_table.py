@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Tran-Son-Tay et al. 1984 comparison (validation.md §G) of a `vekta protocol` run of
+"""Tran-Son-Tay et al. 1984 comparison (docs/validation.md §G) of a `vekta protocol` run of
 protocols/tran_son_tay_1984.toml: per shear rate, the model's time-averaged D_xy against the
 measured top-view EI, and the membrane tank-treading frequency against Table I (model / measured).
     /usr/bin/python3 scripts/tran_son_tay_table.py CURVE.h5 [> table.md]

@@ -1,32 +1,54 @@
-# libvekta_core: the engine. Layers: spectral -> geometry -> mechanics, stokes -> dynamics,
-# analysis -> config/io. Every .cpp below src/ except cli/ belongs to it.
-file(GLOB_RECURSE VEKTA_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER VEKTA_CORE_SOURCES EXCLUDE REGEX "/src/cli/")
-add_library(vekta_core ${VEKTA_CORE_SOURCES})
-target_include_directories(vekta_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# Threads are vekta's to use (over BIE targets and sweep cases); Eigen stays serial inside.
-target_compile_definitions(vekta_core PUBLIC EIGEN_DONT_PARALLELIZE)
-target_include_directories(vekta_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
-target_link_libraries(vekta_core
-  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
-         Boost::headers ${HDF5_C_LIBRARIES}
-  PRIVATE vekta_options)
+# The engine, one static library per layer (docs/method.md, "Layers"), each linked only to the
+# layers below it:
+#   core -> spectral -> geometry -> {mechanics, stokes, analysis}, core -> io,
+#   config (the typed scene) -> dynamics -> instrument (../instrument), render (../render) -> cli.
+# An upward call fails to link: every layer is also linked whole into an empty program with only
+# its own dependencies (vekta_layer_check_<layer>, built by default). An upward include of a
+# header-only part is caught by the LayerIncludes unit test (scripts/check_layers.py), which reads
+# the same graph from these target_link_libraries calls.
 
-# The command line: every .cpp in cli/ but main.cpp, plus the layers above the engine.
-file(GLOB VEKTA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-list(FILTER VEKTA_CLI_SOURCES EXCLUDE REGEX "/main\\.cpp$")
-add_library(vekta_cli ${VEKTA_CLI_SOURCES})
-target_link_libraries(vekta_cli PUBLIC vekta_core CLI11::CLI11 PRIVATE vekta_options)
-# The shipped master curves (data/model/) are read from the source tree, or from $VEKTA_DATA_DIR.
-target_compile_definitions(vekta_cli PRIVATE VEKTA_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-if(TARGET vekta_render)
-  target_link_libraries(vekta_cli PUBLIC vekta_render)
-  target_compile_definitions(vekta_cli PUBLIC VEKTA_HAVE_RENDER)
-endif()
-if(TARGET vekta_instrument)
-  target_link_libraries(vekta_cli PUBLIC vekta_instrument)
-endif()
+# What every layer of the engine compiles against, as one set so that every translation unit
+# gets the same flags it had as one library. Threads are vekta's to use (over BIE targets and
+# sweep cases); Eigen stays serial inside.
+add_library(vekta_engine_deps INTERFACE)
+target_include_directories(vekta_engine_deps INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(vekta_engine_deps INTERFACE EIGEN_DONT_PARALLELIZE)
+target_include_directories(vekta_engine_deps SYSTEM INTERFACE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(vekta_engine_deps
+  INTERFACE Eigen3::Eigen OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus
+            nlohmann_json::nlohmann_json Boost::headers ${HDF5_C_LIBRARIES})
 
-add_executable(vekta cli/main.cpp)
-target_link_libraries(vekta PRIVATE vekta_cli vekta_options)
-set_target_properties(vekta PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# The graph as built, one "name directory dependency..." line per layer, for check_layers.py.
+set(VEKTA_LAYER_GRAPH ${PROJECT_BINARY_DIR}/layers.txt CACHE INTERNAL "")
+file(WRITE ${VEKTA_LAYER_GRAPH} "")
+
+# vekta_layer(NAME DIR [DEPS layer...]): libvekta_NAME from DIR/*.cpp, linked to vekta_DEPS.
+function(vekta_layer name dir)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "DEPS")
+  file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+  list(FILTER sources EXCLUDE REGEX "/main\\.cpp$")
+  add_library(vekta_${name} STATIC ${sources})
+  set(deps)
+  foreach(dep ${arg_DEPS})
+    list(APPEND deps vekta_${dep})
+  endforeach()
+  target_link_libraries(vekta_${name} PUBLIC ${deps} vekta_engine_deps PRIVATE vekta_options)
+  string(REPLACE ";" " " dep_list "${arg_DEPS}")
+  get_filename_component(abs_dir ${dir} ABSOLUTE)
+  file(APPEND ${VEKTA_LAYER_GRAPH} "${name} ${abs_dir} ${dep_list}\n")
+  add_executable(vekta_layer_check_${name} ${PROJECT_SOURCE_DIR}/cmake/layer_check_main.cpp)
+  target_link_libraries(vekta_layer_check_${name}
+                        PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,vekta_${name}>")
+  set_target_properties(vekta_layer_check_${name} PROPERTIES
+                        RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/layer_check)
+endfunction()
+
+vekta_layer(core      core)
+vekta_layer(spectral  spectral)
+vekta_layer(geometry  geometry  DEPS spectral core)
+vekta_layer(mechanics mechanics DEPS geometry spectral core)
+vekta_layer(stokes    stokes    DEPS geometry spectral core)
+vekta_layer(analysis  analysis  DEPS geometry core)
+vekta_layer(io        io        DEPS core)
+vekta_layer(config    config    DEPS mechanics stokes analysis geometry io core)
+vekta_layer(dynamics  dynamics  DEPS config mechanics stokes analysis geometry io core)

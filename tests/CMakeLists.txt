@@ -34,3 +34,8 @@ foreach(layer ${layers})
     vekta_test(validate_${layer} validation ${validation_sources})
   endif()
 endforeach()
+
+# No layer includes a layer above it (the graph the build links; scripts/check_layers.py).
+add_test(NAME LayerIncludes
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${VEKTA_LAYER_GRAPH})
+set_tests_properties(LayerIncludes PROPERTIES LABELS unit)

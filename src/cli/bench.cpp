@@ -17,7 +17,7 @@
 #include "cli/gnuplot.hpp"
 #include "config/scene_config.hpp"
 #include "dynamics/simulation.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 #include "io/toml_reader.hpp"
 #include "stokes/options.hpp"
 

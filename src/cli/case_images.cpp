@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 #include "io/h5file.hpp"
 #ifdef VEKTA_HAVE_RENDER
 #include "render/render_command.hpp"

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 #include "io/h5file.hpp"
 
 namespace vekta::cli {

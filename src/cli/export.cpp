@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/curve_file.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 #include "io/h5file.hpp"
 #include "io/xdmf.hpp"
 

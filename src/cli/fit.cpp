@@ -13,7 +13,7 @@
 #include "instrument/lorca_parameters.hpp"
 #include "instrument/protocol_config.hpp"
 #include "instrument/protocol_run.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 
 namespace vekta::cli {
 namespace fs = std::filesystem;

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 #include "io/xml_text.hpp"
 
 namespace vekta::cli::html {

@@ -12,7 +12,7 @@
 #include "cli/protocol.hpp"
 #include "cli/report.hpp"
 #include "cli/simulate.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 #ifdef VEKTA_HAVE_RENDER
 #include "render/render_command.hpp"
 #endif

@@ -7,7 +7,7 @@
 #include <map>
 
 #include "instrument/protocol_config.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 #include "io/h5file.hpp"
 
 namespace vekta::cli {

@@ -14,7 +14,7 @@
 #include "instrument/curve_csv.hpp"
 #include "instrument/lorca_parameters.hpp"
 #include "instrument/protocol_config.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 #include "io/h5file.hpp"
 
 namespace vekta::cli {

@@ -11,7 +11,7 @@
 #include "instrument/mpi_context.hpp"
 #include "instrument/protocol_config.hpp"
 #include "instrument/protocol_run.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 #include "io/h5file.hpp"
 
 namespace vekta::cli {

@@ -14,7 +14,7 @@
 #include "cli/html.hpp"
 #include "cli/plot.hpp"
 #include "instrument/units_conversion.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 #include "io/h5file.hpp"
 
 namespace vekta::cli {

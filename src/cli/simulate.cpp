@@ -8,8 +8,8 @@
 #include "config/scene_config.hpp"
 #include "dynamics/run_file.hpp"
 #include "dynamics/simulation.hpp"
-#include "geometry/build.hpp"
-#include "io/errors.hpp"
+#include "geometry/reference_shape.hpp"
+#include "core/errors.hpp"
 #include "io/h5file.hpp"
 
 namespace vekta::cli {

@@ -20,8 +20,8 @@ void reject_moved_keys(const io::TableReader& r, const std::string& table) {
 CellConfig read_cell(io::TableReader r) {
   CellConfig c;
   c.shape = r.choice("shape", c.shape, geometry::kShapeNames);
-  c.law = r.choice("law", c.law, kLawNames);
-  if (c.law == LawKind::mooney_rivlin) {
+  c.law = r.choice("law", c.law, mechanics::kLawNames);
+  if (c.law == mechanics::LawKind::mooney_rivlin) {
     if (r.has("C"))
       r.fail("C", r.value_text("C"),
              "law = \"mooney_rivlin\" takes its parameter as psi (in [0, 1]): use psi instead of C");
@@ -184,7 +184,7 @@ SceneConfig load_scene(const std::string& path) {
 nlohmann::json to_json(const SceneConfig& s) {
   using nlohmann::json;
   json j;
-  const char* c_key = s.cell.law == LawKind::mooney_rivlin ? "psi" : "C";
+  const char* c_key = s.cell.law == mechanics::LawKind::mooney_rivlin ? "psi" : "C";
   j["cell"] = {{"shape", geometry::to_string(s.cell.shape)},
                {"law", to_string(s.cell.law)},
                {c_key, law_parameter(s.cell)},
@@ -230,7 +230,7 @@ nlohmann::json to_json(const SceneConfig& s) {
 }
 
 double law_parameter(const CellConfig& cell) {
-  return cell.law == LawKind::mooney_rivlin ? cell.psi : cell.C;
+  return cell.law == mechanics::LawKind::mooney_rivlin ? cell.psi : cell.C;
 }
 
 geometry::ReferenceShape reference_shape(const CellConfig& cell) {

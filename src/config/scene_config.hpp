@@ -1,5 +1,5 @@
 #pragma once
-// The typed scene: one struct read from TOML and validated in one place (style.md §9).
+// The typed scene: one struct read from TOML and validated in one place.
 #include <array>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -10,23 +10,20 @@
 #include "core/names.hpp"
 #include "core/units.hpp"
 #include "geometry/reference_shape.hpp"
+#include "mechanics/membrane_law.hpp"
 #include "stokes/options.hpp"
 
 namespace vekta::config {
 
-enum class LawKind { skalak, neo_hookean, mooney_rivlin };
 enum class FlowKind { shear, extensional, quiescent };
 
-inline constexpr auto kLawNames = names::table<LawKind>(
-    {{LawKind::skalak, "skalak"}, {LawKind::neo_hookean, "neo_hookean"}, {LawKind::mooney_rivlin, "mooney_rivlin"}});
 inline constexpr auto kFlowNames = names::table<FlowKind>(
     {{FlowKind::shear, "shear"}, {FlowKind::extensional, "extensional"}, {FlowKind::quiescent, "quiescent"}});
-inline std::string to_string(LawKind k) { return std::string(names::name_of(kLawNames, k)); }
 inline std::string to_string(FlowKind k) { return std::string(names::name_of(kFlowNames, k)); }
 
 struct CellConfig {
   geometry::ShapeKind shape = geometry::ShapeKind::biconcave;
-  LawKind law = LawKind::skalak;
+  mechanics::LawKind law = mechanics::LawKind::skalak;
   double C = 1.0;                               // Skalak K/G_s ([cell] C; unused by the other laws)
   double psi = 1.0;                             // Mooney-Rivlin Psi in [0, 1] ([cell] psi; 1: neo-Hookean)
   double tilt_deg = 20.0;                       // initial inclination in the shear plane

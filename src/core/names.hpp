@@ -10,7 +10,7 @@
 #include <string_view>
 #include <utility>
 
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 
 namespace vekta::names {
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string>
 
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 
 namespace vekta::dynamics {
 

@@ -7,9 +7,9 @@
 
 #include "dynamics/integrators.hpp"
 #include "dynamics/run_file.hpp"
-#include "geometry/build.hpp"
+#include "geometry/reference_shape.hpp"
 #include "geometry/surface_geometry.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 #include "io/h5file.hpp"
 
 namespace vekta::dynamics {

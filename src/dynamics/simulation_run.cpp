@@ -10,7 +10,7 @@
 
 #include "dynamics/run_file.hpp"
 #include "dynamics/simulation.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 #include "io/h5file.hpp"
 
 namespace vekta::dynamics {

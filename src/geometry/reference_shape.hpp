@@ -5,6 +5,7 @@
 
 #include "core/names.hpp"
 #include "core/units.hpp"
+#include "geometry/surface_mesh.hpp"
 
 namespace vekta::geometry {
 
@@ -58,5 +59,9 @@ Eigen::Matrix3d tilt_in_shear_plane(double tilt_deg);
 Eigen::Matrix3d roll_about_flow_axis(double roll_deg);
 /// The tilt, then the roll.
 Eigen::Matrix3d tilt_and_roll(double tilt_deg, double roll_deg);
+
+/// Node positions of `shape` on `mesh`, rotated by `rotation`: shape [3, N].
+Eigen::Matrix3Xd place_shape(const SurfaceMesh& mesh, const ReferenceShape& shape,
+                             const Eigen::Matrix3d& rotation);
 
 }  // namespace vekta::geometry

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/names.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 
 namespace vekta::io {
 

@@ -7,7 +7,7 @@
 #include <memory>
 #include <sstream>
 
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 #include "io/h5file.hpp"
 #include "io/xml_text.hpp"
 

@@ -35,23 +35,23 @@ PrincipalTensions mooney_rivlin_tensions(double l1, double l2, double psi) {
   return {mooney_rivlin_t1(l1, l2, psi), mooney_rivlin_t1(l2, l1, psi)};
 }
 
-MembraneLaw::MembraneLaw(config::LawKind kind, double parameter)
+MembraneLaw::MembraneLaw(LawKind kind, double parameter)
     : kind_(kind), parameter_(parameter) {
-  if (kind == config::LawKind::skalak && !(parameter >= 0.0))
+  if (kind == LawKind::skalak && !(parameter >= 0.0))
     throw std::invalid_argument("MembraneLaw: Skalak C must be >= 0, got " +
                                 std::to_string(parameter));
-  if (kind == config::LawKind::mooney_rivlin && !(parameter >= 0.0 && parameter <= 1.0))
+  if (kind == LawKind::mooney_rivlin && !(parameter >= 0.0 && parameter <= 1.0))
     throw std::invalid_argument("MembraneLaw: Mooney-Rivlin Psi must be in [0, 1], got " +
                                 std::to_string(parameter));
 }
 
 PrincipalTensions MembraneLaw::tensions(double l1, double l2) const {
   switch (kind_) {
-    case config::LawKind::skalak:
+    case LawKind::skalak:
       return skalak_tensions(l1, l2, parameter_);
-    case config::LawKind::neo_hookean:
+    case LawKind::neo_hookean:
       return neo_hookean_tensions(l1, l2);
-    case config::LawKind::mooney_rivlin:
+    case LawKind::mooney_rivlin:
       return mooney_rivlin_tensions(l1, l2, parameter_);
   }
   throw std::logic_error("MembraneLaw: unknown law kind");

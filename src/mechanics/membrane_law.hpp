@@ -2,9 +2,18 @@
 // Two-dimensional elastic laws of thin membranes: principal tensions from principal stretches
 // (dissertation Table 2.2, after Barthès-Biesel, Diaz & Dhenin 2002 [BarthesBiesel2002]).
 // Tensions are in units of G_s; stretches are dimensionless.
-#include "config/scene_config.hpp"
+#include <string>
+
+#include "core/names.hpp"
 
 namespace vekta::mechanics {
+
+/// The membrane laws of `[cell] law`.
+enum class LawKind { skalak, neo_hookean, mooney_rivlin };
+inline constexpr auto kLawNames = names::table<LawKind>({{LawKind::skalak, "skalak"},
+                                                         {LawKind::neo_hookean, "neo_hookean"},
+                                                         {LawKind::mooney_rivlin, "mooney_rivlin"}});
+inline std::string to_string(LawKind k) { return std::string(names::name_of(kLawNames, k)); }
 
 /// Principal tensions tau_1^P, tau_2^P (units of G_s), along the principal stretch directions.
 struct PrincipalTensions {
@@ -23,13 +32,13 @@ PrincipalTensions mooney_rivlin_tensions(double l1, double l2, double psi);
 /// for neo-Hookean), as in `[cell] law` and `C` or `psi` of the scene file.
 class MembraneLaw {
  public:
-  MembraneLaw(config::LawKind kind, double parameter);  // throws std::invalid_argument
-  config::LawKind kind() const { return kind_; }
+  MembraneLaw(LawKind kind, double parameter);  // throws std::invalid_argument
+  LawKind kind() const { return kind_; }
   double parameter() const { return parameter_; }
   PrincipalTensions tensions(double l1, double l2) const;
 
  private:
-  config::LawKind kind_;
+  LawKind kind_;
   double parameter_;
 };
 

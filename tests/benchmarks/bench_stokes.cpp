@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "geometry/build.hpp"
+#include "geometry/reference_shape.hpp"
 #include "geometry/surface_geometry.hpp"
 #include "stokes/bie_solver.hpp"
 #include "stokes/symmetry.hpp"

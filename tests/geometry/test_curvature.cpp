@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "convergence.hpp"
-#include "geometry/build.hpp"
+#include "geometry/reference_shape.hpp"
 #include "geometry/surface_geometry.hpp"
 
 using namespace vekta::geometry;

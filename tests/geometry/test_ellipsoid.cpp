@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "analysis/shape_diagnostics.hpp"
-#include "geometry/build.hpp"
+#include "geometry/reference_shape.hpp"
 #include "tolerances.hpp"
 
 using namespace vekta;

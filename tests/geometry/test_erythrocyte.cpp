@@ -4,7 +4,7 @@
 
 #include "analysis/shape_diagnostics.hpp"
 #include "convergence.hpp"
-#include "geometry/build.hpp"
+#include "geometry/reference_shape.hpp"
 #include "geometry/integrals.hpp"
 #include "geometry/surface_geometry.hpp"
 #include "tolerances.hpp"

@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "analysis/shape_diagnostics.hpp"
-#include "geometry/build.hpp"
+#include "geometry/reference_shape.hpp"
 #include "geometry/refine.hpp"
 #include "tolerances.hpp"
 

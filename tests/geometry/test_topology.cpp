@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "geometry/build.hpp"
+#include "geometry/reference_shape.hpp"
 #include "geometry/integrals.hpp"
 #include "geometry/surface_geometry.hpp"
 #include "geometry/surface_mesh.hpp"

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "instrument/curve_csv.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 
 using namespace vekta;
 using namespace vekta::instrument;

@@ -6,7 +6,7 @@
 #include "instrument/fit.hpp"
 #include "instrument/units_conversion.hpp"
 #include "instrument_tolerances.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 
 using namespace vekta;
 using namespace vekta::instrument;

@@ -11,7 +11,7 @@
 #include "instrument/curve_csv.hpp"
 #include "instrument/lorca_parameters.hpp"
 #include "instrument_tolerances.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 
 using namespace vekta;
 using namespace vekta::instrument;

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "instrument/protocol_config.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 
 using namespace vekta;
 using namespace vekta::instrument;

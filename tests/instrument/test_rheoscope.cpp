@@ -8,7 +8,7 @@
 #include "instrument/protocol_config.hpp"
 #include "instrument/rheoscope.hpp"
 #include "instrument_tolerances.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 
 namespace vekta::instrument {
 namespace {

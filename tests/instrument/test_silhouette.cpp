@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "geometry/build.hpp"
+#include "geometry/reference_shape.hpp"
 #include "instrument/diffraction.hpp"
 #include "instrument/silhouette.hpp"
 

@@ -14,7 +14,7 @@
 #include "instrument/protocol_config.hpp"
 #include "instrument/protocol_run.hpp"
 #include "instrument/units_conversion.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 #ifdef VEKTA_HAVE_RENDER
 #include "render/results_file.hpp"
 #include "render/views.hpp"
@@ -63,7 +63,7 @@ TEST(Names, EveryTableRoundTrips) {
   expect_round_trip(kColours, "colours");
   expect_round_trip(geometry::kShapeNames, "shape");
   expect_round_trip(units::kErythrocyteLengthNames, "length unit");
-  expect_round_trip(config::kLawNames, "law");
+  expect_round_trip(mechanics::kLawNames, "law");
   expect_round_trip(config::kFlowNames, "flow");
   expect_round_trip(config::kPrestressModeNames, "prestress mode");
   expect_round_trip(config::kAreaControlNames, "area control");
@@ -86,7 +86,7 @@ TEST(Names, EveryTableRoundTrips) {
 
 // The names are the ones files and scripts already use.
 TEST(Names, NamesAreTheEstablishedOnes) {
-  EXPECT_EQ(config::to_string(config::LawKind::mooney_rivlin), "mooney_rivlin");
+  EXPECT_EQ(mechanics::to_string(mechanics::LawKind::mooney_rivlin), "mooney_rivlin");
   EXPECT_EQ(config::to_string(config::SymmetryMode::automatic), "auto");
   EXPECT_EQ(names::name_of(config::kPreconditionerNames, true), "lu");
   EXPECT_EQ(geometry::to_string(geometry::ShapeKind::biconcave_swollen), "biconcave_swollen");

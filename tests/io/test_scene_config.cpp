@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "config/scene_config.hpp"
-#include "io/errors.hpp"
+#include "core/errors.hpp"
 
 using namespace vekta;
 
@@ -43,7 +43,7 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 TEST(SceneConfig, ParsesTheMinimalSchema) {
   const config::SceneConfig s = config::parse_scene(kGood, "good.toml");
   EXPECT_EQ(s.cell.shape, geometry::ShapeKind::biconcave);
-  EXPECT_EQ(s.cell.law, config::LawKind::skalak);
+  EXPECT_EQ(s.cell.law, mechanics::LawKind::skalak);
   EXPECT_DOUBLE_EQ(s.flow.capillary_number, 1.5);
   EXPECT_DOUBLE_EQ(s.flow.viscosity_ratio, 0.1);
   EXPECT_EQ(s.mesh.elements, 10);
@@ -53,7 +53,7 @@ TEST(SceneConfig, ParsesTheMinimalSchema) {
 
 TEST(SceneConfig, MissingKeysTakeDocumentedDefaults) {
   const config::SceneConfig s = config::parse_scene("[cell]\nshape = \"sphere\"\n", "d.toml");
-  EXPECT_EQ(s.cell.law, config::LawKind::skalak);
+  EXPECT_EQ(s.cell.law, mechanics::LawKind::skalak);
   EXPECT_DOUBLE_EQ(s.cell.tilt_deg, 20.0);
   EXPECT_EQ(s.mesh.elements, 10);
   EXPECT_DOUBLE_EQ(s.time.t_end, 0.0);
@@ -118,7 +118,7 @@ TEST(SceneConfig, SyntaxErrorNamesLine) {
 TEST(SceneConfig, MooneyRivlinReadsPsi) {
   const config::SceneConfig s =
       config::parse_scene(replace(replace(kGood, "\"skalak\"", "\"mooney_rivlin\""), "C = 1.0", "psi = 0.3"), "mr.toml");
-  EXPECT_EQ(s.cell.law, config::LawKind::mooney_rivlin);
+  EXPECT_EQ(s.cell.law, mechanics::LawKind::mooney_rivlin);
   EXPECT_EQ(s.cell.psi, 0.3);
   EXPECT_EQ(config::law_parameter(s.cell), 0.3);
   EXPECT_EQ(config::to_json(s)["cell"]["psi"].get<double>(), 0.3);

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <initializer_list>
 
-#include "geometry/build.hpp"
+#include "geometry/reference_shape.hpp"
 #include "geometry/surface_geometry.hpp"
 #include "mechanics/membrane.hpp"
 

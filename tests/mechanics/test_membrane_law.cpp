@@ -8,7 +8,7 @@
 #include "tolerances.hpp"
 
 using namespace vekta::mechanics;
-using vekta::config::LawKind;
+using vekta::mechanics::LawKind;
 
 namespace {
 

@@ -4,14 +4,14 @@
 #include <cmath>
 
 #include "convergence.hpp"
-#include "geometry/build.hpp"
+#include "geometry/reference_shape.hpp"
 #include "geometry/surface_geometry.hpp"
 #include "mechanics/membrane.hpp"
 #include "tolerances.hpp"
 
 using namespace vekta::mechanics;
 using namespace vekta::geometry;
-using vekta::config::LawKind;
+using vekta::mechanics::LawKind;
 
 namespace {
 

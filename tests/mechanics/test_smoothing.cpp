@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "convergence.hpp"
-#include "geometry/build.hpp"
+#include "geometry/reference_shape.hpp"
 #include "geometry/surface_geometry.hpp"
 #include "mechanics/membrane.hpp"
 #include "spectral/lagrange.hpp"
@@ -12,7 +12,7 @@
 
 using namespace vekta::mechanics;
 using namespace vekta::geometry;
-using vekta::config::LawKind;
+using vekta::mechanics::LawKind;
 
 namespace {
 

@@ -9,7 +9,6 @@
 #include <iterator>
 #include <sstream>
 
-#include "geometry/build.hpp"
 #include "geometry/reference_shape.hpp"
 #include "io/h5file.hpp"
 

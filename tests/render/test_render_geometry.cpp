@@ -4,7 +4,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "geometry/build.hpp"
 #include "geometry/reference_shape.hpp"
 #include "render/colormap.hpp"
 #include "render/font.hpp"

@@ -3,7 +3,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "geometry/build.hpp"
+#include "geometry/reference_shape.hpp"
 #include "geometry/surface_geometry.hpp"
 #include "stokes/bie_solver.hpp"
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "geometry/build.hpp"
+#include "geometry/reference_shape.hpp"
 #include "geometry/surface_geometry.hpp"
 #include "stokes/symmetry.hpp"
 #include "stokes_fixtures.hpp"
