@@ -21,6 +21,7 @@
 #include "dynamics/simulation.hpp"
 #include "geometry/refine.hpp"
 #include "geometry/surface_mesh.hpp"
+#include "instrument/curve_table.hpp"
 #include "instrument/diffraction.hpp"
 #include "instrument/mpi_context.hpp"
 #include "instrument/rheoscope.hpp"
@@ -437,29 +438,9 @@ CaseResult run_case(const Case& c, const ProtocolConfig& p, const ProtocolRunOpt
 void write_curve(const std::string& path, const ProtocolConfig& p, const std::vector<CaseResult>& rs) {
   io::H5File h5(path, io::H5File::Mode::create);
   h5.write_string("/protocol/text", p.text);
-  const hsize_t n = rs.size();
-  auto column = [&](const char* name, auto get) {
-    std::vector<double> v;
-    for (const CaseResult& r : rs) v.push_back(get(r));
-    h5.write_doubles(std::string("/curve/") + name, v.data(), {n});
-  };
-  column("shear_stress_Pa", [](const CaseResult& r) { return r.c.shear_stress_Pa; });
-  column("G_s_uN_per_m", [](const CaseResult& r) { return r.c.G_s_uN_per_m; });
-  column("capillary_number", [](const CaseResult& r) { return r.c.capillary_number; });
-  column("viscosity_ratio", [](const CaseResult& r) { return r.c.viscosity_ratio; });
-  column("swollen", [](const CaseResult& r) { return r.c.geometry == CellGeometry::swollen ? 1.0 : 0.0; });
-  column("D_xy_mean", [](const CaseResult& r) { return r.steady.D_xy_mean; });
-  column("D_xy_range", [](const CaseResult& r) { return r.steady.D_xy_range; });
-  column("EI_diffraction", [](const CaseResult& r) { return r.EI_diffraction; });
-  column("D_xy_p05", [](const CaseResult& r) { return r.steady.D_xy_p05; });
-  column("D_xy_p95", [](const CaseResult& r) { return r.steady.D_xy_p95; });
-  column("period_s", [](const CaseResult& r) { return r.steady.period * r.c.time_unit_s; });
-  column("tank_treading_Hz", [](const CaseResult& r) {
-    return r.steady.tank_treading_frequency / (2.0 * 3.141592653589793 * r.c.time_unit_s);
-  });
-  column("converged", [](const CaseResult& r) { return r.steady.converged ? 1.0 : 0.0; });
-  column("mesh_points", [](const CaseResult& r) { return double(r.resolution.points); });
-  column("wall_seconds", [](const CaseResult& r) { return r.wall_seconds; });
+  std::vector<CurveRow> rows;
+  for (const CaseResult& r : rs) rows.push_back(curve_row(r));
+  write_curve_table(h5, rows);
   if (p.instrument == InstrumentKind::rheoscope) {
     const std::vector<RheoscopeReading> readings = rheoscope_readings(p, rs);
     const hsize_t m = readings.size();

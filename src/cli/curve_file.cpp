@@ -24,29 +24,16 @@ CurveFile read_curve_file(const std::string& path) {
   out.path = path;
   out.protocol = instrument::parse_protocol(h5.read_string("/protocol/text"), path + ":/protocol/text");
   const std::vector<instrument::Case> cases = instrument::expand_cases(out.protocol);
-  auto column = [&](const std::string& name, bool required) {
-    const std::string d = "/curve/" + name;
-    if (!h5.exists(d)) {
-      if (required) throw InputError(path, d, "", "missing from the curve table");
-      return std::vector<double>(cases.size(), 0.0);
-    }
-    std::vector<double> v = h5.read_doubles(d);
-    if (v.size() != cases.size())
-      throw InputError(path, d, std::to_string(v.size()) + " rows",
-                       "the stored protocol has " + std::to_string(cases.size()) + " cases");
-    return v;
-  };
-  const auto s = column("shear_stress_Pa", true), d = column("D_xy_mean", true),
-             lo = column("D_xy_p05", true), hi = column("D_xy_p95", true),
-             ei = column("EI_diffraction", true), ok = column("converged", true),
-             nb = column("mesh_points", false), wall = column("wall_seconds", false),
-             period = column("period_s", false), tt = column("tank_treading_Hz", false);
+  const std::vector<instrument::CurveRow> rows = instrument::read_curve_table(
+      h5, path, {"shear_stress_Pa", "D_xy_mean", "D_xy_p05", "D_xy_p95", "EI_diffraction", "converged"});
+  if (rows.size() != cases.size())
+    throw InputError(path, "/curve/shear_stress_Pa", std::to_string(rows.size()) + " rows",
+                     "the stored protocol has " + std::to_string(cases.size()) + " cases");
   for (size_t k = 0; k < cases.size(); ++k) {
-    if (s[k] != cases[k].shear_stress_Pa)
-      throw InputError(path, "/curve/shear_stress_Pa", std::to_string(s[k]),
+    if (rows[k].shear_stress_Pa != cases[k].shear_stress_Pa)
+      throw InputError(path, "/curve/shear_stress_Pa", std::to_string(rows[k].shear_stress_Pa),
                        "differs from case " + std::to_string(k) + " of the stored protocol");
-    out.cases.push_back({cases[k], d[k], lo[k], hi[k], ei[k], period[k], tt[k], wall[k], ok[k] != 0.0,
-                         static_cast<int>(nb[k]), case_run_file(path, cases[k].index)});
+    out.cases.push_back({cases[k], rows[k], case_run_file(path, cases[k].index)});
   }
   return out;
 }

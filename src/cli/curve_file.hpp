@@ -4,18 +4,16 @@
 #include <string>
 #include <vector>
 
+#include "instrument/curve_table.hpp"
 #include "instrument/protocol_config.hpp"
 
 namespace vekta::cli {
 
 struct CurveCase {
   instrument::Case c;           // the protocol's case (physical and dimensionless)
-  double D_xy_mean = 0.0, D_xy_p05 = 0.0, D_xy_p95 = 0.0, EI_diffraction = 0.0;
-  double period_s = 0.0, tank_treading_Hz = 0.0;
-  double wall_seconds = 0.0;    // 0 for a case reused from an earlier run of the protocol
-  bool converged = false;
-  int mesh_points = 0;          // N_B
+  instrument::CurveRow row;     // its row of the curve table (wall_seconds 0: reused from an earlier run)
   std::string run_file;         // CURVE.h5.cases/case_NNN.h5
+  bool converged() const { return row.converged != 0.0; }
 };
 
 struct CurveFile {

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 
+#include "instrument/curve_table.hpp"
 #include "instrument/protocol_config.hpp"
 #include "core/errors.hpp"
 #include "io/h5file.hpp"
@@ -43,13 +44,12 @@ ModelFromFile read_model_curve(const std::string& path) {
     throw InputError(path, "/curve", "", "not a curve file written by vekta protocol");
   const instrument::ProtocolConfig p =
       instrument::parse_protocol(h5.read_string("/protocol/text"), path + ":/protocol/text");
-  const std::vector<double> ca = h5.read_doubles("/curve/capillary_number");
-  const std::vector<double> d = h5.read_doubles("/curve/D_xy_mean");
-  const std::vector<double> ok = h5.read_doubles("/curve/converged");
-  const std::vector<double> swollen = h5.read_doubles("/curve/swollen");
+  const std::vector<instrument::CurveRow> rows =
+      instrument::read_curve_table(h5, path, {"capillary_number", "D_xy_mean", "converged", "swollen"});
+  const double swollen = rows.empty() ? 0.0 : rows[0].swollen;  // the first case's geometry
   std::vector<std::pair<double, double>> pts;
-  for (size_t k = 0; k < ca.size(); ++k)
-    if (ok[k] != 0.0 && swollen[k] == swollen[0]) pts.emplace_back(ca[k], d[k]);
+  for (const instrument::CurveRow& row : rows)
+    if (row.converged != 0.0 && row.swollen == swollen) pts.emplace_back(row.capillary_number, row.D_xy_mean);
   std::sort(pts.begin(), pts.end());
   pts.erase(std::unique(pts.begin(), pts.end(),
                         [](const auto& a, const auto& b) { return a.first == b.first; }),
@@ -62,7 +62,7 @@ ModelFromFile read_model_curve(const std::string& path) {
     x.push_back(c);
     y.push_back(v);
   }
-  const auto geometry = swollen[0] != 0.0 ? instrument::CellGeometry::swollen
+  const auto geometry = swollen != 0.0 ? instrument::CellGeometry::swollen
                                           : instrument::CellGeometry::normal;
   return {instrument::ModelCurve(x, y, path),
           instrument::length_unit_um(geometry, p.model.length_unit), path};
@@ -72,21 +72,21 @@ std::vector<SimulatedCurves> read_simulated_curves(const std::string& path) {
   const io::H5File h5(path, io::H5File::Mode::read_only);
   for (const char* d : {"/curve/shear_stress_Pa", "/curve/G_s_uN_per_m", "/curve/EI_diffraction"})
     if (!h5.exists(d)) return {};
-  const auto s = h5.read_doubles("/curve/shear_stress_Pa"), g = h5.read_doubles("/curve/G_s_uN_per_m");
-  const auto swollen = h5.read_doubles("/curve/swollen"), ok = h5.read_doubles("/curve/converged");
-  const auto d = h5.read_doubles("/curve/D_xy_mean"), ei = h5.read_doubles("/curve/EI_diffraction");
+  const std::vector<instrument::CurveRow> rows = instrument::read_curve_table(
+      h5, path, {"shear_stress_Pa", "G_s_uN_per_m", "EI_diffraction", "D_xy_mean", "swollen", "converged"});
   std::map<std::pair<double, double>, SimulatedCurves> groups;  // (swollen, G_s), in that order
-  for (size_t k = 0; k < s.size(); ++k) {
-    if (ok[k] == 0.0) continue;
-    SimulatedCurves& c = groups[{swollen[k], g[k]}];
-    c.geometry = instrument::to_string(swollen[k] != 0.0 ? instrument::CellGeometry::swollen
-                                                         : instrument::CellGeometry::normal);
-    c.G_s_uN_per_m = g[k];
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const instrument::CurveRow& row = rows[k];
+    if (row.converged == 0.0) continue;
+    SimulatedCurves& c = groups[{row.swollen, row.G_s_uN_per_m}];
+    c.geometry = instrument::to_string(row.swollen != 0.0 ? instrument::CellGeometry::swollen
+                                                          : instrument::CellGeometry::normal);
+    c.G_s_uN_per_m = row.G_s_uN_per_m;
     c.D_xy_mean.source_path = path + ":/curve/D_xy_mean";
     c.EI_diffraction.source_path = path + ":/curve/EI_diffraction";
     const int line = static_cast<int>(k) + 1;
-    c.D_xy_mean.points.push_back({s[k], d[k], std::nullopt, line});
-    c.EI_diffraction.points.push_back({s[k], ei[k], std::nullopt, line});
+    c.D_xy_mean.points.push_back({row.shear_stress_Pa, row.D_xy_mean, std::nullopt, line});
+    c.EI_diffraction.points.push_back({row.shear_stress_Pa, row.EI_diffraction, std::nullopt, line});
   }
   std::vector<SimulatedCurves> out;
   for (auto& [key, c] : groups)

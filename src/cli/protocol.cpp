@@ -8,6 +8,7 @@
 
 #include "cli/case_images.hpp"
 #include "cli/export.hpp"
+#include "instrument/curve_table.hpp"
 #include "instrument/mpi_context.hpp"
 #include "instrument/protocol_config.hpp"
 #include "instrument/protocol_run.hpp"
@@ -61,28 +62,16 @@ int run_protocol_command(const ProtocolOptions& opt) {
   nlohmann::json cases = nlohmann::json::array();
   for (const instrument::CaseResult& r : results) {
     const std::string xdmf = std::filesystem::exists(r.run_file) ? write_xdmf_after_run(r.run_file) : "";
-    const double tu = r.c.time_unit_s;
-    cases.push_back({{"shear_stress_Pa", r.c.shear_stress_Pa},
-                     {"G_s_uN_per_m", r.c.G_s_uN_per_m},
-                     {"geometry", instrument::to_string(r.c.geometry)},
-                     {"capillary_number", r.c.capillary_number},
-                     {"viscosity_ratio", r.c.viscosity_ratio},
-                     {"D_xy_mean", r.steady.D_xy_mean},
-                     {"D_xy_range", r.steady.D_xy_range},
-                     {"EI_diffraction", r.EI_diffraction},
-                     {"D_xy_p05", r.steady.D_xy_p05},
-                     {"D_xy_p95", r.steady.D_xy_p95},
-                     {"period_s", r.steady.period * tu},
-                     {"tank_treading_Hz", r.steady.tank_treading_frequency / (2.0 * 3.141592653589793 * tu)},
-                     {"regime", analysis::to_string(r.steady.regime)},
-                     {"converged", r.steady.converged},
-                     {"status", instrument::to_string(r.status)},
-                     {"failure", r.failure},
-                     {"mesh", {{"elements", r.resolution.elements}, {"points", r.resolution.points}, {"reason", r.mesh_reason}}},
-                     {"wall_seconds", r.wall_seconds},
-                     {"start", r.start},
-                     {"run_file", r.run_file},
-                     {"xdmf", xdmf}});
+    nlohmann::json c = instrument::curve_row_json(instrument::curve_row(r));
+    c.update({{"geometry", instrument::to_string(r.c.geometry)},
+              {"regime", analysis::to_string(r.steady.regime)},
+              {"status", instrument::to_string(r.status)},
+              {"failure", r.failure},
+              {"mesh", {{"elements", r.resolution.elements}, {"points", r.resolution.points}, {"reason", r.mesh_reason}}},
+              {"start", r.start},
+              {"run_file", r.run_file},
+              {"xdmf", xdmf}});
+    cases.push_back(std::move(c));
   }
   nlohmann::json rheoscope = nlohmann::json::array();
   for (const instrument::RheoscopeReading& r : instrument::rheoscope_readings(protocol, results)) {

@@ -159,12 +159,12 @@ std::string cases_section(const CurveFile& curve) {
   std::vector<std::vector<std::string>> rows;
   double total = 0.0;
   for (const CurveCase& c : curve.cases) {
-    total += c.wall_seconds;
+    total += c.row.wall_seconds;
     rows.push_back({std::to_string(c.c.index), number(c.c.shear_stress_Pa), number(c.c.G_s_uN_per_m),
                     instrument::to_string(c.c.geometry), number(c.c.capillary_number), mesh_text(c),
-                    number(c.D_xy_mean), html::interval(c.D_xy_p05, c.D_xy_p95), number(c.EI_diffraction),
-                    c.converged ? "yes" : "<b>no</b>",
-                    c.wall_seconds > 0.0 ? number(c.wall_seconds) : "reused"});
+                    number(c.row.D_xy_mean), html::interval(c.row.D_xy_p05, c.row.D_xy_p95), number(c.row.EI_diffraction),
+                    c.converged() ? "yes" : "<b>no</b>",
+                    c.row.wall_seconds > 0.0 ? number(c.row.wall_seconds) : "reused"});
   }
   return element("h2", "3. Cases: mesh and wall time") + "\n" +
          html::table({"case", "σ (Pa)", "G_s (µN/m)", "geometry", "Ca", "mesh (N_E, N_B)", "D_xy mean",
@@ -175,7 +175,7 @@ std::string cases_section(const CurveFile& curve) {
 
 std::string curve_section(const ReportOptions& opt, const CurveFile& curve, const fs::path& scratch) {
   bool any = false;
-  for (const CurveCase& c : curve.cases) any = any || c.converged;
+  for (const CurveCase& c : curve.cases) any = any || c.converged();
   std::string out = element("h2", "4. Elongation-index curve") + "\n";
   if (!any) return out + element("p", "No case converged: there is no curve to draw.") + "\n";
   PlotOptions po;
@@ -303,7 +303,7 @@ std::string cells_section(const CurveFile& curve, const fs::path& scratch, int p
     const CaseImages im = render_case_images(c.run_file, t_start, stem, std::to_string(px) + "x" + std::to_string(px));
     const std::string caption = "σ = " + number(c.c.shear_stress_Pa) + " Pa, G_s = " + number(c.c.G_s_uN_per_m) +
                                 " µN/m, Ca = " + number(c.c.capillary_number) + ", t = " + number(im.t) +
-                                "/G; D_xy mean " + number(c.D_xy_mean) + (c.converged ? "" : " (not converged)");
+                                "/G; D_xy mean " + number(c.row.D_xy_mean) + (c.converged() ? "" : " (not converged)");
     out += element("figure", element("div", html::png_image(im.xy_png, "xy view, " + caption, px) +
                                                 html::png_image(im.three_d_png, "3-D view, " + caption, px),
                                      "class=\"pair\"") +

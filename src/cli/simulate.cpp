@@ -80,10 +80,9 @@ int run_static(const config::SceneConfig& scene, const SimulateOptions& opt) {
 }
 
 nlohmann::json record_json(const dynamics::StepRecord& r, const std::string& unit) {
-  return {{"area", r.area}, {"volume", r.volume}, {"L", r.L},   {"W", r.W},
-          {"S", r.S},       {"D", r.D},           {"D_xy", r.D_xy}, {"phi_deg", r.phi_deg},
-          {"length_unit", unit}, {"t", r.t}, {"tau_min", r.tau_min}, {"tau_max", r.tau_max},
-          {"alpha", r.alpha}, {"area_error", r.area_error}, {"volume_error", r.volume_error}};
+  nlohmann::json j = dynamics::summary_json(r);
+  j["length_unit"] = unit;
+  return j;
 }
 
 /// A time-dependent scene: the SBE dynamics, with checkpoints.

@@ -1,48 +1,43 @@
 #include "dynamics/step_record.hpp"
 
 #include <algorithm>
+#include <iterator>
+#include <stdexcept>
 
 namespace vekta::dynamics {
 
 const std::vector<std::string>& step_record_names() {
-  static const std::vector<std::string> names = {
-      "t",          "dt",          "L",           "W",           "S",
-      "D",          "D_xy",        "phi_deg",     "area",        "volume",
-      "area_error", "volume_error", "tau_min",    "tau_max",     "tau_min_x",
-      "tau_min_y",  "tau_min_z",   "tau_max_x",   "tau_max_y",   "tau_max_z",
-      "edge_curvature", "alpha",   "gmres_iterations", "centroid_x", "centroid_y",
-      "centroid_z", "marker_angle", "evaluations", "asymmetry"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const StepField& f : kStepFields) n.emplace_back(f.name);
+    return n;
+  }();
   return names;
 }
 
 std::vector<double> values(const StepRecord& r) {
-  return {r.t,          r.dt,           r.L,           r.W,             r.S,
-          r.D,          r.D_xy,         r.phi_deg,     r.area,          r.volume,
-          r.area_error, r.volume_error, r.tau_min,     r.tau_max,       r.tau_min_at.x(),
-          r.tau_min_at.y(), r.tau_min_at.z(), r.tau_max_at.x(), r.tau_max_at.y(),
-          r.tau_max_at.z(), r.edge_curvature, r.alpha,  r.gmres_iterations, r.centroid.x(),
-          r.centroid.y(), r.centroid.z(), r.marker_angle, r.evaluations, r.asymmetry};
+  StepRecord copy = r;  // the accessors give references
+  std::vector<double> v;
+  v.reserve(std::size(kStepFields));
+  for (const StepField& f : kStepFields) v.push_back(f.at(copy));
+  return v;
 }
 
 StepRecord record_from_values(const std::vector<double>& v) {
+  if (v.size() != std::size(kStepFields))
+    throw std::invalid_argument("record_from_values: " + std::to_string(v.size()) + " values for " +
+                                std::to_string(std::size(kStepFields)) + " fields");
   StepRecord r;
-  size_t k = 0;
-  for (double* p : {&r.t, &r.dt, &r.L, &r.W, &r.S, &r.D, &r.D_xy, &r.phi_deg, &r.area, &r.volume,
-                    &r.area_error, &r.volume_error, &r.tau_min, &r.tau_max})
-    *p = v[k++];
-  r.tau_min_at = {v[k], v[k + 1], v[k + 2]};
-  k += 3;
-  r.tau_max_at = {v[k], v[k + 1], v[k + 2]};
-  k += 3;
-  r.edge_curvature = v[k++];
-  r.alpha = v[k++];
-  r.gmres_iterations = v[k++];
-  r.centroid = {v[k], v[k + 1], v[k + 2]};
-  k += 3;
-  r.marker_angle = v[k++];
-  r.evaluations = v[k++];
-  r.asymmetry = v[k];
+  for (size_t k = 0; k < v.size(); ++k) kStepFields[k].at(r) = v[k];
   return r;
+}
+
+nlohmann::json summary_json(const StepRecord& r) {
+  StepRecord copy = r;
+  nlohmann::json j = nlohmann::json::object();
+  for (const StepField& f : kStepFields)
+    if (f.in_summary) j[f.name] = f.at(copy);
+  return j;
 }
 
 std::optional<StepCollapse> step_collapse(const std::vector<StepRecord>& records) {
