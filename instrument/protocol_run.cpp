@@ -209,7 +209,7 @@ bool finished(const std::string& path, const config::SceneConfig& expected, anal
 
 /// The silhouettes of the frames that sample the last whole period (frames are equally spaced
 /// in time), or of the last frame when the run found no period: 256² pixels of 0.1 µm.
-std::vector<Mask> period_masks(const std::string& run_file, const analysis::SteadyState& st) {
+std::vector<optics::Mask> period_masks(const std::string& run_file, const analysis::SteadyState& st) {
   const io::H5File h5(run_file, io::H5File::Mode::read_only);
   const auto ne = static_cast<int>(h5.read_doubles("/mesh/n_elements")[0]);
   const auto nb = static_cast<int>(h5.read_doubles("/mesh/n_b")[0]);
@@ -223,7 +223,7 @@ std::vector<Mask> period_masks(const std::string& run_file, const analysis::Stea
         unit_um * Eigen::Map<const Eigen::Matrix3Xd>(x.data() + f * per_frame, 3, mesh.n_nodes());
     return silhouette_mask(xy_silhouette(mesh, xf), 256, 0.1);
   };
-  std::vector<Mask> masks;
+  std::vector<optics::Mask> masks;
   for (size_t f = 0; f < t.size(); ++f)
     if (st.period > 0 && t[f] >= st.t_start && t[f] < st.t_start + st.period) masks.push_back(mask_of(f));
   if (masks.empty() && !t.empty()) masks.push_back(mask_of(t.size() - 1));
@@ -234,10 +234,10 @@ std::vector<Mask> period_masks(const std::string& run_file, const analysis::Stea
 /// the period frames' diffraction patterns, half-peak contour) and, per frame, the D_xy of the
 /// silhouette's ellipse that a rheoscope would see.
 void read_instruments(CaseResult& r) {
-  const std::vector<Mask> masks = period_masks(r.run_file, r.steady);
+  const std::vector<optics::Mask> masks = period_masks(r.run_file, r.steady);
   r.EI_diffraction = diffraction_ei(masks);
   r.frame_D_xy.clear();
-  for (const Mask& m : masks) r.frame_D_xy.push_back(silhouette_deformation(m));
+  for (const optics::Mask& m : masks) r.frame_D_xy.push_back(silhouette_deformation(m));
 }
 
 /// A converged case a run may start from: its shape and prestress, with what identifies it.
@@ -259,12 +259,11 @@ std::vector<Seed> read_seeds(const std::vector<std::string>& paths) {
     if (!h5.exists("/steady/converged") || h5.attribute("/", "status") != "complete") continue;
     if (!dynamics::read_steady(h5).converged) continue;
     const config::SceneConfig sc = config::parse_scene(h5.read_string("/scene/text"), path + ":/scene/text");
-    const std::vector<double> x = h5.read_doubles("/checkpoint/x");
+    const dynamics::RunState last = dynamics::read_checkpoint(h5);
     char label[64];
     std::snprintf(label, sizeof label, " (Ca %.4g)", sc.flow.capillary_number);
     seeds.push_back({sc.cell.shape, sc.flow.viscosity_ratio, sc.flow.capillary_number, sc.mesh.elements, sc.mesh.points,
-                     Eigen::Map<const Eigen::Matrix3Xd>(x.data(), 3, static_cast<Eigen::Index>(x.size() / 3)),
-                     h5.read_doubles("/checkpoint/scalars")[4], path + label});
+                     last.x, last.prestress.alpha, path + label});
   }
   return seeds;
 }
@@ -326,9 +325,9 @@ CaseResult run_attempt(const Case& c, const ProtocolConfig& p, const ProtocolRun
     r.status = CaseStatus::reused;
     read_instruments(r);
     const io::H5File h5(r.run_file, io::H5File::Mode::read_only);
-    const std::vector<double> x = h5.read_doubles("/checkpoint/x");
-    r.final_x = Eigen::Map<const Eigen::Matrix3Xd>(x.data(), 3, static_cast<Eigen::Index>(x.size() / 3));
-    r.final_alpha = h5.read_doubles("/checkpoint/scalars")[4];
+    const dynamics::RunState last = dynamics::read_checkpoint(h5);
+    r.final_x = last.x;
+    r.final_alpha = last.prestress.alpha;
     if (h5.has_attribute("/", "wall_seconds")) r.wall_seconds = std::stod(h5.attribute("/", "wall_seconds"));
     if (h5.has_attribute("/", "start")) r.start = h5.attribute("/", "start");
     return r;

@@ -8,7 +8,7 @@
 
 namespace vekta::instrument {
 
-double silhouette_deformation(const Mask& m) {
+double silhouette_deformation(const optics::Mask& m) {
   double w = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
   for (int iy = 0; iy < m.n; ++iy)
     for (int ix = 0; ix < m.n; ++ix) {

@@ -12,7 +12,7 @@ namespace vekta::instrument {
 
 /// D = (A - B)/(A + B) of the ellipse with the silhouette's second moments (the coverage-
 /// weighted covariance of the pixel centres): A, B ∝ sqrt of its eigenvalues.
-double silhouette_deformation(const Mask& mask);
+double silhouette_deformation(const optics::Mask& mask);
 
 /// K equal-probability nodes of the lognormal distribution with the given mean and coefficient
 /// of variation: exp(μ + s Φ⁻¹((k + 1/2)/K)), s² = ln(1 + cv²), μ = ln(mean) - s²/2. cv = 0 or

@@ -47,7 +47,7 @@ std::vector<std::array<double, 2>> xy_silhouette(const geometry::SurfaceMesh& me
   return convex_hull(std::move(pts));
 }
 
-Mask silhouette_mask(const std::vector<std::array<double, 2>>& outline_um, int n, double pixel_um) {
+optics::Mask silhouette_mask(const std::vector<std::array<double, 2>>& outline_um, int n, double pixel_um) {
   double cx = 0, cy = 0;
   for (const auto& v : outline_um) {
     cx += v[0];
@@ -57,7 +57,7 @@ Mask silhouette_mask(const std::vector<std::array<double, 2>>& outline_um, int n
   cy /= static_cast<double>(outline_um.size());
   std::vector<std::array<double, 2>> centred;
   for (const auto& v : outline_um) centred.push_back({v[0] - cx, v[1] - cy});
-  return rasterise_polygon(n, pixel_um, centred);
+  return optics::rasterise_polygon(n, pixel_um, centred);
 }
 
 }  // namespace vekta::instrument

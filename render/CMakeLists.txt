@@ -1,7 +1,7 @@
-# libvekta_render: off-screen pictures of results files (OSMesa + libpng + FreeType + FFTW3).
-# It depends on the engine's geometry and io layers only (docs/method.md, "Layers").
+# libvekta_render: off-screen pictures of results files (OSMesa + libpng + FreeType).
+# It depends on the engine's geometry, optics and io layers only (docs/method.md §10).
 find_package(Freetype REQUIRED)
-vekta_layer(render ${CMAKE_CURRENT_SOURCE_DIR} DEPS geometry spectral io core)
+vekta_layer(render ${CMAKE_CURRENT_SOURCE_DIR} DEPS geometry spectral optics io core)
 target_include_directories(vekta_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vekta_render PUBLIC CLI11::CLI11
-  PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype PkgConfig::FFTW3)
+  PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype)

@@ -1,38 +1,9 @@
 #include "render/diffraction.hpp"
 
-#include <fftw3.h>
-
 #include <algorithm>
 #include <cmath>
-#include <memory>
-#include <stdexcept>
 
 namespace vekta::render {
-
-std::vector<double> fraunhofer_intensity(const std::vector<double>& mask, int n) {
-  if (mask.size() != static_cast<size_t>(n) * static_cast<size_t>(n))
-    throw std::invalid_argument("fraunhofer_intensity: mask is not n x n");
-  const size_t N = static_cast<size_t>(n) * static_cast<size_t>(n);
-  std::unique_ptr<fftw_complex[], decltype(&fftw_free)> buf(
-      static_cast<fftw_complex*>(fftw_malloc(sizeof(fftw_complex) * N)), &fftw_free);
-  // Multiplying by (-1)^(x+y) moves zero frequency to the centre (the usual fftshift).
-  for (int y = 0; y < n; ++y)
-    for (int x = 0; x < n; ++x) {
-      const size_t k = static_cast<size_t>(y) * static_cast<size_t>(n) + static_cast<size_t>(x);
-      buf[k][0] = ((x + y) % 2 == 0 ? 1.0 : -1.0) * mask[k];
-      buf[k][1] = 0.0;
-    }
-  // FFTW_ESTIMATE: a fixed plan, so the result does not depend on timing (deterministic).
-  const fftw_plan plan = fftw_plan_dft_2d(n, n, buf.get(), buf.get(), FFTW_FORWARD, FFTW_ESTIMATE);
-  fftw_execute(plan);
-  fftw_destroy_plan(plan);
-  std::vector<double> intensity(N);
-  for (size_t k = 0; k < N; ++k) intensity[k] = buf[k][0] * buf[k][0] + buf[k][1] * buf[k][1];
-  const double peak = *std::max_element(intensity.begin(), intensity.end());
-  if (peak > 0.0)
-    for (double& v : intensity) v /= peak;
-  return intensity;
-}
 
 Image log_intensity_image(const std::vector<double>& intensity, int n, int crop, int width,
                           int height, double decades) {

@@ -6,6 +6,7 @@
 
 #include "geometry/surface_mesh.hpp"
 #include "geometry/topology.hpp"
+#include "optics/fraunhofer.hpp"
 #include "render/cross_section.hpp"
 #include "render/diffraction.hpp"
 #include "render/font.hpp"
@@ -198,10 +199,11 @@ Image diffraction(const RunFile& run, const Picture& p, const ViewSettings& s, c
   flat.shading = Shading::flat;
   const Raster r = gl.draw(p.frames.at(0).surface,
                            camera_xy(p.framing.box.centre(), half, 1.0, 2.0 * p.framing.radius), flat);
-  std::vector<double> mask(static_cast<size_t>(n) * n);
+  optics::Mask mask{n, 2.0 * half / n, std::vector<double>(static_cast<size_t>(n) * n)};
   for (int y = 0; y < n; ++y)
-    for (int x = 0; x < n; ++x) mask[static_cast<size_t>(y) * n + static_cast<size_t>(x)] = r.alpha(x, y);
-  Image img = log_intensity_image(fraunhofer_intensity(mask, n), n, n / 2, s.width, s.height, 5.0);
+    for (int x = 0; x < n; ++x) mask.coverage[static_cast<size_t>(y) * n + static_cast<size_t>(x)] = r.alpha(x, y);
+  const std::vector<double> intensity = optics::centred_intensity(optics::diffraction_pattern({mask}, 1));
+  Image img = log_intensity_image(intensity, n, n / 2, s.width, s.height, 5.0);
   const int px = label_px(s.height);
   const Color ink{0.92, 0.92, 0.92};
   font.draw(img, px, 1.8 * px, time_label(run, p.frames[0].t), px, ink);

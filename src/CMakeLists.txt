@@ -1,6 +1,6 @@
 # The engine, one static library per layer (docs/method.md, "Layers"), each linked only to the
 # layers below it:
-#   core -> spectral -> geometry -> {mechanics, stokes, analysis}, core -> io,
+#   core -> spectral -> geometry -> {mechanics, stokes, analysis}, core -> {io, optics},
 #   config (the typed scene) -> dynamics -> instrument (../instrument), render (../render) -> cli.
 # An upward call fails to link: every layer is also linked whole into an empty program with only
 # its own dependencies (vekta_layer_check_<layer>, built by default). An upward include of a
@@ -50,5 +50,7 @@ vekta_layer(mechanics mechanics DEPS geometry spectral core)
 vekta_layer(stokes    stokes    DEPS geometry spectral core)
 vekta_layer(analysis  analysis  DEPS geometry core)
 vekta_layer(io        io        DEPS core)
+vekta_layer(optics    optics    DEPS core)
+target_link_libraries(vekta_optics PRIVATE PkgConfig::FFTW3)
 vekta_layer(config    config    DEPS mechanics stokes analysis geometry io core)
 vekta_layer(dynamics  dynamics  DEPS config mechanics stokes analysis geometry io core)

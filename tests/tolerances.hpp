@@ -171,3 +171,12 @@ inline constexpr double kSpectralReferenceLevel = 1e-11;
 inline constexpr double kVolumeLeakRate = 1e-5;
 
 }  // namespace vekta::tol
+
+// ---- optics (src/optics) ----
+namespace vekta::tol {
+
+/// An FFT of n² terms against the direct sum, relative to the peak: round-off of O(log n)
+/// butterflies against O(n²) terms, both a few ulps times n² at n = 12-16.
+inline constexpr double kFourierRoundOff = 1e-12;
+
+}  // namespace vekta::tol

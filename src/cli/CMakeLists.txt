@@ -1,5 +1,5 @@
 # libvekta_cli: the command line, every .cpp here but main.cpp, over all the layers; and vekta.
-set(cli_deps instrument dynamics config mechanics stokes analysis geometry spectral io core)
+set(cli_deps instrument dynamics config mechanics stokes analysis geometry spectral optics io core)
 if(TARGET vekta_render)
   list(PREPEND cli_deps render)
 endif()

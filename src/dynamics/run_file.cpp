@@ -93,6 +93,15 @@ RunState read_checkpoint(const io::H5File& h5, int n_nodes) {
   return s;
 }
 
+RunState read_checkpoint(const io::H5File& h5) {
+  std::vector<hsize_t> shape;
+  h5.read_doubles("/checkpoint/x", &shape);
+  hsize_t values = 1;
+  for (hsize_t d : shape) values *= d;
+  if (values % 3 != 0) throw std::runtime_error("checkpoint positions are not 3-vectors");
+  return read_checkpoint(h5, static_cast<int>(values / 3));
+}
+
 void write_steady(io::H5File& h5, const analysis::SteadyState& st) {
   for (const analysis::SteadyField& f : analysis::kSteadyFields)
     h5.replace_doubles(std::string("/steady/") + f.name, &(st.*f.member), {});

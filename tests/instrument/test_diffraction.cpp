@@ -8,6 +8,7 @@
 
 using namespace vekta;
 using namespace vekta::instrument;
+using namespace vekta::optics;
 
 namespace {
 constexpr int kN = 256;

@@ -18,7 +18,7 @@ constexpr double kPi = 3.141592653589793;
 TEST(Rheoscope, SilhouetteEllipseOfAnExactEllipse) {
   for (const auto& [a, b, angle] : {std::tuple{4.0, 2.0, 0.0}, std::tuple{5.0, 1.5, 0.5},
                                     std::tuple{3.0, 2.9, -1.0}, std::tuple{2.0, 2.0, 0.0}}) {
-    const double d = silhouette_deformation(rasterise_ellipse(256, 0.1, a, b, angle));
+    const double d = silhouette_deformation(optics::rasterise_ellipse(256, 0.1, a, b, angle));
     EXPECT_NEAR(d, (a - b) / (a + b), tol::kSilhouetteEllipseD) << a << " " << b << " " << angle;
   }
 }

@@ -31,6 +31,6 @@ TEST(Silhouette, DiffractionOfSpectralEllipsoidSilhouetteMatchesProjectedEllipse
   // The outline is the hull of samples: its error is the sampling chord sag, O((1/64)^2).
   EXPECT_NEAR(xmax, A, 1e-3);
   EXPECT_NEAR(ymax, B, 1e-3);
-  const instrument::Mask m = instrument::silhouette_mask(outline, 256, 0.05);
+  const optics::Mask m = instrument::silhouette_mask(outline, 256, 0.05);
   EXPECT_NEAR(instrument::diffraction_ei({m}), (A - B) / (A + B), 3e-3);
 }
