@@ -9,11 +9,24 @@ inline constexpr double kQuadrature = 1e-14;
 inline constexpr double kExactness = 1e-13;
 /// Spectral differentiation of a polynomial of degree < N: round-off grows like N^2 eps.
 inline constexpr double kPolyDerivative = 1e-11;
+/// Lagrange interpolation of a polynomial of degree < N at 37 points, N <= 25: round-off of
+/// N-term sums (measured 1.8e-15).
+inline constexpr double kPolyInterpolation = 1e-13;
 /// Evans-Fung area and volume at N_E = 10, N_B = 12 against independent 1-D quadrature
 /// (docs/validation.md §A): the target.
 inline constexpr double kErythrocyteRelative = 1e-6;
 /// Equivalent ellipsoid of an exact ellipsoid at N_B = 16: spectrally converged quadrature.
 inline constexpr double kEllipsoidExact = 1e-10;
+/// Its inclination in degrees (the tilted (2, 1, 0.5) ellipsoid at N_B = 18): an eigenvector of
+/// the converged moments, times 180/π (measured 2.1e-14).
+inline constexpr double kEllipsoidAngleDeg = 1e-8;
+/// Area of the unit sphere on the cube-sphere with one element split in three, N_B = 12:
+/// converged quadrature of a smooth map (measured 1.4e-14).
+inline constexpr double kSplitSphereArea = 1e-8;
+/// Normals (n · x = 1), area and volume of the unit sphere at N_B = 14 on N_E = 6, 10, 14:
+/// first derivatives and converged quadrature of a smooth map (measured 6.9e-15, 8.9e-15,
+/// 2.7e-15).
+inline constexpr double kSphereGeometryNB14 = 1e-9;
 /// Interpolating N_B = 6 to 10 and back: the degree-5 interpolant is moved exactly, so only the
 /// round-off of two interpolation matrices (entries O(1), sums of 10 terms) remains (9e-16).
 inline constexpr double kRefineRoundTrip = 1e-14;
@@ -28,13 +41,46 @@ inline constexpr double kRefineExactVolume = 5e-7;
 
 }  // namespace vekta::tol
 
+// ---- printed and quoted values (docs/validation.md, the dissertation) ----
+namespace vekta::tol {
+
+/// docs/validation.md §A and §C print 4 decimals: agreement within half a unit of the last digit.
+inline constexpr double kPrintedDigits4 = 0.5e-4;
+/// The same for 5 decimals (a_eq = 2.82154 µm, docs/validation.md §A).
+inline constexpr double kPrintedDigits5 = 0.5e-5;
+/// The same for 3 decimals: the swollen cell's 133.884 µm² and 116.565 µm³ (docs/validation.md
+/// §A), the normal cell's reduced volume 0.644 (measured 4.4e-4 off: 0.64444).
+inline constexpr double kPrintedDigits3 = 0.5e-3;
+/// A value quoted to 2 decimals, within one unit of the last digit: L/R0 ≈ 1.11 and S/R0 ≈ 0.36
+/// of the rest cell (1.1087, 0.3592), Ca ≈ 3.48 of 3 Pa (3.4834), the dissertation's D ≈ 0.14
+/// (docs/validation.md §D: D(0.15) = 0.14226).
+inline constexpr double kOneUnitIn2Decimals = 0.01;
+/// a_eq = 2.82154 µm (5 decimals) read back from a results file: within one unit of the last
+/// digit (measured 2.5e-6).
+inline constexpr double kOneUnitIn5Decimals = 1e-5;
+
+}  // namespace vekta::tol
+
 // ---- mechanics (src/mechanics) ----
 namespace vekta::tol {
 
 /// Bisection for the uniaxial λ2 runs to round-off; the tensions it gives are O(1).
 inline constexpr double kBisection = 1e-12;
-/// docs/validation.md §C prints 4 decimals: agreement within half a unit of the last digit.
-inline constexpr double kPrintedDigits4 = 0.5e-4;
+/// Pointwise laws and kinematics on O(1) inputs (stretches of explicit tangents, A T = t,
+/// Mooney-Rivlin at Ψ = 0 against neo-Hookean × λ2²): a few operations (measured <= 2.3e-16).
+inline constexpr double kPointwiseRoundOff = 1e-15;
+/// Eigenpairs of V² = A Aᵀ from the 2x2 eigenproblem, residual against V² itself: round-off of
+/// the 3x3 products of O(1) entries (measured 3.8e-16).
+inline constexpr double kStretchEigenpair = 1e-14;
+/// Tension tensor T (I - n n) of equal stretches 1.5 (Skalak C = 1, T = 10.4): round-off of
+/// the O(T) entries (measured 0).
+inline constexpr double kIsotropicTension = 1e-13;
+/// Tension / e at an isotropic strain e = 1e-7 against the linearised modulus: the second-order
+/// term (1 + 14C) e (measured 1.5e-6 at C = 1, 1.4e-5 at C = 10, 2.1e-6 neo-Hookean).
+inline constexpr double kLinearisedModulus = 1e-4;
+/// <v, dF[w]> against <w, dF[v]> (relative), both by central differences at eps = 1e-5: O(eps²)
+/// truncation and round-off / eps of the nodal work (measured 3.8e-10).
+inline constexpr double kStiffnessSymmetry = 1e-7;
 
 }  // namespace vekta::tol
 
@@ -69,6 +115,8 @@ namespace vekta::tol {
 /// Zeros of P_n^{(2,2)} from the Golub-Welsch eigenproblem, n <= 21: residual relative to
 /// max |C_n^{(5/2)}|, a few ulps times the derivative's condition.
 inline constexpr double kJacobiZeros = 1e-12;
+/// The two zeros of P_2^{(2,2)}, ±1/√7, from the 2x2 eigenproblem: a few ulps (measured 1.1e-16).
+inline constexpr double kJacobiTwoPoint = 1e-15;
 /// The Hermite-like operator against eq. 3.10 and on polynomials of degree N_B - 1, N_B <= 25:
 /// an LU solve of the N_B x N_B collocation system, round-off amplified by the GLL derivative.
 inline constexpr double kHermiteOperator = 1e-11;
@@ -169,5 +217,125 @@ inline constexpr double kSpectralReferenceLevel = 1e-11;
 /// |dV/dt| / V of the neo-Hookean Ca 0.2 extension at (6,10), adaptive 1e-6, slope over t = 4-8:
 /// measured 1.2e-6 with the sized Duffy rule (10 x 6 rule: 5.7e-4, 20 x 12: 3.5e-5).
 inline constexpr double kVolumeLeakRate = 1e-5;
+
+}  // namespace vekta::tol
+
+// ---- steady-state analysis (tests/analysis/test_oscillation.cpp) ----
+// The synthetic records are sampled at Δt = 0.01, commensurate with their periods.
+namespace vekta::tol {
+
+/// Period from the parabola-refined maxima of L, 850 samples per period: the vertex of a sampled
+/// sine is off by at most 1.4e-7 (computed over the sample offsets); measured 6.4e-14.
+inline constexpr double kRefinedPeriod = 1e-4;
+/// Phase lag of Φ behind L (a fraction of the period) from the same refined maxima (measured
+/// 5.8e-14).
+inline constexpr double kPhaseLag = 1e-3;
+/// Means of D_xy and L over the last period (trapezoid, ends interpolated): measured 4.4e-16.
+inline constexpr double kWindowMean = 1e-5;
+/// Min, max and range of D_xy from its samples: a sample misses the peak of A sin by at most
+/// A (1 - cos(π Δt / P)) = 4.1e-7 at A = 0.06 (measured 4.1e-7, the range 8.2e-7).
+inline constexpr double kSampledExtremum = 1e-5;
+/// The mean of Φ in degrees over the same window (measured 8.9e-15).
+inline constexpr double kWindowMeanDeg = 1e-4;
+/// Amplitude of Φ in degrees from its samples: A (1 - cos(π Δt / P)) again, 2.7e-5 at A = 4°
+/// and 3.4e-6 at 0.5° (measured the same).
+inline constexpr double kSampledAmplitudeDeg = 1e-4;
+/// Tank-treading frequency from the unwrapped marker angle, which is linear in t: round-off
+/// (measured 2.8e-16).
+inline constexpr double kTankTreadingFrequency = 1e-6;
+/// 5th percentile of D_xy over the window (time-weighted sample intervals): quantised by the
+/// change of D_xy per sample there, 6.9e-5 (measured 1.7e-5).
+inline constexpr double kWindowPercentile = 2e-3;
+/// Period of a turn-over record from its wrap times, the midpoints of the sample step where Φ
+/// jumps: each within Δt/2 of the turn-over, so the period within one step, 0.01, and 10 %
+/// (measured 5.7e-14).
+inline constexpr double kWrapPeriod = 0.011;
+/// The same for the intermittent cycle of 13, bounded by two sample steps (measured 2.6e-12).
+inline constexpr double kIntermittentPeriod = 0.02;
+/// Mean of D_xy = 0.2 + A cos between wrap times: each end within Δt/2 moves it by at most
+/// A Δt / P (1.7e-4 tumbling, 3.8e-5 intermittent); measured 5.8e-15.
+inline constexpr double kWrapWindowMean = 1e-3;
+/// Periods in the detector tests (the swing after turn-overs, L with a shoulder, maxima 6 then
+/// 9 apart): they test which maxima are taken, a wrong one being off by O(1) (the shoulder gave
+/// 3.6 against 8.3), not the refinement (vertex error <= 6.2e-7 at P = 4); measured <= 2.0e-11.
+inline constexpr double kPeriodAfterTurnOvers = 0.01;
+inline constexpr double kPeriodWithShoulder = 0.02;
+inline constexpr double kPeriodOfUnequalMaxima = 0.05;
+/// Trapezoid averages of data the rule integrates exactly (a constant signal; y = 2t on
+/// non-uniform samples): round-off (measured 6.9e-16 and 0).
+inline constexpr double kTrapezoidExact = 1e-12;
+/// D_xy means of the section and the means tests, which end on the same last whole period: the
+/// same sums (measured 0).
+inline constexpr double kSameWindowMean = 1e-9;
+
+}  // namespace vekta::tol
+
+// ---- dynamics (tests/dynamics) ----
+namespace vekta::tol {
+
+/// D and L of a run resumed from its checkpoint against the uninterrupted run: the checkpoint
+/// holds the state in full precision, so the same steps follow (measured 0).
+inline constexpr double kCheckpointResume = 1e-13;
+/// D(t)/t at t = 0.01 (Ca = 1, (6,6)) against Eshelby's 5/(2(2λ + 3)), relative: the O(t/Ca)
+/// term and the mesh error; measured 3.2e-4, 8.7e-4, 5.2e-4 at λ = 0.1, 1, 5.
+inline constexpr double kInitialDeformationRate = 0.02;
+/// D at t = 0.2 with and without volume correction (ellipsoid, (6,6), λ = 0.1): the correction
+/// removes a volume drift of 1.2e-5 and moves D by less (measured 1.8e-6).
+inline constexpr double kVolumeCorrectionShape = 1e-3;
+/// Mean of 50 equal steps of 3e-5: round-off of the sum, ~50 ulps (measured 2.0e-20).
+inline constexpr double kMeanOfEqualSteps = 1e-18;
+/// Observed order log2(e(2h) / e(h)) over unit time (h = 0.05; RKC on a damped rotation, 0.025):
+/// the higher-order terms at these steps shift it. Measured 0.044 off (RK4), 0.042
+/// (Bogacki-Shampine), 3.8e-13 (its error estimate over one step), <= 0.0095 (RKC, 2-10 stages).
+inline constexpr double kRk4Order = 0.1;
+inline constexpr double kBogackiShampineOrder = 0.15;
+inline constexpr double kErrorEstimateOrder = 0.2;
+inline constexpr double kRkcOrder = 0.2;
+/// The controller's α against eq. 6.2 at its sample time (gains 1): the same sums of O(0.01)
+/// errors (measured 0).
+inline constexpr double kPidEquation = 1e-15;
+/// α after the same time at Δt_0 and 2Δt_0 under a constant error e = 1e-3: the rescaled gains
+/// keep the integral action per unit time, so at most the proportional kick K_p e = 1e-3 (and
+/// round-off) may differ (measured 0).
+inline constexpr double kPidSampleTimeScaling = 1e-3 * 1.0 + 1e-12;
+/// α = K_p e + Σ K_i e after 100 steps of e = 1e-3: round-off of 100 additions (measured 6.9e-17).
+inline constexpr double kPidIntegral = 1e-12;
+
+}  // namespace vekta::tol
+
+// ---- the command line (tests/cli) ----
+namespace vekta::tol {
+
+/// One double in the results file and in the --json output (nlohmann prints round-trip digits):
+/// the same value (measured 0).
+inline constexpr double kSameValueTwoOutputs = 1e-15;
+/// The curve columns of a protocol killed after its first case and resumed, against the run that
+/// was not: case 0 reused from its file, case 1 run again by the same deterministic steps
+/// (measured 0).
+inline constexpr double kProtocolResume = 1e-12;
+/// The first D_xy of a case started from another case's (or a seed file's) last shape against
+/// that shape's last D_xy: the same nodes (measured 0 and 3.3e-16).
+inline constexpr double kContinuedShape = 1e-12;
+/// The last time of a run continued to --t-max 0.008: the last step ends at the cap (measured 0).
+inline constexpr double kTimeCap = 1e-12;
+/// Inclination (degrees) of the rest cell in the --json summary against the scene's 20° tilt:
+/// an eigenvector of the converged moments (measured 1.1e-14).
+inline constexpr double kInitialTiltDeg = 1e-6;
+/// Area and volume of the rest cell in R0 units (8.77, 1.57) against 134.0897 µm² / 3.91² and
+/// 94.0911 µm³ / 3.91³: the spectral quadrature at (10,12) (measured 8.8e-7 and 6.0e-7).
+inline constexpr double kSummaryAreaVolume = 1e-4;
+/// SS½/EI_max in the --json output against SS½ / EI_max printed beside it: K/E (non-linear) or
+/// the slope b against (b/a)/(1/a) (linear), a division or two (measured 0).
+inline constexpr double kPrintedQuotient = 1e-12;
+/// G_s fitted from noise-free data written at the stream's 6 significant digits against a
+/// 31-point model of the same D(Ca), relative: measured 6e-7 to 2.0e-6.
+inline constexpr double kFitCliGs = 1e-3;
+/// LB parameters of the model's curve D = 0.7 Ca/(Ca + 2), exactly of the LB form: the linear
+/// form to round-off (1.8e-15), the non-linear one to its Brent search in log SS½ (measured
+/// 5.2e-9 on SS½).
+inline constexpr double kFitCliLbModel = 1e-6;
+/// The shipped protocols' [accuracy] D_xy_abs_tol at (10,6) (protocols/*.toml: within 7.2e-4
+/// of (10,8), docs/validation.md "Resolution").
+inline constexpr double kProtocolDxyTolerance = 0.002;
 
 }  // namespace vekta::tol

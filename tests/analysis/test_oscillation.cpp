@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "analysis/oscillation.hpp"
+#include "tolerances.hpp"
 
 using vekta::analysis::ShapeSeries;
 using vekta::analysis::analyse_steady_state;
@@ -35,18 +36,18 @@ TEST(SteadyState, KnownPeriodPhaseLagRangeAndMeans) {
   const auto r = analyse_steady_state(s, 1e-4);
   EXPECT_EQ(r.regime, vekta::analysis::Regime::swinging);  // Φ swings by ±4°
   EXPECT_TRUE(r.converged);
-  EXPECT_NEAR(r.period, 8.5, 1e-4);
-  EXPECT_NEAR(r.phase_lag, 0.2, 1e-3);
-  EXPECT_NEAR(r.D_xy_mean, 0.3, 1e-5);
-  EXPECT_NEAR(r.D_xy_range, 0.12, 1e-5);
-  EXPECT_NEAR(r.D_xy_min, 0.24, 1e-5);
-  EXPECT_NEAR(r.D_xy_max, 0.36, 1e-5);
-  EXPECT_NEAR(r.L_mean, 1.2, 1e-5);
-  EXPECT_NEAR(r.phi_mean_deg, 15.0, 1e-4);
-  EXPECT_NEAR(r.phi_amplitude_deg, 4.0, 1e-4);
-  EXPECT_NEAR(r.tank_treading_frequency, kPi / 8.5, 1e-6);
+  EXPECT_NEAR(r.period, 8.5, vekta::tol::kRefinedPeriod);
+  EXPECT_NEAR(r.phase_lag, 0.2, vekta::tol::kPhaseLag);
+  EXPECT_NEAR(r.D_xy_mean, 0.3, vekta::tol::kWindowMean);
+  EXPECT_NEAR(r.D_xy_range, 0.12, vekta::tol::kSampledExtremum);
+  EXPECT_NEAR(r.D_xy_min, 0.24, vekta::tol::kSampledExtremum);
+  EXPECT_NEAR(r.D_xy_max, 0.36, vekta::tol::kSampledExtremum);
+  EXPECT_NEAR(r.L_mean, 1.2, vekta::tol::kWindowMean);
+  EXPECT_NEAR(r.phi_mean_deg, 15.0, vekta::tol::kWindowMeanDeg);
+  EXPECT_NEAR(r.phi_amplitude_deg, 4.0, vekta::tol::kSampledAmplitudeDeg);
+  EXPECT_NEAR(r.tank_treading_frequency, kPi / 8.5, vekta::tol::kTankTreadingFrequency);
   // A sine's 5th percentile lies at 0.3 - 0.06 cos(0.05 pi)... = 0.3 - 0.06 * sin(0.45 pi).
-  EXPECT_NEAR(r.D_xy_p05, 0.3 - 0.06 * std::sin(0.45 * kPi), 2e-3);
+  EXPECT_NEAR(r.D_xy_p05, 0.3 - 0.06 * std::sin(0.45 * kPi), vekta::tol::kWindowPercentile);
 }
 
 TEST(SteadyState, NotConvergedDuringTheTransient) {
@@ -80,9 +81,9 @@ TEST(SteadyState, TumblingIsDetectedWithItsHalfTurnPeriod) {
   }
   const auto r = analyse_steady_state(s, 1e-4);
   EXPECT_EQ(r.regime, vekta::analysis::Regime::tumbling);
-  EXPECT_NEAR(r.period, half_turn, 0.011);
+  EXPECT_NEAR(r.period, half_turn, vekta::tol::kWrapPeriod);
   EXPECT_TRUE(r.converged);
-  EXPECT_NEAR(r.D_xy_mean, 0.2, 1e-3);
+  EXPECT_NEAR(r.D_xy_mean, 0.2, vekta::tol::kWrapWindowMean);
 }
 
 namespace {
@@ -113,9 +114,9 @@ TEST(SteadyState, IntermittentIsDetectedWithItsCyclePeriod) {
   // Two swings of 4 time units, then a turn-over in 5: the cycle is 13 long.
   const auto r = analyse_steady_state(intermittent_signal(2, 4.0, 5.0, 60.0), 1e-3);
   EXPECT_EQ(r.regime, vekta::analysis::Regime::intermittent);
-  EXPECT_NEAR(r.period, 13.0, 0.02);
+  EXPECT_NEAR(r.period, 13.0, vekta::tol::kIntermittentPeriod);
   EXPECT_TRUE(r.converged);
-  EXPECT_NEAR(r.D_xy_mean, 0.2, 1e-3);
+  EXPECT_NEAR(r.D_xy_mean, 0.2, vekta::tol::kWrapWindowMean);
 }
 
 TEST(SteadyState, OneTurnOverAmongSwingsIsIntermittentNotYetConverged) {
@@ -154,7 +155,7 @@ TEST(SteadyState, TurningOverThenSwingingIsNotTumbling) {
   // By t = 60 the turn-overs are in the first half and the swing is the state.
   const auto late = analyse_steady_state(turning_then_swinging(60.0), 1e-3);
   EXPECT_EQ(late.regime, vekta::analysis::Regime::swinging);
-  EXPECT_NEAR(late.period, 4.0, 0.01);
+  EXPECT_NEAR(late.period, 4.0, vekta::tol::kPeriodAfterTurnOvers);
 }
 
 TEST(SteadyState, SteadyInclinationIsTankTreadingNotSwinging) {
@@ -163,7 +164,7 @@ TEST(SteadyState, SteadyInclinationIsTankTreadingNotSwinging) {
   for (size_t k = 0; k < s.t.size(); ++k) s.phi_deg[k] = 15.0 + 0.125 * (s.phi_deg[k] - 15.0);
   const auto r = analyse_steady_state(s, 1e-4);
   EXPECT_EQ(r.regime, vekta::analysis::Regime::tank_treading);
-  EXPECT_NEAR(r.phi_amplitude_deg, 0.5, 1e-4);
+  EXPECT_NEAR(r.phi_amplitude_deg, 0.5, vekta::tol::kSampledAmplitudeDeg);
   EXPECT_TRUE(r.converged);
 }
 
@@ -181,13 +182,13 @@ TEST(SteadyState, FlatSignalIsSteady) {
   const auto r = analyse_steady_state(s, 1e-6);
   EXPECT_EQ(r.regime, vekta::analysis::Regime::steady);
   EXPECT_TRUE(r.converged);
-  EXPECT_NEAR(r.D_xy_mean, 0.2, 1e-12);
-  EXPECT_NEAR(r.D_xy_range, 0.0, 1e-12);
+  EXPECT_NEAR(r.D_xy_mean, 0.2, vekta::tol::kTrapezoidExact);
+  EXPECT_NEAR(r.D_xy_range, 0.0, vekta::tol::kTrapezoidExact);
 }
 
 TEST(TimeAverage, TrapezoidOnNonuniformSamples) {
   const std::vector<double> t = {0.0, 0.5, 2.0, 3.0}, y = {0.0, 1.0, 4.0, 6.0};  // y = 2t
-  EXPECT_NEAR(vekta::analysis::time_average(t, y, 0.25, 2.5), 2.75, 1e-12);
+  EXPECT_NEAR(vekta::analysis::time_average(t, y, 0.25, 2.5), 2.75, vekta::tol::kTrapezoidExact);
 }
 
 // The two ways a real run fooled the plain local-maximum detector (docs/validation.md §F): a
@@ -203,7 +204,7 @@ TEST(SteadyState, ShoulderOnTheFallingSideIsNotAMaximum) {
   ASSERT_GT(vekta::analysis::local_maxima(s.t, s.L).size(), 8u);  // the bumps are local maxima
   const auto r = analyse_steady_state(s, 1e-3);
   EXPECT_EQ(r.regime, vekta::analysis::Regime::swinging);
-  EXPECT_NEAR(r.period, 8.3, 0.02);
+  EXPECT_NEAR(r.period, 8.3, vekta::tol::kPeriodWithShoulder);
 }
 
 TEST(SteadyState, RippleAfterACaStepIsTransient) {
@@ -240,7 +241,7 @@ TEST(SteadyState, PeriodsThatDisagreeAreNotConverged) {
   }
   const auto r = analyse_steady_state(s, 1e-3);
   EXPECT_EQ(r.regime, vekta::analysis::Regime::tank_treading);
-  EXPECT_NEAR(r.period, 9.0, 0.05);
+  EXPECT_NEAR(r.period, 9.0, vekta::tol::kPeriodOfUnequalMaxima);
   EXPECT_FALSE(r.converged);
 }
 
@@ -283,7 +284,7 @@ TEST(SteadyState, SectionTestConfirmsOnePeriodEarlierWithTheSameMeans) {
   EXPECT_LT(t_section, t_means - 0.9 * P);  // one period fewer
   const auto a = analyse_steady_state(s, 1e-3, SteadyTest::section);
   const auto b = analyse_steady_state(s, 1e-3, SteadyTest::means);
-  EXPECT_NEAR(a.D_xy_mean, b.D_xy_mean, 1e-9);  // the same last whole period
+  EXPECT_NEAR(a.D_xy_mean, b.D_xy_mean, vekta::tol::kSameWindowMean);  // the same last whole period
 }
 
 TEST(SteadyState, SectionTestWaitsForASlowTransient) {

@@ -9,6 +9,7 @@
 
 #include "io/h5file.hpp"
 #include "run_vekta.hpp"
+#include "tolerances.hpp"
 
 namespace fs = std::filesystem;
 
@@ -58,12 +59,12 @@ TEST_F(FitCli, RecoversKnownShearModulusFromNoiseFreeData) {
                            (dir_ / "model.h5").string() + " --per-point --json", dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  EXPECT_NEAR(j["G_s_uN_per_m"].get<double>(), G_s, 1e-3 * G_s);
+  EXPECT_NEAR(j["G_s_uN_per_m"].get<double>(), G_s, vekta::tol::kFitCliGs * G_s);
   EXPECT_LT(j["ci95_uN_per_m"][0].get<double>(), G_s);
   EXPECT_GT(j["ci95_uN_per_m"][1].get<double>(), G_s);
   EXPECT_EQ(j["residuals"].size(), 9u);
   ASSERT_EQ(j["per_point"].size(), 9u);
-  EXPECT_NEAR(j["per_point"][4]["G_s_uN_per_m"].get<double>(), G_s, 1e-3 * G_s);
+  EXPECT_NEAR(j["per_point"][4]["G_s_uN_per_m"].get<double>(), G_s, vekta::tol::kFitCliGs * G_s);
 }
 
 TEST_F(FitCli, StressRangeFitsOnlyTheWindowAndListsTheRest) {
@@ -81,7 +82,7 @@ TEST_F(FitCli, StressRangeFitsOnlyTheWindowAndListsTheRest) {
   const Result r = run(base + " --stress-range 0.9 6 --json", dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  EXPECT_NEAR(j["G_s_uN_per_m"].get<double>(), G_s, 1e-3 * G_s);
+  EXPECT_NEAR(j["G_s_uN_per_m"].get<double>(), G_s, vekta::tol::kFitCliGs * G_s);
   EXPECT_EQ(j["residuals"].size(), 4u);
   EXPECT_EQ(j["excluded"].size(), 5u);
   const Result all = run(base + " --json", dir_);  // the whole curve is pulled off G_s
@@ -155,7 +156,9 @@ TEST_F(FitCli, LbGivesEImaxAndSSHalfOfTheLorrcaCurveInBothFormsWithoutAModel) {
       EXPECT_GT(f[ci][1].get<double>(), f[value].get<double>()) << form << " " << value;
     }
     EXPECT_NEAR(f["SS_half_over_EI_max_Pa"].get<double>(),
-                f["SS_half_Pa"].get<double>() / f["EI_max"].get<double>(), 1e-12) << form;
+                f["SS_half_Pa"].get<double>() / f["EI_max"].get<double>(),
+                vekta::tol::kPrintedQuotient)
+        << form;
   }
   EXPECT_TRUE(data["nonlinear"]["weighted"].get<bool>());  // the CSV has EI_sd
   const Result text = run("fit " + csv + " --lb --stress-range 0.3 9.5", dir_);
@@ -228,9 +231,15 @@ TEST_F(FitCli, JsonGivesTheLbParametersOfTheModelsSimulatedCurves) {
   ASSERT_EQ(model.size(), 1u);
   EXPECT_EQ(model[0]["geometry"], "normal");
   for (const char* form : {"linear", "nonlinear"}) {
-    EXPECT_NEAR(model[0]["D_xy_mean"][form]["EI_max"].get<double>(), 0.7, 1e-6) << form;
-    EXPECT_NEAR(model[0]["D_xy_mean"][form]["SS_half_Pa"].get<double>(), 2 * G_s / a_eq, 1e-6) << form;
-    EXPECT_NEAR(model[0]["EI_diffraction"][form]["EI_max"].get<double>(), 0.665, 1e-6) << form;
+    EXPECT_NEAR(model[0]["D_xy_mean"][form]["EI_max"].get<double>(), 0.7,
+                vekta::tol::kFitCliLbModel)
+        << form;
+    EXPECT_NEAR(model[0]["D_xy_mean"][form]["SS_half_Pa"].get<double>(), 2 * G_s / a_eq,
+                vekta::tol::kFitCliLbModel)
+        << form;
+    EXPECT_NEAR(model[0]["EI_diffraction"][form]["EI_max"].get<double>(), 0.665,
+                vekta::tol::kFitCliLbModel)
+        << form;
     EXPECT_EQ(model[0]["D_xy_mean"][form]["points"], 31) << form;
   }
   EXPECT_EQ(j["lorca_parameters"]["data"]["linear"]["points"], 3);

@@ -13,6 +13,7 @@
 
 #include "io/h5file.hpp"
 #include "run_vekta.hpp"
+#include "tolerances.hpp"
 
 namespace fs = std::filesystem;
 
@@ -44,7 +45,9 @@ TEST(ProtocolCli, DemoSweepWritesCurveAndReusesFinishedCases) {
   ASSERT_EQ(first.code, 0) << first.err;
   const nlohmann::json j = nlohmann::json::parse(first.out);
   ASSERT_EQ(j["cases"].size(), 3u);
-  EXPECT_NEAR(j["cases"][1]["capillary_number"].get<double>(), 3.48, 0.01);  // 3 Pa, 2.43 µN/m
+  // 3 Pa, 2.43 µN/m.
+  EXPECT_NEAR(j["cases"][1]["capillary_number"].get<double>(), 3.48,
+              vekta::tol::kOneUnitIn2Decimals);
   for (const auto& c : j["cases"]) {
     EXPECT_EQ(c["status"], "complete");
     EXPECT_FALSE(c["converged"].get<bool>());  // capped at t = 0.002: not steady, and says so
@@ -111,7 +114,8 @@ TEST(ProtocolCli, RheoscopePopulationGivesADistributionPerStress) {
   for (const auto& c : d["histogram"]["counts"]) total += c.get<int>();
   EXPECT_EQ(total, 50);
   vekta::io::H5File h5(curve.string(), vekta::io::H5File::Mode::read_only);
-  EXPECT_NEAR(h5.read_doubles("/rheoscope/D_xy_mean")[0], d["D_xy_mean"].get<double>(), 1e-15);
+  EXPECT_NEAR(h5.read_doubles("/rheoscope/D_xy_mean")[0], d["D_xy_mean"].get<double>(),
+              vekta::tol::kSameValueTwoOutputs);
   EXPECT_EQ(h5.read_doubles("/rheoscope/stress_000/samples").size(), 50u);
   // Capped after a few steps, no case has its periodic state: the reading says so.
   EXPECT_FALSE(d["converged"].get<bool>());
@@ -161,13 +165,14 @@ TEST(ProtocolCli, SweepStoppedAfterItsFirstCaseResumesToTheSameCurve) {
     const std::vector<double> x = fa.read_doubles(std::string("/curve/") + column);
     const std::vector<double> y = fb.read_doubles(std::string("/curve/") + column);
     ASSERT_EQ(x.size(), 2u);
-    for (size_t k = 0; k < x.size(); ++k) EXPECT_NEAR(x[k], y[k], 1e-12) << column << " case " << k;
+    for (size_t k = 0; k < x.size(); ++k)
+      EXPECT_NEAR(x[k], y[k], vekta::tol::kProtocolResume) << column << " case " << k;
   }
   // The second case really continued the ramp: it starts from the first case's last shape.
   vekta::io::H5File c1((dir / "killed.h5.cases" / "case_001.h5").string(), vekta::io::H5File::Mode::read_only);
   vekta::io::H5File c0((dir / "full.h5.cases" / "case_000.h5").string(), vekta::io::H5File::Mode::read_only);
   const std::vector<double> d0 = c0.read_doubles("/timeseries/D_xy"), d1 = c1.read_doubles("/timeseries/D_xy");
-  EXPECT_NEAR(d1.front(), d0.back(), 1e-12);
+  EXPECT_NEAR(d1.front(), d0.back(), vekta::tol::kContinuedShape);
   EXPECT_GT(std::abs(d1.front() - d0.front()), 1e-4);  // not the rest shape
   fs::remove_all(dir);
 }
@@ -249,7 +254,8 @@ TEST(ProtocolCli, ConvergedCaseIsReusedWithItsReadingsAndSeedsAnotherChain) {
   EXPECT_NE(c["start"].get<std::string>().find("seed"), std::string::npos) << c["start"];
   vekta::io::H5File s0((dir / "seed.h5.cases" / "case_000.h5").string(), vekta::io::H5File::Mode::read_only);
   vekta::io::H5File n0((dir / "new.h5.cases" / "case_000.h5").string(), vekta::io::H5File::Mode::read_only);
-  EXPECT_NEAR(n0.read_doubles("/timeseries/D_xy").front(), s0.read_doubles("/timeseries/D_xy").back(), 1e-12);
+  EXPECT_NEAR(n0.read_doubles("/timeseries/D_xy").front(),
+              s0.read_doubles("/timeseries/D_xy").back(), vekta::tol::kContinuedShape);
   fs::remove_all(dir);
 }
 
@@ -262,6 +268,6 @@ TEST(ProtocolCli, UnconvergedCaseContinuesToALargerTimeCap) {
   ASSERT_EQ(run("protocol " + p.string() + out + " --t-max 0.004", dir).code, 0);
   ASSERT_EQ(run("protocol " + p.string() + out + " --t-max 0.008", dir).code, 0);
   vekta::io::H5File f((dir / "cap.h5.cases" / "case_000.h5").string(), vekta::io::H5File::Mode::read_only);
-  EXPECT_NEAR(f.read_doubles("/timeseries/t").back(), 0.008, 1e-12);
+  EXPECT_NEAR(f.read_doubles("/timeseries/t").back(), 0.008, vekta::tol::kTimeCap);
   fs::remove_all(dir);
 }

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 
 #include "io/h5file.hpp"
+#include "tolerances.hpp"
 
 namespace fs = std::filesystem;
 
@@ -93,11 +94,12 @@ TEST_F(SimulateCli, StaticErythrocyteGivesJsonSummaryAndHdf5) {
     ASSERT_TRUE(init.contains(key)) << key;
   EXPECT_EQ(init["length_unit"], "R0");
   // Rest cell in R0 units: L/R0 = 1 (rim radius), S/R0 ≈ 0.36 (docs/method.md §1), tilt 20°.
-  EXPECT_NEAR(init["L"].get<double>(), 1.11, 0.01);
-  EXPECT_NEAR(init["S"].get<double>(), 0.36, 0.01);
-  EXPECT_NEAR(init["phi_deg"].get<double>(), 20.0, 1e-6);
-  EXPECT_NEAR(init["area"].get<double>(), 134.0897 / (3.91 * 3.91), 1e-4);
-  EXPECT_NEAR(init["volume"].get<double>(), 94.0911 / std::pow(3.91, 3), 1e-4);
+  EXPECT_NEAR(init["L"].get<double>(), 1.11, vekta::tol::kOneUnitIn2Decimals);
+  EXPECT_NEAR(init["S"].get<double>(), 0.36, vekta::tol::kOneUnitIn2Decimals);
+  EXPECT_NEAR(init["phi_deg"].get<double>(), 20.0, vekta::tol::kInitialTiltDeg);
+  EXPECT_NEAR(init["area"].get<double>(), 134.0897 / (3.91 * 3.91), vekta::tol::kSummaryAreaVolume);
+  EXPECT_NEAR(init["volume"].get<double>(), 94.0911 / std::pow(3.91, 3),
+              vekta::tol::kSummaryAreaVolume);
 
   vekta::io::H5File f(h5.string(), vekta::io::H5File::Mode::read_only);
   EXPECT_EQ(f.attribute("/", "status"), "complete");
@@ -107,8 +109,9 @@ TEST_F(SimulateCli, StaticErythrocyteGivesJsonSummaryAndHdf5) {
   const std::vector<double> nodes = f.read_doubles("/mesh/reference_nodes", &shape);
   EXPECT_EQ(shape, (std::vector<hsize_t>{10, 12, 12, 3}));
   EXPECT_EQ(nodes.size(), 10u * 12u * 12u * 3u);
-  EXPECT_NEAR(f.read_doubles("/diagnostics/initial/D_xy")[0], init["D_xy"].get<double>(), 1e-15);
-  EXPECT_NEAR(f.read_doubles("/units/a_eq_um")[0], 2.82154, 1e-5);
+  EXPECT_NEAR(f.read_doubles("/diagnostics/initial/D_xy")[0], init["D_xy"].get<double>(),
+              vekta::tol::kSameValueTwoOutputs);
+  EXPECT_NEAR(f.read_doubles("/units/a_eq_um")[0], 2.82154, vekta::tol::kOneUnitIn5Decimals);
 }
 
 TEST_F(SimulateCli, BadScenesExitWithCodeTwoNamingTheKey) {

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_vekta.hpp"
+#include "tolerances.hpp"
 
 namespace fs = std::filesystem;
 
@@ -35,6 +36,6 @@ TEST(LowCa, NormalCellAtTheLorcaScansLowestStressConvergesFromRest) {
               j["steady"]["D_xy_mean"].get<double>(), j["steady"]["D_xy_range"].get<double>(),
               j["final"]["t"].get<double>());
   // The (10,6) value of docs/validation.md §I (0.0358) within the protocol's D_xy tolerance.
-  EXPECT_NEAR(j["steady"]["D_xy_mean"].get<double>(), 0.0358, 0.002);
+  EXPECT_NEAR(j["steady"]["D_xy_mean"].get<double>(), 0.0358, vekta::tol::kProtocolDxyTolerance);
   fs::remove_all(dir);
 }

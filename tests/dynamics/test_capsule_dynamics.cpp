@@ -11,6 +11,7 @@
 #include "dynamics/run_file.hpp"
 #include "dynamics/simulation.hpp"
 #include "io/h5file.hpp"
+#include "tolerances.hpp"
 
 using namespace vekta;
 namespace fs = std::filesystem;
@@ -83,7 +84,8 @@ TEST(InitialDeformationRate, MatchesEshelbyForThreeViscosityRatios) {
     ASSERT_EQ(r.status, dynamics::RunStatus::complete) << r.failure;
     const double expected = 5.0 / (2.0 * (2.0 * lambda + 3.0));
     // D(t) = rate t + O(t^2/Ca): at t = 0.01, Ca = 1 the relative deviation is ~1e-2.
-    EXPECT_NEAR(r.final.D / t, expected, 0.02 * expected) << "lambda = " << lambda;
+    EXPECT_NEAR(r.final.D / t, expected, tol::kInitialDeformationRate * expected)
+        << "lambda = " << lambda;
   }
 }
 
@@ -112,8 +114,8 @@ TEST(CapsuleRun, CheckpointResumeMatchesUninterruptedRun) {
   const dynamics::RunOutcome resumed = sim.run(opt);
   ASSERT_EQ(resumed.status, dynamics::RunStatus::complete);
   EXPECT_DOUBLE_EQ(resumed.final.t, full.final.t);
-  EXPECT_NEAR(resumed.final.D, full.final.D, 1e-13);
-  EXPECT_NEAR(resumed.final.L, full.final.L, 1e-13);
+  EXPECT_NEAR(resumed.final.D, full.final.D, tol::kCheckpointResume);
+  EXPECT_NEAR(resumed.final.L, full.final.L, tol::kCheckpointResume);
   io::H5File ha(a.string(), io::H5File::Mode::read_only), hb(b.string(), io::H5File::Mode::read_only);
   EXPECT_EQ(ha.rows("/timeseries/t"), hb.rows("/timeseries/t"));
   fs::remove(a);
@@ -192,7 +194,8 @@ TEST(VolumeCorrection, HoldsTheVolumeThatTheDiscreteFluxWouldDrift) {
   ASSERT_EQ(on.status, dynamics::RunStatus::complete) << on.failure;
   EXPECT_GT(std::abs(off.final.volume_error), 1e-6);  // the discretisation's own flux error
   EXPECT_LT(std::abs(on.final.volume_error), 1e-3 * std::abs(off.final.volume_error));
-  EXPECT_NEAR(on.final.D, off.final.D, 1e-3);        // the shape is otherwise the same
+  // The shape is otherwise the same.
+  EXPECT_NEAR(on.final.D, off.final.D, tol::kVolumeCorrectionShape);
 }
 
 // A resting erythrocyte with no flow, in its reference shape. With the hinge penalty off, and

@@ -6,6 +6,7 @@
 #include "dynamics/flows.hpp"
 #include "dynamics/integrators.hpp"
 #include "dynamics/prestress_controller.hpp"
+#include "tolerances.hpp"
 
 using namespace vekta::dynamics;
 
@@ -33,17 +34,18 @@ double rotation_error(double dt, bool rk4) {
 
 TEST(RungeKutta4, FourthOrderOnRigidRotation) {
   const double ratio = rotation_error(0.1, true) / rotation_error(0.05, true);
-  EXPECT_NEAR(std::log2(ratio), 4.0, 0.1);
+  EXPECT_NEAR(std::log2(ratio), 4.0, vekta::tol::kRk4Order);
 }
 
 TEST(BogackiShampine, ThirdOrderOnRigidRotationAndErrorEstimateIsThirdOrder) {
   const double ratio = rotation_error(0.1, false) / rotation_error(0.05, false);
-  EXPECT_NEAR(std::log2(ratio), 3.0, 0.15);
+  EXPECT_NEAR(std::log2(ratio), 3.0, vekta::tol::kBogackiShampineOrder);
   Eigen::Matrix3Xd x(3, 1);
   x << 1, 0, 0;
   const double e1 = bogacki_shampine_step(kRotation, 0, x, 0.1).error;
   const double e2 = bogacki_shampine_step(kRotation, 0, x, 0.05).error;
-  EXPECT_NEAR(std::log2(e1 / e2), 3.0, 0.2);  // local error of the embedded 2nd-order pair
+  // The local error of the embedded 2nd-order pair.
+  EXPECT_NEAR(std::log2(e1 / e2), 3.0, vekta::tol::kErrorEstimateOrder);
 }
 
 TEST(StepController, ShrinksOnRejectionAndGrowsOnSmallError) {
@@ -66,7 +68,7 @@ TEST(PrestressController, ReproducesDissertationEquation62AtItsSampleTime) {
     alpha += 3 * en - 3 * e1 + e2;
     e2 = e1;
     e1 = en;
-    EXPECT_NEAR(pid.update(en, dt), alpha, 1e-15);
+    EXPECT_NEAR(pid.update(en, dt), alpha, vekta::tol::kPidEquation);
   }
 }
 
@@ -76,8 +78,8 @@ TEST(PrestressController, SampleTimeScalingKeepsIntegralActionPerUnitTime) {
   PrestressController a, b;
   for (int k = 0; k < 100; ++k) a.update(1e-3, 5e-4);
   for (int k = 0; k < 50; ++k) b.update(1e-3, 1e-3);
-  EXPECT_NEAR(a.alpha(), b.alpha(), 1e-3 * 1.0 + 1e-12);
-  EXPECT_NEAR(a.alpha(), 1e-3 * (1.0 + 100.0), 1e-12);  // K_p e + Σ K_i e
+  EXPECT_NEAR(a.alpha(), b.alpha(), vekta::tol::kPidSampleTimeScaling);
+  EXPECT_NEAR(a.alpha(), 1e-3 * (1.0 + 100.0), vekta::tol::kPidIntegral);  // K_p e + Σ K_i e
 }
 
 TEST(CaSchedule, PiecewiseConstantSteps) {
@@ -128,7 +130,7 @@ TEST(RungeKuttaChebyshev, SecondOrderAndStableAlongTheNegativeAxis) {
   // Second order on a mildly damped rotation, with any number of stages.
   for (const int s : {2, 5, 10}) {
     const double ratio = rkc_error(0.05, 0.5, s) / rkc_error(0.025, 0.5, s);
-    EXPECT_NEAR(std::log2(ratio), 2.0, 0.2) << s << " stages";
+    EXPECT_NEAR(std::log2(ratio), 2.0, vekta::tol::kRkcOrder) << s << " stages";
   }
   // Stiff decay at dt k = 0.9 of the stability interval of s stages: bounded and accurate,
   // while the same step with 3 stages, far outside its interval, blows up.

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "dynamics/step_record.hpp"
+#include "tolerances.hpp"
 
 using namespace vekta::dynamics;
 
@@ -22,7 +23,7 @@ TEST(StepCollapse, CrawlingStepsAreACollapse) {
   r.insert(r.end(), crawl.begin(), crawl.end());
   const std::optional<StepCollapse> c = step_collapse(r);
   ASSERT_TRUE(c.has_value());
-  EXPECT_NEAR(c->mean_dt, 3e-5, 1e-18);  // a sum of 50 equal terms, over 50
+  EXPECT_NEAR(c->mean_dt, 3e-5, vekta::tol::kMeanOfEqualSteps);  // a sum of 50 equal terms, over 50
   EXPECT_DOUBLE_EQ(c->median_dt, 0.03);
 }
 

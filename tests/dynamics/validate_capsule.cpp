@@ -153,7 +153,7 @@ TEST(SpectralConvergence, DeformationAtFixedTimeDecaysExponentiallyWithNB) {
   ASSERT_EQ(ref.status, dynamics::RunStatus::complete) << ref.failure;
   const double reference = ref.final.D;
   std::printf("reference D(0.15) = %.12f (N_B = 16, default Duffy rule)\n", reference);
-  EXPECT_NEAR(reference, 0.14, 0.01);  // dissertation: D ≈ 0.14
+  EXPECT_NEAR(reference, 0.14, tol::kOneUnitIn2Decimals);  // dissertation: D ≈ 0.14
   std::vector<double> n, err;
   for (int nb = 6; nb <= 14; nb += 2) {
     c.nb = nb;

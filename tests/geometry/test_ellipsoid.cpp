@@ -33,7 +33,7 @@ TEST(EquivalentEllipsoid, TiltedEllipsoidInShearPlane) {
   EXPECT_NEAR(e.W, 1.0, tol::kEllipsoidExact);
   EXPECT_NEAR(e.S, 0.5, tol::kEllipsoidExact);
   EXPECT_NEAR(e.D, 1.5 / 2.5, tol::kEllipsoidExact);
-  EXPECT_NEAR(e.phi_deg, 20.0, 1e-8);
+  EXPECT_NEAR(e.phi_deg, 20.0, tol::kEllipsoidAngleDeg);
   // Projection of a y-axis rotation: semi-axes b and sqrt(a² cos² + c² sin²).
   const double phi = 20.0 * M_PI / 180.0;
   const double lx = std::sqrt(4.0 * std::cos(phi) * std::cos(phi) + 0.25 * std::sin(phi) * std::sin(phi));

@@ -32,11 +32,11 @@ AreaVolume spectral_area_volume(ShapeKind kind, int ne, int nb) {
 // docs/validation.md §A, from independent 1-D quadrature (printed to 7 and 6 significant digits).
 TEST(EvansFung, OneDimensionalQuadratureMatchesPublishedValues) {
   const EvansFung n = EvansFung::normal(), s = EvansFung::swollen();
-  EXPECT_NEAR(n.area_um2(), 134.0897, 0.5e-4);
-  EXPECT_NEAR(n.volume_um3(), 94.0911, 0.5e-4);
-  EXPECT_NEAR(n.a_eq_um(), 2.82154, 0.5e-5);
-  EXPECT_NEAR(s.area_um2(), 133.884, 0.5e-3);
-  EXPECT_NEAR(s.volume_um3(), 116.565, 0.5e-3);
+  EXPECT_NEAR(n.area_um2(), 134.0897, tol::kPrintedDigits4);
+  EXPECT_NEAR(n.volume_um3(), 94.0911, tol::kPrintedDigits4);
+  EXPECT_NEAR(n.a_eq_um(), 2.82154, tol::kPrintedDigits5);
+  EXPECT_NEAR(s.area_um2(), 133.884, tol::kPrintedDigits3);
+  EXPECT_NEAR(s.volume_um3(), 116.565, tol::kPrintedDigits3);
 }
 
 TEST(EvansFung, SpectralAreaAndVolumeMatchAtTenElementsTwelvePoints) {
@@ -72,5 +72,5 @@ TEST(EvansFung, AreaErrorDecaysExponentiallyWithNB) {
 TEST(EvansFung, EquivalentRadiusAndReducedVolume) {
   const EvansFung n = EvansFung::normal();
   const double v_sphere = 4.0 / 3.0 * M_PI * std::pow(n.area_um2() / (4.0 * M_PI), 1.5);
-  EXPECT_NEAR(n.volume_um3() / v_sphere, 0.644, 0.5e-3);  // docs/method.md §2
+  EXPECT_NEAR(n.volume_um3() / v_sphere, 0.644, tol::kPrintedDigits3);  // docs/method.md §2
 }

@@ -4,6 +4,7 @@
 #include "geometry/integrals.hpp"
 #include "geometry/surface_geometry.hpp"
 #include "geometry/surface_mesh.hpp"
+#include "tolerances.hpp"
 
 using namespace vekta::geometry;
 
@@ -22,7 +23,7 @@ TEST(Topology, GeneralSplitKeepsTheSurface) {
   const SurfaceMesh mesh(t, 12);
   const Eigen::Matrix3Xd x = mesh.unit_sphere_nodes();
   const SurfaceGeometry g = compute_first_order_geometry(mesh, x);
-  EXPECT_NEAR(g.dS.sum(), 4.0 * M_PI, 1e-8);
+  EXPECT_NEAR(g.dS.sum(), 4.0 * M_PI, vekta::tol::kSplitSphereArea);
 }
 
 class TopologyByElements : public ::testing::TestWithParam<int> {};
@@ -55,10 +56,11 @@ TEST_P(TopologyByElements, NormalsPointOutwardAndSphereAreaIsExact) {
   const SurfaceMesh mesh(Topology::with_elements(GetParam()), 14);
   const Eigen::Matrix3Xd x = mesh.unit_sphere_nodes();
   const SurfaceGeometry g = compute_first_order_geometry(mesh, x);
-  for (int k = 0; k < mesh.n_nodes(); ++k) EXPECT_NEAR(g.n.col(k).dot(x.col(k)), 1.0, 1e-9);
+  for (int k = 0; k < mesh.n_nodes(); ++k)
+    EXPECT_NEAR(g.n.col(k).dot(x.col(k)), 1.0, vekta::tol::kSphereGeometryNB14);
   const VolumeMoments m = volume_moments(x, g);
-  EXPECT_NEAR(m.area, 4.0 * M_PI, 1e-9);
-  EXPECT_NEAR(m.volume, 4.0 * M_PI / 3.0, 1e-9);
+  EXPECT_NEAR(m.area, 4.0 * M_PI, vekta::tol::kSphereGeometryNB14);
+  EXPECT_NEAR(m.volume, 4.0 * M_PI / 3.0, vekta::tol::kSphereGeometryNB14);
   EXPECT_LT(m.centroid.norm(), 1e-12);
   EXPECT_LT((m.second_moment - Eigen::Matrix3d::Identity() / 5.0).norm(), 1e-9);
 }

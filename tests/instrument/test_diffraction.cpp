@@ -22,7 +22,8 @@ TEST(Diffraction, ExactEllipseGivesItsGeometricEI) {
 }
 
 TEST(Diffraction, CircleGivesZero) {
-  EXPECT_NEAR(diffraction_ei({rasterise_ellipse(kN, kPixel_um, 3.0, 3.0, 0.0)}), 0.0, 1e-12);
+  EXPECT_NEAR(diffraction_ei({rasterise_ellipse(kN, kPixel_um, 3.0, 3.0, 0.0)}), 0.0,
+              tol::kDiffractionExact);
 }
 
 TEST(Diffraction, CellElongatedAlongYGivesNegativeEI) {
@@ -34,12 +35,12 @@ TEST(Diffraction, RotatedEllipseGivesItsAxesAndAngle) {
   const DiffractionEllipse e = fit_diffraction_ellipse(
       diffraction_pattern({rasterise_ellipse(kN, kPixel_um, 4.0, 2.0, 0.5)}, 4));
   EXPECT_NEAR(e.EI, 1.0 / 3.0, tol::kDiffractionEI);
-  EXPECT_NEAR(e.angle_rad, 0.5, 5e-3);  // measured 5.2e-4 (EI error 8e-4)
+  EXPECT_NEAR(e.angle_rad, 0.5, tol::kDiffractionAngle);
 }
 
 TEST(Diffraction, SummingIdenticalMasksKeepsTheEI) {
   const Mask m = rasterise_ellipse(kN, kPixel_um, 4.0, 2.5, 0.0);
-  EXPECT_NEAR(diffraction_ei({m, m}), diffraction_ei({m}), 1e-12);
+  EXPECT_NEAR(diffraction_ei({m, m}), diffraction_ei({m}), tol::kDiffractionExact);
 }
 
 TEST(Diffraction, PopulationAverageLiesBetweenItsMembers) {
@@ -64,8 +65,8 @@ TEST(Diffraction, PolygonRasteriserMatchesTheEllipse) {
     area_ell += ell.coverage[i];
   }
   // 4x4 supersampling: areas in pixels agree to a few samples; the 720-gon is 1.3e-5 smaller.
-  EXPECT_NEAR(area_poly / area_ell, 1.0, 1e-3);
-  EXPECT_NEAR(diffraction_ei({poly}), diffraction_ei({ell}), 1e-3);
+  EXPECT_NEAR(area_poly / area_ell, 1.0, tol::kPolygonRaster);
+  EXPECT_NEAR(diffraction_ei({poly}), diffraction_ei({ell}), tol::kPolygonRaster);
 }
 
 TEST(Diffraction, PatternIsCentrosymmetricWithPeakAtZero) {

@@ -80,8 +80,8 @@ TEST(ModelCurve, InterpolatesMonotonicallyInLogCa) {
 TEST(ModelCurve, ReproducesTheLogLinearRegressionExactly) {
   // Fritsch-Butland slopes of data linear in log Ca are the common secant: the cubic is exact.
   const ModelCurve m = sampled_model(regression_D, 1.25, 2.25, 3);
-  for (const double ca : {1.3, 1.6, 2.2}) EXPECT_NEAR(m(ca), regression_D(ca), 1e-15);
-  EXPECT_NEAR(*m.inverse(regression_D(1.9)), 1.9, 1e-12);
+  for (const double ca : {1.3, 1.6, 2.2}) EXPECT_NEAR(m(ca), regression_D(ca), tol::kModelExact);
+  EXPECT_NEAR(*m.inverse(regression_D(1.9)), 1.9, tol::kModelInverse);
   EXPECT_FALSE(m.inverse(0.0).has_value());
 }
 
@@ -99,10 +99,10 @@ TEST(Fit, NoiseFreeCurveGivesTheTrueModulus) {
   std::mt19937_64 rng(1);
   const FitResult fit =
       fit_shear_modulus(synthetic_curve(regression_D, 0.0, false, rng), model, kLength_um);
-  EXPECT_NEAR(fit.G_s_uN_per_m / kTrueGs, 1.0, 1e-7);
+  EXPECT_NEAR(fit.G_s_uN_per_m / kTrueGs, 1.0, tol::kNoiseFreeFit);
   EXPECT_LT(fit.objective, 1e-20);
   ASSERT_EQ(fit.residuals.size(), 9u);
-  EXPECT_NEAR(fit.residuals[4].capillary_number, 3.0 * kLength_um / kTrueGs, 1e-6);
+  EXPECT_NEAR(fit.residuals[4].capillary_number, 3.0 * kLength_um / kTrueGs, tol::kFittedCa);
   EXPECT_EQ(fit.residuals[4].line, 6);
 }
 
@@ -112,17 +112,18 @@ TEST(Fit, NoisyCurveIsFittedBackWithinItsInterval) {
   const FitResult fit =
       fit_shear_modulus(synthetic_curve(saturating_D, 0.005, true, rng), model, kLength_um);
   EXPECT_TRUE(fit.weighted);
-  EXPECT_NEAR(fit.reduced_chi2, 8.634 / 8, 1e-3);  // measured χ² = 8.634 for this seed
+  EXPECT_NEAR(fit.reduced_chi2, 8.634 / 8, tol::kQuotedChi2);  // measured χ² = 8.634 for this seed
   EXPECT_LE(fit.ci_low_uN_per_m, kTrueGs);
   EXPECT_GE(fit.ci_high_uN_per_m, kTrueGs);
-  EXPECT_NEAR(fit.G_s_uN_per_m / kTrueGs, 1.0, 0.05);
+  EXPECT_NEAR(fit.G_s_uN_per_m / kTrueGs, 1.0, tol::kNoisyFitGs);
   EXPECT_FALSE(fit.ci_low_at_range_end || fit.ci_high_at_range_end);
   // Measured: 2.437 [2.363, 2.513], a half-width of 3.1 % of G_s (sd = 0.005, 9 stresses).
   const double half = 0.5 * (fit.ci_high_uN_per_m - fit.ci_low_uN_per_m) / fit.G_s_uN_per_m;
   EXPECT_GT(half, 0.005);
   EXPECT_LT(half, 0.05);
   const auto curve = fitted_curve(fit, model, kLength_um, {3.0, 1000.0});
-  EXPECT_NEAR(*curve[0], saturating_D(3.0 * kLength_um / fit.G_s_uN_per_m), 1e-3);
+  EXPECT_NEAR(*curve[0], saturating_D(3.0 * kLength_um / fit.G_s_uN_per_m),
+              tol::kModelInterpolation);
   EXPECT_FALSE(curve[1].has_value());
 }
 

@@ -86,8 +86,8 @@ TEST(LineweaverBurk, BothFormsRecoverAnExactCurve) {
   EXPECT_TRUE(p.nonlinear.weighted);
   EXPECT_NEAR(p.nonlinear.EI_max.high - p.nonlinear.EI_max.low, 0.0, tol::kLbExact);
   EXPECT_NEAR(p.nonlinear.SS_half_Pa.high - p.nonlinear.SS_half_Pa.low, 0.0, tol::kLbExact);
-  EXPECT_NEAR(p.nonlinear.reduced_chi2, 0.0, 1e-12);
-  EXPECT_NEAR(p.linear.r_squared, 1.0, 1e-12);
+  EXPECT_NEAR(p.nonlinear.reduced_chi2, 0.0, tol::kLbExactResidual);
+  EXPECT_NEAR(p.linear.r_squared, 1.0, tol::kLbExactResidual);
 }
 
 TEST(LineweaverBurk, NonlinearIntervalsCoverAtTheirNominalRate) {
@@ -126,14 +126,14 @@ TEST(LineweaverBurk, LinearFormIsTheOrdinaryRegressionOf1OverEIOn1OverSigma) {
   }
   const Eigen::Vector2d ab = X.colPivHouseholderQr().solve(y);  // independent of the fit's sums
   const LineweaverBurkFit f = fit_lorca_parameters(c).linear;
-  EXPECT_NEAR(f.EI_max.value, 1.0 / ab(0), 1e-12);
-  EXPECT_NEAR(f.SS_half_Pa.value, ab(1) / ab(0), 1e-12);
-  EXPECT_NEAR(f.SS_half_over_EI_max_Pa.value, ab(1), 1e-12);
+  EXPECT_NEAR(f.EI_max.value, 1.0 / ab(0), tol::kLbLinearAgainstQr);
+  EXPECT_NEAR(f.SS_half_Pa.value, ab(1) / ab(0), tol::kLbLinearAgainstQr);
+  EXPECT_NEAR(f.SS_half_over_EI_max_Pa.value, ab(1), tol::kLbLinearAgainstQr);
   // The intercept's t interval: Var(a) = s² [(XᵀX)⁻¹]₀₀, t_{7}(0.975) = 2.3646.
   const Eigen::VectorXd r = y - X * ab;
   const double s2 = r.squaredNorm() / 7.0, va = s2 * (X.transpose() * X).inverse()(0, 0);
-  EXPECT_NEAR(f.EI_max.high, 1.0 / (ab(0) - 2.364624251592785 * std::sqrt(va)), 1e-9);
-  EXPECT_NEAR(f.EI_max.low, 1.0 / (ab(0) + 2.364624251592785 * std::sqrt(va)), 1e-9);
+  EXPECT_NEAR(f.EI_max.high, 1.0 / (ab(0) - 2.364624251592785 * std::sqrt(va)), tol::kTQuantile);
+  EXPECT_NEAR(f.EI_max.low, 1.0 / (ab(0) + 2.364624251592785 * std::sqrt(va)), tol::kTQuantile);
 }
 
 TEST(LineweaverBurk, LorrcaNonlinearFitIsStationaryAndItsIntervalEndsMeetTheThreshold) {
@@ -149,9 +149,9 @@ TEST(LineweaverBurk, LorrcaNonlinearFitIsStationaryAndItsIntervalEndsMeetTheThre
     return s;
   };
   const double E = f.EI_max.value, K = f.SS_half_Pa.value, h = 1e-6;
-  EXPECT_NEAR((chi2(E + h, K) - chi2(E - h, K)) / (2 * h), 0.0, 1e-3 * chi2(E, K));
-  EXPECT_NEAR((chi2(E, K + h) - chi2(E, K - h)) / (2 * h), 0.0, 1e-3 * chi2(E, K));
-  EXPECT_NEAR(f.reduced_chi2, chi2(E, K) / 7.0, 1e-9 * chi2(E, K));
+  EXPECT_NEAR((chi2(E + h, K) - chi2(E - h, K)) / (2 * h), 0.0, tol::kLbStationary * chi2(E, K));
+  EXPECT_NEAR((chi2(E, K + h) - chi2(E, K - h)) / (2 * h), 0.0, tol::kLbStationary * chi2(E, K));
+  EXPECT_NEAR(f.reduced_chi2, chi2(E, K) / 7.0, tol::kLbChi2Sum * chi2(E, K));
   // At each end of the SS½ interval, χ² minimised over EI_max (linear: closed form) is
   // χ²_min (1 + F_{1,7}(0.95)/7), F_{1,7}(0.95) = 5.5914.
   for (const double end : {f.SS_half_Pa.low, f.SS_half_Pa.high}) {
@@ -160,7 +160,8 @@ TEST(LineweaverBurk, LorrcaNonlinearFitIsStationaryAndItsIntervalEndsMeetTheThre
       const double g = p.shear_stress_Pa / (end + p.shear_stress_Pa), w = 1.0 / (*p.EI_sd * *p.EI_sd);
       num += w * g * p.EI, den += w * g * g;
     }
-    EXPECT_NEAR(chi2(num / den, end), chi2(E, K) * (1.0 + 5.591447851220738 / 7.0), 1e-6);
+    EXPECT_NEAR(chi2(num / den, end), chi2(E, K) * (1.0 + 5.591447851220738 / 7.0),
+                tol::kLbProfileThreshold);
   }
   EXPECT_LT(f.EI_max.low, E);
   EXPECT_GT(f.EI_max.high, E);

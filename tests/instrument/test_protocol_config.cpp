@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "instrument/protocol_config.hpp"
+#include "instrument_tolerances.hpp"
 #include "io/errors.hpp"
 
 using namespace vekta;
@@ -79,7 +80,7 @@ TEST(ProtocolConfig, DefaultsOfAnEmptyFile) {
 TEST(ProtocolConfig, CytoplasmViscositySetsTheRatio) {
   const ProtocolConfig p = parse_protocol(
       "[medium]\nviscosity_mPa_s = 35.0\n[cell]\ncytoplasm_viscosity_mPa_s = 10.0\n", "t.toml");
-  EXPECT_NEAR(p.cell.viscosity_ratio, 10.0 / 35.0, 1e-15);
+  EXPECT_NEAR(p.cell.viscosity_ratio, 10.0 / 35.0, tol::kConversionQuotient);
   EXPECT_DOUBLE_EQ(*p.cell.cytoplasm_viscosity_mPa_s, 10.0);
 }
 
@@ -97,9 +98,9 @@ TEST(ProtocolConfig, ExpandCasesOrdersStressInnermost) {
   EXPECT_EQ(cases[4].index, 4);
   EXPECT_DOUBLE_EQ(cases[4].G_s_uN_per_m, 5.0);
   EXPECT_DOUBLE_EQ(cases[4].shear_stress_Pa, 3.0);
-  EXPECT_NEAR(cases[1].capillary_number, 3.0 * 2.8215 / 2.43, 1e-3);
-  EXPECT_NEAR(cases[1].shear_rate_per_s, 100.0, 1e-12);
-  EXPECT_NEAR(cases[1].time_unit_s, 0.01, 1e-15);
+  EXPECT_NEAR(cases[1].capillary_number, 3.0 * 2.8215 / 2.43, tol::kCaOfQuotedAeq);
+  EXPECT_NEAR(cases[1].shear_rate_per_s, 100.0, tol::kShearRate);
+  EXPECT_NEAR(cases[1].time_unit_s, 0.01, tol::kConversionQuotient);
   EXPECT_DOUBLE_EQ(cases[1].viscosity_ratio, 0.1);
 }
 
@@ -118,16 +119,17 @@ TEST(ProtocolConfig, ShippedDodsonGridIsTheDissertationCa) {
   const double grid[] = {1.25, 1.5, 1.75, 2.0, 2.25};
   ASSERT_EQ(cases.size(), 5u);
   for (std::size_t k = 0; k < 5; ++k)
-    EXPECT_NEAR(cases[k].capillary_number / grid[k], 1.0, 1e-6);
+    EXPECT_NEAR(cases[k].capillary_number / grid[k], 1.0, tol::kDodsonGrid);
 }
 
 TEST(ProtocolConfig, ShippedLorcaAndTranSonTayValues) {
   const ProtocolConfig lorca = load_protocol(shipped("lorca_standard.toml"));
   EXPECT_EQ(lorca.sweep.shear_stress_Pa.size(), 9u);
-  EXPECT_NEAR(expand_cases(lorca)[4].capillary_number, 3.48, 0.005);  // 3 Pa: eq. 6.3
+  // 3 Pa: eq. 6.3.
+  EXPECT_NEAR(expand_cases(lorca)[4].capillary_number, 3.48, tol::kPrinted2Decimals);
   const ProtocolConfig tst = load_protocol(shipped("tran_son_tay_1984.toml"));
-  EXPECT_NEAR(tst.cell.viscosity_ratio, 10.0 / 35.0, 1e-15);
-  EXPECT_NEAR(expand_cases(tst).front().shear_rate_per_s, 28.6, 1e-12);
+  EXPECT_NEAR(tst.cell.viscosity_ratio, 10.0 / 35.0, tol::kConversionQuotient);
+  EXPECT_NEAR(expand_cases(tst).front().shear_rate_per_s, 28.6, tol::kShearRate);
   const ProtocolConfig dobbe = load_protocol(shipped("dobbe_rheoscope.toml"));
   ASSERT_TRUE(dobbe.rheoscope.has_value());
   EXPECT_EQ(dobbe.rheoscope->cells, 200);

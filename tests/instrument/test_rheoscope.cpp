@@ -27,15 +27,15 @@ TEST(Rheoscope, LognormalNodesHaveTheRequestedMeanAndSpread) {
   const std::vector<double> few = lognormal_nodes(2.43, 0.2, 5);
   ASSERT_EQ(few.size(), 5u);
   const double s2 = std::log1p(0.04);
-  EXPECT_NEAR(few[2], 2.43 * std::exp(-0.5 * s2), 1e-12);            // the median node
-  EXPECT_NEAR(few[0] * few[4], few[2] * few[2], 1e-12);              // symmetric in log
+  EXPECT_NEAR(few[2], 2.43 * std::exp(-0.5 * s2), tol::kLognormalNodes);  // the median node
+  EXPECT_NEAR(few[0] * few[4], few[2] * few[2], tol::kLognormalNodes);    // symmetric in log
   EXPECT_TRUE(std::is_sorted(few.begin(), few.end()));
   const std::vector<double> many = lognormal_nodes(2.43, 0.2, 2001);  // quadrature of the moments
   const double mean = std::accumulate(many.begin(), many.end(), 0.0) / 2001.0;
   double var = 0;
   for (double g : many) var += (g - mean) * (g - mean) / 2001.0;
-  EXPECT_NEAR(mean / 2.43, 1.0, 1e-3);
-  EXPECT_NEAR(std::sqrt(var) / mean, 0.2, 0.005);
+  EXPECT_NEAR(mean / 2.43, 1.0, tol::kLognormalMean);
+  EXPECT_NEAR(std::sqrt(var) / mean, 0.2, tol::kLognormalCv);
   EXPECT_EQ(lognormal_nodes(2.43, 0.0, 3), std::vector<double>(3, 2.43));
   EXPECT_THROW(lognormal_nodes(-1.0, 0.2, 3), std::invalid_argument);
 }
@@ -47,10 +47,10 @@ TEST(Rheoscope, SamplingAPeriodGivesItsMeanAndSpread) {
   for (int k = 0; k < 400; ++k) s.frame_D_xy.push_back(0.3 + 0.05 * std::sin(2 * kPi * k / 400.0));
   const RheoscopeDistribution d = sample_rheoscope({s}, 4000, 0.0, 7);
   const double sd = 0.05 / std::sqrt(2.0);
-  EXPECT_NEAR(d.mean, 0.3, 4 * sd / std::sqrt(4000.0));
-  EXPECT_NEAR(d.sd / sd, 1.0, 0.05);
-  EXPECT_NEAR(d.p975, 0.3 + 0.05 * std::cos(0.025 * kPi), 0.002);
-  EXPECT_NEAR(d.p025, 0.3 - 0.05 * std::cos(0.025 * kPi), 0.002);
+  EXPECT_NEAR(d.mean, 0.3, tol::kSdBand * sd / std::sqrt(4000.0));
+  EXPECT_NEAR(d.sd / sd, 1.0, tol::kSampleSdRatio);
+  EXPECT_NEAR(d.p975, 0.3 + 0.05 * std::cos(0.025 * kPi), tol::kSamplePercentile);
+  EXPECT_NEAR(d.p025, 0.3 - 0.05 * std::cos(0.025 * kPi), tol::kSamplePercentile);
   EXPECT_EQ(std::accumulate(d.counts.begin(), d.counts.end(), 0), 4000);
   EXPECT_EQ(d.bin_edges.size(), d.counts.size() + 1);
   EXPECT_LE(d.bin_edges.front(), d.min);
@@ -65,9 +65,9 @@ TEST(Rheoscope, PopulationMixesGeometriesAndStrataInProportion) {
   const RheoscopeDistribution d = sample_rheoscope({normal_a, normal_b, swollen}, 10000, 0.3, 3);
   const auto n = [&](double v) { return std::count(d.samples.begin(), d.samples.end(), v); };
   // Binomial SDs: sqrt(10^4 p (1 - p)) = 46 (p = 0.3) and 42 (p = 0.35); 4 SD bands.
-  EXPECT_NEAR(static_cast<double>(n(0.10)), 3000.0, 4 * 46.0);
-  EXPECT_NEAR(static_cast<double>(n(0.20)), 3500.0, 4 * 48.0);
-  EXPECT_NEAR(static_cast<double>(n(0.30)), 3500.0, 4 * 48.0);
+  EXPECT_NEAR(static_cast<double>(n(0.10)), 3000.0, tol::kSdBand * 46.0);
+  EXPECT_NEAR(static_cast<double>(n(0.20)), 3500.0, tol::kSdBand * 48.0);
+  EXPECT_NEAR(static_cast<double>(n(0.30)), 3500.0, tol::kSdBand * 48.0);
   EXPECT_THROW(sample_rheoscope({normal_a}, 10, 0.3, 1), std::invalid_argument);
   EXPECT_THROW(sample_rheoscope({swollen}, 10, 0.0, 1), std::invalid_argument);
 }

@@ -5,6 +5,7 @@
 #include "geometry/build.hpp"
 #include "instrument/diffraction.hpp"
 #include "instrument/silhouette.hpp"
+#include "instrument_tolerances.hpp"
 
 using namespace vekta;
 
@@ -29,8 +30,8 @@ TEST(Silhouette, DiffractionOfSpectralEllipsoidSilhouetteMatchesProjectedEllipse
     ymax = std::max(ymax, std::abs(v[1]));
   }
   // The outline is the hull of samples: its error is the sampling chord sag, O((1/64)^2).
-  EXPECT_NEAR(xmax, A, 1e-3);
-  EXPECT_NEAR(ymax, B, 1e-3);
+  EXPECT_NEAR(xmax, A, tol::kSilhouetteOutline);
+  EXPECT_NEAR(ymax, B, tol::kSilhouetteOutline);
   const instrument::Mask m = instrument::silhouette_mask(outline, 256, 0.05);
-  EXPECT_NEAR(instrument::diffraction_ei({m}), (A - B) / (A + B), 3e-3);
+  EXPECT_NEAR(instrument::diffraction_ei({m}), (A - B) / (A + B), tol::kSilhouetteDiffractionEI);
 }

@@ -59,7 +59,7 @@ TEST(MembraneLaw, MooneyRivlinPsi1IsNeoHookeanAndDispatchIsByKind) {
   EXPECT_DOUBLE_EQ(mooney_rivlin_tensions(l1, l2, 1.0).t2, neo_hookean_tensions(l1, l2).t2);
   // Psi = 0: tau_1 = NH tau_1 * l2².
   EXPECT_NEAR(mooney_rivlin_tensions(l1, l2, 0.0).t1, neo_hookean_tensions(l1, l2).t1 * l2 * l2,
-              1e-15);
+              vekta::tol::kPointwiseRoundOff);
   EXPECT_DOUBLE_EQ(MembraneLaw(LawKind::skalak, 10.0).tensions(l1, l2).t2,
                    skalak_tensions(l1, l2, 10.0).t2);
   EXPECT_DOUBLE_EQ(MembraneLaw(LawKind::mooney_rivlin, 0.3).tensions(l1, l2).t1,
@@ -75,9 +75,11 @@ TEST(MembraneLaw, MooneyRivlinPsi1IsNeoHookeanAndDispatchIsByKind) {
 TEST(MembraneLaw, SmallIsotropicStrainMatchesLinearisedModuli) {
   const double e = 1e-7;  // second-order terms (1 + 14C) e stay below the 1e-4 bound
   const double l = 1.0 + e;
-  EXPECT_NEAR(skalak_tensions(l, l, 1.0).t1 / e, 2.0 * (1.0 + 2.0 * 1.0), 1e-4);
-  EXPECT_NEAR(skalak_tensions(l, l, 10.0).t1 / e, 2.0 * (1.0 + 2.0 * 10.0), 1e-4);
-  EXPECT_NEAR(neo_hookean_tensions(l, l).t1 / e, 6.0, 1e-4);
+  EXPECT_NEAR(skalak_tensions(l, l, 1.0).t1 / e, 2.0 * (1.0 + 2.0 * 1.0),
+              vekta::tol::kLinearisedModulus);
+  EXPECT_NEAR(skalak_tensions(l, l, 10.0).t1 / e, 2.0 * (1.0 + 2.0 * 10.0),
+              vekta::tol::kLinearisedModulus);
+  EXPECT_NEAR(neo_hookean_tensions(l, l).t1 / e, 6.0, vekta::tol::kLinearisedModulus);
   EXPECT_DOUBLE_EQ(skalak_tensions(1.0, 1.0, 3.0).t1, 0.0);
   EXPECT_DOUBLE_EQ(neo_hookean_tensions(1.0, 1.0).t2, 0.0);
 }
@@ -86,10 +88,10 @@ TEST(MembraneLaw, SmallIsotropicStrainMatchesLinearisedModuli) {
 TEST(PrincipalStretches, ExplicitStretchAndDegenerateCase) {
   const Eigen::Vector3d ex = Eigen::Vector3d::UnitX(), ey = Eigen::Vector3d::UnitY();
   const PrincipalStretches s = principal_stretches(2.0 * ex, 3.0 * ey, ex, ey);
-  EXPECT_NEAR(s.l1, 3.0, 1e-15);
-  EXPECT_NEAR(s.l2, 2.0, 1e-15);
-  EXPECT_NEAR(std::abs(s.b1.dot(ey)), 1.0, 1e-15);
-  EXPECT_NEAR(std::abs(s.b2.dot(ex)), 1.0, 1e-15);
+  EXPECT_NEAR(s.l1, 3.0, vekta::tol::kPointwiseRoundOff);
+  EXPECT_NEAR(s.l2, 2.0, vekta::tol::kPointwiseRoundOff);
+  EXPECT_NEAR(std::abs(s.b1.dot(ey)), 1.0, vekta::tol::kPointwiseRoundOff);
+  EXPECT_NEAR(std::abs(s.b2.dot(ex)), 1.0, vekta::tol::kPointwiseRoundOff);
   // Sheared tangents: A = t_a T^a, V² eigenvalues against a direct 3x3 eigen-solve.
   const Eigen::Vector3d t1(1.2, 0.3, 0.1), t2(-0.2, 0.9, 0.4);
   const Eigen::Vector3d T1(1.0, 0.1, 0.0), T2(0.2, 1.1, 0.0);
@@ -98,11 +100,11 @@ TEST(PrincipalStretches, ExplicitStretchAndDegenerateCase) {
                                  .inverse();
   const Eigen::Vector3d Tc1 = Gm(0, 0) * T1 + Gm(0, 1) * T2, Tc2 = Gm(1, 0) * T1 + Gm(1, 1) * T2;
   const Eigen::Matrix3d A = strain_tensor(t1, t2, Tc1, Tc2);
-  EXPECT_NEAR((A * T1 - t1).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((A * T1 - t1).norm(), 0.0, vekta::tol::kPointwiseRoundOff);
   const Eigen::Matrix3d V2 = A * A.transpose();
   const PrincipalStretches q = principal_stretches(t1, t2, Tc1, Tc2);
-  EXPECT_NEAR((V2 * q.b1 - q.l1 * q.l1 * q.b1).norm(), 0.0, 1e-14);
-  EXPECT_NEAR((V2 * q.b2 - q.l2 * q.l2 * q.b2).norm(), 0.0, 1e-14);
+  EXPECT_NEAR((V2 * q.b1 - q.l1 * q.l1 * q.b1).norm(), 0.0, vekta::tol::kStretchEigenpair);
+  EXPECT_NEAR((V2 * q.b2 - q.l2 * q.l2 * q.b2).norm(), 0.0, vekta::tol::kStretchEigenpair);
   // l1 = l2: tau is isotropic, T (I - n n), and finite.
   const PrincipalStretches d = principal_stretches(1.5 * ex, 1.5 * ey, ex, ey);
   const Eigen::Matrix3d tau = tension_tensor(d, skalak_tensions(d.l1, d.l2, 1.0));
@@ -110,5 +112,5 @@ TEST(PrincipalStretches, ExplicitStretchAndDegenerateCase) {
   Eigen::Matrix3d expect = T * Eigen::Matrix3d::Identity();
   expect(2, 2) = 0.0;
   EXPECT_TRUE(tau.allFinite());
-  EXPECT_NEAR((tau - expect).norm(), 0.0, 1e-13);
+  EXPECT_NEAR((tau - expect).norm(), 0.0, vekta::tol::kIsotropicTension);
 }

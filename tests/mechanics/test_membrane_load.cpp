@@ -186,5 +186,5 @@ TEST(MembraneLoad, WeakFormLoadIsContinuousAndItsStiffnessSymmetric) {
   const double vkw = (nodal_work(mesh, ref, x + eps * w, v) - nodal_work(mesh, ref, x - eps * w, v)) / (2 * eps);
   const double wkv = (nodal_work(mesh, ref, x + eps * v, w) - nodal_work(mesh, ref, x - eps * v, w)) / (2 * eps);
   std::printf("<v, dF[w]> = %.12f, <w, dF[v]> = %.12f\n", vkw, wkv);
-  EXPECT_NEAR(vkw, wkv, 1e-7 * std::abs(vkw));
+  EXPECT_NEAR(vkw, wkv, vekta::tol::kStiffnessSymmetry * std::abs(vkw));
 }

@@ -92,8 +92,8 @@ double corner_normal_mismatch(const SurfaceMesh& mesh, const Eigen::Matrix3Xd& x
 // Gauss-Jacobi points with weight (1-x²)²: zeros of P_n^{(2,2)} ∝ C_n^{(5/2)}.
 TEST(HermiteLine, JacobiPointsAreZerosOfP22) {
   const Eigen::VectorXd x2 = gauss_jacobi_nodes(2, 2.0);
-  EXPECT_NEAR(x2(1), 1.0 / std::sqrt(7.0), 1e-15);
-  EXPECT_NEAR(x2(0), -1.0 / std::sqrt(7.0), 1e-15);
+  EXPECT_NEAR(x2(1), 1.0 / std::sqrt(7.0), vekta::tol::kJacobiTwoPoint);
+  EXPECT_NEAR(x2(0), -1.0 / std::sqrt(7.0), vekta::tol::kJacobiTwoPoint);
   double worst = 0.0;
   for (int n = 1; n <= 21; ++n) {
     const Eigen::VectorXd x = gauss_jacobi_nodes(n, 2.0);

@@ -13,5 +13,10 @@ inline constexpr double kColorChannel = 2.0 / 255.0;
 /// Samples of a shared element edge seen from its two elements: round-off of the barycentric
 /// interpolant at xi = +-1 on averaged nodes.
 inline constexpr double kEdgeMismatch = 1e-12;
+/// viridis at t = 0 and 1 against the first and last entries of its table (render/colormap.cpp):
+/// interpolation weights 0 and 1, round-off (measured 0).
+inline constexpr double kViridisTableEnd = 1e-12;
+/// viridis at t = 2, clamped to 1, against t = 1: the same computation (measured 0).
+inline constexpr double kViridisClamp = 1e-15;
 
 }  // namespace vekta::tol::render

@@ -111,9 +111,9 @@ TEST(ColorMap, FieldExtremaMapToTheColourBarEnds) {
 }
 
 TEST(ColorMap, ViridisEndsAreTheTableEnds) {
-  EXPECT_NEAR(vr::viridis(0.0).r, 0.267004, 1e-12);
-  EXPECT_NEAR(vr::viridis(1.0).g, 0.906157, 1e-12);
-  EXPECT_NEAR(vr::viridis(2.0).b, vr::viridis(1.0).b, 1e-15);  // clamped
+  EXPECT_NEAR(vr::viridis(0.0).r, 0.267004, vekta::tol::render::kViridisTableEnd);
+  EXPECT_NEAR(vr::viridis(1.0).g, 0.906157, vekta::tol::render::kViridisTableEnd);
+  EXPECT_NEAR(vr::viridis(2.0).b, vr::viridis(1.0).b, vekta::tol::render::kViridisClamp);
 }
 
 TEST(Offscreen, ContextThatCannotStartThrowsRenderError) {

@@ -30,7 +30,8 @@ TEST(LagrangeBasis, InterpolatesPolynomialsOfDegreeBelowNExactly) {
     Eigen::VectorXd f(n);
     for (int i = 0; i < n; ++i) f(i) = poly(basis.nodes()(i), n - 1);
     const Eigen::VectorXd fy = L * f;
-    for (Eigen::Index k = 0; k < y.size(); ++k) EXPECT_NEAR(fy(k), poly(y(k), n - 1), 1e-13);
+    for (Eigen::Index k = 0; k < y.size(); ++k)
+      EXPECT_NEAR(fy(k), poly(y(k), n - 1), tol::kPolyInterpolation);
   }
 }
 
