@@ -12,6 +12,9 @@ inline constexpr double kPolyDerivative = 1e-11;
 /// Lagrange interpolation of a polynomial of degree < N at 37 points, N <= 25: round-off of
 /// N-term sums (measured 1.8e-15).
 inline constexpr double kPolyInterpolation = 1e-13;
+/// GLL differentiation of the analytic exp(sin 2x) at N = 16: its truncation error after the
+/// exponential decay from N = 6 (measured 7.7e-5).
+inline constexpr double kAnalyticDerivativeN16 = 2e-4;
 /// Evans-Fung area and volume at N_E = 10, N_B = 12 against independent 1-D quadrature
 /// (docs/validation.md §A): the issue's target.
 inline constexpr double kErythrocyteRelative = 1e-6;
@@ -23,10 +26,15 @@ inline constexpr double kEllipsoidAngleDeg = 1e-8;
 /// Area of the unit sphere on the cube-sphere with one element split in three, N_B = 12:
 /// converged quadrature of a smooth map (measured 1.4e-14).
 inline constexpr double kSplitSphereArea = 1e-8;
-/// Normals (n · x = 1), area and volume of the unit sphere at N_B = 14 on N_E = 6, 10, 14:
-/// first derivatives and converged quadrature of a smooth map (measured 6.9e-15, 8.9e-15,
-/// 2.7e-15).
+/// Normals (n · x = 1), area, volume and second moment of the unit sphere at N_B = 14 on
+/// N_E = 6, 10, 14: first derivatives and converged quadrature of a smooth map (measured
+/// 6.9e-15, 8.9e-15, 2.7e-15, 3.6e-16).
 inline constexpr double kSphereGeometryNB14 = 1e-9;
+/// Its centroid: the nodes are symmetric about the origin, round-off (measured 2.3e-16).
+inline constexpr double kSphereCentroid = 1e-12;
+/// Mean and Gaussian curvature of the sphere of radius 2 at N_E = 10, N_B = 16: the truncation
+/// error of the second derivatives (measured 4.4e-7 both).
+inline constexpr double kSphereCurvatureNB16 = 1e-6;
 /// Interpolating N_B = 6 to 10 and back: the degree-5 interpolant is moved exactly, so only the
 /// round-off of two interpolation matrices (entries O(1), sums of 10 terms) remains (9e-16).
 inline constexpr double kRefineRoundTrip = 1e-14;
@@ -81,6 +89,13 @@ inline constexpr double kLinearisedModulus = 1e-4;
 /// <v, dF[w]> against <w, dF[v]> (relative), both by central differences at eps = 1e-5: O(eps²)
 /// truncation and round-off / eps of the nodal work (measured 3.8e-10).
 inline constexpr double kStiffnessSymmetry = 1e-7;
+/// Energy and nodal force of the hinge penalty measured from the reference, after a rigid
+/// rotation of it: round-off of the rotated normals (measured 6.9e-29 and 4.4e-14).
+inline constexpr double kRotatedHingeEnergy = 1e-26;
+inline constexpr double kRotatedHingeForce = 1e-12;
+/// The hinge force against central differences of the energy (h = 1e-6), relative to the
+/// largest force: O(h²) and round-off / h (measured <= 3.8e-10).
+inline constexpr double kHingeGradient = 1e-6;
 
 }  // namespace vekta::tol
 
@@ -179,6 +194,12 @@ inline constexpr double kSymmetryShape = 1e-13;
 /// The reduced (symmetric) solve against the full one with the same near field, both at a
 /// GMRES tolerance of 1e-14: the same discrete equations summed in another order.
 inline constexpr double kSymmetrySolve = 1e-12;
+/// True relative residual of GMRES on the 12x12 test matrix (I plus a small perturbation):
+/// a full cycle to 1e-12 (measured 2.0e-16), one iteration with the exact LU preconditioner
+/// (round-off of the LU solve, measured 1.3e-16), restarts of 3 to 1e-10 (measured 8.5e-11).
+inline constexpr double kGmresFullCycle = 1e-11;
+inline constexpr double kGmresExactPreconditioner = 1e-13;
+inline constexpr double kGmresRestarted = 1e-9;
 }  // namespace vekta::tol
 
 // ---- singular quadrature (stokes/duffy_rule.hpp; issue 12) ----
@@ -273,6 +294,26 @@ inline constexpr double kSameWindowMean = 1e-9;
 // ---- dynamics (tests/dynamics) ----
 namespace vekta::tol {
 
+/// L and volume of an unloaded sphere at rest after 20 steps: no load, no velocity (measured 0).
+inline constexpr double kUnloadedSphere = 1e-14;
+/// L, S and volume of the prestressed sphere at rest over t = 0.02: the BIE error at N_B = 8
+/// gives |u| ~ 2e-6, ~4e-8 of displacement (measured 3.1e-11 in L and S, 9.1e-11 in volume).
+inline constexpr double kPrestressedSphere = 1e-7;
+/// Its centroid: the uniform load has no net force (measured 3.5e-17).
+inline constexpr double kPrestressedCentroid = 1e-10;
+/// L, S, area and volume errors of the rest erythrocyte over t = 0.1 with the hinge penalty off
+/// or measured from rest: no load (measured 0).
+inline constexpr double kRestErythrocyte = 1e-12;
+/// Its L under the penalty measured from a flat edge, over t = 0.1 at (10,4): the relaxation of
+/// the interpolant's edge kinks (docs/validation.md §E: 1.4e-4 over t = 1 at (10,6); measured
+/// 2.5e-4).
+inline constexpr double kFlatHingeRelaxation = 1e-3;
+/// Its volume error with the volume correction: the time-integration error only (measured
+/// 9.7e-13).
+inline constexpr double kCorrectedVolume = 1e-9;
+/// RKC (8 stages) on a stiff decay at 0.9 of its stability interval, error over unit time:
+/// bounded and accurate (measured 2.7e-4; with 3 stages it exceeds 1).
+inline constexpr double kRkcStiff = 1e-3;
 /// D and L of a run resumed from its checkpoint against the uninterrupted run: the checkpoint
 /// holds the state in full precision, so the same steps follow (measured 0).
 inline constexpr double kCheckpointResume = 1e-13;

@@ -57,8 +57,8 @@ TEST(QuiescentCapsule, UnloadedSphereStaysPutToRoundOff) {
   const dynamics::RunOutcome r = run_discarding(scene_text("quiescent", 1.0, 1.0, 0.02, 1e-3, 6, 6), "quiescent0");
   ASSERT_EQ(r.status, dynamics::RunStatus::complete) << r.failure;
   EXPECT_EQ(r.steps, 20);
-  EXPECT_LT(std::abs(r.final.L - r.initial.L), 1e-14);
-  EXPECT_LT(std::abs(r.final.volume_error), 1e-14);
+  EXPECT_LT(std::abs(r.final.L - r.initial.L), tol::kUnloadedSphere);
+  EXPECT_LT(std::abs(r.final.volume_error), tol::kUnloadedSphere);
 }
 
 // A prestressed sphere at rest carries a uniform isotropic tension, i.e. a uniform normal
@@ -69,10 +69,10 @@ TEST(QuiescentCapsule, PrestressedSphereStaysPut) {
   text.replace(text.find("[mesh]"), 6, "[prestress]\nmode = \"fixed\"\nalpha = 0.05\n[mesh]");
   const dynamics::RunOutcome r = run_discarding(text, "quiescent");
   ASSERT_EQ(r.status, dynamics::RunStatus::complete) << r.failure;
-  EXPECT_LT(std::abs(r.final.L - r.initial.L), 1e-7);
-  EXPECT_LT(std::abs(r.final.S - r.initial.S), 1e-7);
-  EXPECT_LT(std::abs(r.final.volume_error), 1e-7);
-  EXPECT_LT(r.final.centroid.norm(), 1e-10);
+  EXPECT_LT(std::abs(r.final.L - r.initial.L), tol::kPrestressedSphere);
+  EXPECT_LT(std::abs(r.final.S - r.initial.S), tol::kPrestressedSphere);
+  EXPECT_LT(std::abs(r.final.volume_error), tol::kPrestressedSphere);
+  EXPECT_LT(r.final.centroid.norm(), tol::kPrestressedCentroid);
 }
 
 // docs/method.md §5: a spherical capsule starts deforming at dD/dt(0) = 5/(2(2λ+3)) in simple
@@ -214,13 +214,13 @@ TEST(QuiescentErythrocyte, StaysPutWithTheHingePenaltyMeasuredFromRest) {
   const dynamics::RunOutcome flat = run_discarding(base, "rest_rbc");
   for (const dynamics::RunOutcome* r : {&off, &on}) {
     ASSERT_EQ(r->status, dynamics::RunStatus::complete) << r->failure;
-    EXPECT_LT(std::abs(r->final.L - r->initial.L), 1e-12);
-    EXPECT_LT(std::abs(r->final.S - r->initial.S), 1e-12);
-    EXPECT_LT(std::abs(r->final.area_error), 1e-12);
-    EXPECT_LT(std::abs(r->final.volume_error), 1e-12);
+    EXPECT_LT(std::abs(r->final.L - r->initial.L), tol::kRestErythrocyte);
+    EXPECT_LT(std::abs(r->final.S - r->initial.S), tol::kRestErythrocyte);
+    EXPECT_LT(std::abs(r->final.area_error), tol::kRestErythrocyte);
+    EXPECT_LT(std::abs(r->final.volume_error), tol::kRestErythrocyte);
   }
   ASSERT_EQ(flat.status, dynamics::RunStatus::complete) << flat.failure;
   EXPECT_GT(std::abs(flat.final.L - flat.initial.L), 1e-7);  // the flat penalty does act at rest
-  EXPECT_LT(std::abs(flat.final.L - flat.initial.L), 1e-3);
-  EXPECT_LT(std::abs(flat.final.volume_error), 1e-9);  // volume correction
+  EXPECT_LT(std::abs(flat.final.L - flat.initial.L), tol::kFlatHingeRelaxation);
+  EXPECT_LT(std::abs(flat.final.volume_error), tol::kCorrectedVolume);  // volume correction
 }

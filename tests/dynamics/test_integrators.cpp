@@ -136,7 +136,7 @@ TEST(RungeKuttaChebyshev, SecondOrderAndStableAlongTheNegativeAxis) {
   // while the same step with 3 stages, far outside its interval, blows up.
   const int s = 8;
   const double dt = 0.05, k = 0.9 * rkc_stable_interval(s) / dt;
-  EXPECT_LT(rkc_error(dt, k, s), 1e-3);
+  EXPECT_LT(rkc_error(dt, k, s), vekta::tol::kRkcStiff);
   EXPECT_GT(rkc_error(dt, k, 3), 1.0);
   EXPECT_GE(rkc_stages(dt * k), s - 1);  // the stage rule asks for about that many
 }

@@ -5,6 +5,7 @@
 #include "convergence.hpp"
 #include "geometry/build.hpp"
 #include "geometry/surface_geometry.hpp"
+#include "tolerances.hpp"
 
 using namespace vekta::geometry;
 
@@ -72,6 +73,6 @@ TEST(Curvature, SphereHasUnitMeanAndGaussianCurvature) {
   const SurfaceMesh mesh(Topology::with_elements(10), 16);
   const SurfaceGeometry g = compute_geometry(mesh, mesh.unit_sphere_nodes() * 2.0);
   // Sign convention: outward normal, H = +1/R. At N_B = 16 the error is ~1e-7 (Fig. 3.6 rate).
-  EXPECT_LT((g.H.array() - 0.5).abs().maxCoeff(), 1e-6);
-  EXPECT_LT((g.K.array() - 0.25).abs().maxCoeff(), 1e-6);
+  EXPECT_LT((g.H.array() - 0.5).abs().maxCoeff(), vekta::tol::kSphereCurvatureNB16);
+  EXPECT_LT((g.K.array() - 0.25).abs().maxCoeff(), vekta::tol::kSphereCurvatureNB16);
 }

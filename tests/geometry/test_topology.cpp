@@ -61,8 +61,9 @@ TEST_P(TopologyByElements, NormalsPointOutwardAndSphereAreaIsExact) {
   const VolumeMoments m = volume_moments(x, g);
   EXPECT_NEAR(m.area, 4.0 * M_PI, vekta::tol::kSphereGeometryNB14);
   EXPECT_NEAR(m.volume, 4.0 * M_PI / 3.0, vekta::tol::kSphereGeometryNB14);
-  EXPECT_LT(m.centroid.norm(), 1e-12);
-  EXPECT_LT((m.second_moment - Eigen::Matrix3d::Identity() / 5.0).norm(), 1e-9);
+  EXPECT_LT(m.centroid.norm(), vekta::tol::kSphereCentroid);
+  EXPECT_LT((m.second_moment - Eigen::Matrix3d::Identity() / 5.0).norm(),
+            vekta::tol::kSphereGeometryNB14);
 }
 
 TEST_P(TopologyByElements, AveragingCoincidentNodesRemovesSeededMismatch) {

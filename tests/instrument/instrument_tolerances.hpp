@@ -41,8 +41,8 @@ inline constexpr double kModelExact = 1e-15;
 /// ModelCurve::inverse: TOMS 748 in log Ca to kLogTolerance = 1e-13 (instrument/least_squares.hpp),
 /// at Ca = 1.9 (measured 2.2e-16).
 inline constexpr double kModelInverse = 1e-12;
-/// The model's monotone cubic against the smooth D(Ca) it samples (30 points over 3 decades):
-/// measured 1.4e-4 at worst (16 points: 5.5e-4), 6.8e-6 at 3 Pa.
+/// The model's monotone cubic against the smooth D(Ca) it samples over 3 decades: measured
+/// 5.5e-4 at worst with 16 points, 1.4e-4 with 30 (6.8e-6 at 3 Pa).
 inline constexpr double kModelInterpolation = 1e-3;
 /// G_s of noise-free data, relative: Brent's method (40 bits) in log G_s locates a quadratic
 /// minimum to ~sqrt(eps) = 1.5e-8 (measured 2.2e-16; the objective is 0 at the true G_s).

@@ -73,7 +73,7 @@ TEST(ModelCurve, InterpolatesMonotonicallyInLogCa) {
     EXPECT_GE(d, previous);
     previous = d;
   }
-  EXPECT_LT(worst, 1e-3);  // 16 points over 3 decades: measured 5.5e-4 (30 points: 1.4e-4)
+  EXPECT_LT(worst, tol::kModelInterpolation);
   EXPECT_THROW(m(0.09), std::domain_error);
 }
 

@@ -13,6 +13,7 @@
 #include "geometry/build.hpp"
 #include "geometry/surface_geometry.hpp"
 #include "mechanics/membrane.hpp"
+#include "tolerances.hpp"
 
 using namespace vekta::mechanics;
 using namespace vekta::geometry;
@@ -72,7 +73,7 @@ TEST(HingePenalty, LoadTermIsTheEnergyGradient) {
     const double worst = gradient_error(mesh, ref, x, k, {mesh.node(0, 0, 3), mesh.node(0, 2, 0), mesh.node(1, 0, 0),
                                                           mesh.node(3, 7, 4), mesh.node(0, 3, 3)});
     EXPECT_GT(scale, 1e-3);          // the kink is felt
-    EXPECT_LT(worst / scale, 1e-6);  // central differences, h = 1e-6: O(h²) + round-off/h
+    EXPECT_LT(worst / scale, vekta::tol::kHingeGradient);
   }
 }
 
@@ -112,13 +113,15 @@ TEST(HingePenalty, MeasuredFromTheReferenceLeavesItAndItsRotationsUnloaded) {
       (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()) * Eigen::AngleAxisd(-1.1, Eigen::Vector3d::UnitZ()))
           .toRotationMatrix();
   const Eigen::Matrix3Xd turned = R * x_ref;
-  EXPECT_LT(hinge_energy(mesh, ref, turned, rest), 1e-26);  // round-off of the rotated normals
-  EXPECT_LT(hinge_nodal_force(mesh, ref, turned, rest).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT(hinge_energy(mesh, ref, turned, rest), vekta::tol::kRotatedHingeEnergy);
+  EXPECT_LT(hinge_nodal_force(mesh, ref, turned, rest).cwiseAbs().maxCoeff(),
+            vekta::tol::kRotatedHingeForce);
   // A further kink costs energy from there, and the force is its gradient where the reference's
   // own signed folds are far from 0.
   const Eigen::Matrix3Xd x = kinked(mesh, x_ref, 0.05);
   EXPECT_GT(hinge_energy(mesh, ref, x, rest), 1e-5);
   const double worst =
       gradient_error(mesh, ref, x, rest, {mesh.node(0, 0, 3), mesh.node(0, 7, 7), mesh.node(1, 0, 0), mesh.node(0, 3, 3)});
-  EXPECT_LT(worst / hinge_nodal_force(mesh, ref, x, rest).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT(worst / hinge_nodal_force(mesh, ref, x, rest).cwiseAbs().maxCoeff(),
+            vekta::tol::kHingeGradient);
 }

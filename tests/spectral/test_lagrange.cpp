@@ -70,5 +70,5 @@ TEST(LagrangeBasis, DerivativeOfAnalyticFunctionConvergesExponentially) {
   }
   const double rate = -std::log10(errs.back() / errs.front()) / (ns.back() - ns.front());
   EXPECT_GT(rate, 0.35) << "errors " << errs.front() << " -> " << errs.back();
-  EXPECT_LT(errs.back(), 2e-4);
+  EXPECT_LT(errs.back(), tol::kAnalyticDerivativeN16);
 }

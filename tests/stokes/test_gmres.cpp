@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 
 #include "stokes/gmres.hpp"
+#include "tolerances.hpp"
 
 using namespace vekta;
 
@@ -40,7 +41,7 @@ TEST(Gmres, FullCycleIsExactWithinTheDimensionAndCountsOneApplicationPerIteratio
   // One cycle from a zero start: no residual application before it and none after.
   EXPECT_EQ(r.applications, r.iterations);
   EXPECT_EQ(applications, r.iterations);
-  EXPECT_LT((A * x - b).norm() / b.norm(), 1e-11);
+  EXPECT_LT((A * x - b).norm() / b.norm(), tol::kGmresFullCycle);
 }
 
 TEST(Gmres, ExactRightPreconditionerConvergesInOneIteration) {
@@ -55,7 +56,7 @@ TEST(Gmres, ExactRightPreconditionerConvergesInOneIteration) {
   const stokes::GmresReport r = stokes::gmres(op, &m, b, x, 1e-12, 40, 100, ws);
   EXPECT_TRUE(r.converged);
   EXPECT_EQ(r.iterations, 1);
-  EXPECT_LT((A * x - b).norm() / b.norm(), 1e-13);
+  EXPECT_LT((A * x - b).norm() / b.norm(), tol::kGmresExactPreconditioner);
 }
 
 TEST(Gmres, RestartedCyclesReportTheirResiduals) {
@@ -70,5 +71,5 @@ TEST(Gmres, RestartedCyclesReportTheirResiduals) {
   EXPECT_GT(r.iterations, 3);
   const int cycles = (r.iterations + 2) / 3;
   EXPECT_EQ(r.applications, r.iterations + cycles - 1);  // a residual before every cycle but the first
-  EXPECT_LT((A * x - b).norm() / b.norm(), 1e-9);
+  EXPECT_LT((A * x - b).norm() / b.norm(), tol::kGmresRestarted);
 }
