@@ -30,7 +30,8 @@ TEST(LagrangeBasis, InterpolatesPolynomialsOfDegreeBelowNExactly) {
     Eigen::VectorXd f(n);
     for (int i = 0; i < n; ++i) f(i) = poly(basis.nodes()(i), n - 1);
     const Eigen::VectorXd fy = L * f;
-    for (Eigen::Index k = 0; k < y.size(); ++k) EXPECT_NEAR(fy(k), poly(y(k), n - 1), 1e-13);
+    for (Eigen::Index k = 0; k < y.size(); ++k)
+      EXPECT_NEAR(fy(k), poly(y(k), n - 1), tol::kPolyInterpolation);
   }
 }
 
@@ -69,5 +70,5 @@ TEST(LagrangeBasis, DerivativeOfAnalyticFunctionConvergesExponentially) {
   }
   const double rate = -std::log10(errs.back() / errs.front()) / (ns.back() - ns.front());
   EXPECT_GT(rate, 0.35) << "errors " << errs.front() << " -> " << errs.back();
-  EXPECT_LT(errs.back(), 2e-4);
+  EXPECT_LT(errs.back(), tol::kAnalyticDerivativeN16);
 }
