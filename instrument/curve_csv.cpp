@@ -55,8 +55,7 @@ Columns parse_header(const std::vector<std::string>& names, const std::string& f
                        "unknown or repeated column (expected shear_stress_Pa,EI[,EI_sd])");
     }
   }
-  if (c.stress < 0)
-    throw InputError(file, where(line, ""), "", "missing column shear_stress_Pa");
+  if (c.stress < 0) throw InputError(file, where(line, ""), "", "missing column shear_stress_Pa");
   if (c.ei < 0) throw InputError(file, where(line, ""), "", "missing column EI");
   return c;
 }
@@ -91,8 +90,7 @@ CurvePoint parse_row(const std::vector<std::string>& f, const Columns& c, const 
     throw InputError(file, where(line, "EI"), f[c.ei], "an elongation index lies in (-1, 1)");
   if (c.sd >= 0) {
     p.EI_sd = parse_number(f[c.sd], file, line, c.sd_name);
-    if (*p.EI_sd <= 0.0)
-      throw InputError(file, where(line, c.sd_name), f[c.sd], "must be > 0");
+    if (*p.EI_sd <= 0.0) throw InputError(file, where(line, c.sd_name), f[c.sd], "must be > 0");
   }
   return p;
 }

@@ -15,10 +15,10 @@ struct CurvePoint {
 };
 
 struct MeasuredCurve {
-  std::string source_path;                // the file (or label) it came from
-  std::vector<std::string> comment_lines; // the `#` header lines, verbatim (without '#')
-  std::string sd_column;                  // "EI_sd", "EI_err" or "" (no SD column)
-  std::vector<CurvePoint> points;         // in file order
+  std::string source_path;                 // the file (or label) it came from
+  std::vector<std::string> comment_lines;  // the `#` header lines, verbatim (without '#')
+  std::string sd_column;                   // "EI_sd", "EI_err" or "" (no SD column)
+  std::vector<CurvePoint> points;          // in file order
   bool has_sd() const { return !sd_column.empty(); }
 };
 

@@ -44,7 +44,8 @@ std::vector<CurveRow> read_curve_table(const io::H5File& h5, const std::string& 
     if (std::none_of(std::begin(kCurveFields), std::end(kCurveFields),
                      [&](const CurveField& f) { return name == f.name; }))
       throw std::invalid_argument("read_curve_table: no curve field " + name);
-    if (!h5.exists("/curve/" + name)) throw InputError(path, "/curve/" + name, "", "missing from the curve table");
+    if (!h5.exists("/curve/" + name))
+      throw InputError(path, "/curve/" + name, "", "missing from the curve table");
   }
   std::vector<CurveRow> rows;
   std::string first;  // the first column read, which sets the number of rows
@@ -69,9 +70,15 @@ nlohmann::json curve_row_json(const CurveRow& row) {
   for (const CurveField& f : kCurveFields) {
     const double v = row.*f.member;
     switch (f.kind) {
-      case CurveFieldKind::number: j[f.name] = v; break;
-      case CurveFieldKind::flag: j[f.name] = v != 0.0; break;
-      case CurveFieldKind::count: j[f.name] = static_cast<long long>(v); break;
+      case CurveFieldKind::number:
+        j[f.name] = v;
+        break;
+      case CurveFieldKind::flag:
+        j[f.name] = v != 0.0;
+        break;
+      case CurveFieldKind::count:
+        j[f.name] = static_cast<long long>(v);
+        break;
     }
   }
   return j;

@@ -30,6 +30,7 @@ DiffractionEllipse fit_diffraction_ellipse(const optics::DiffractionPattern& pat
                                            const DiffractionOptions& options = {});
 
 /// EI the ektacytometer reads from the incoherent sum of the masks' patterns.
-double diffraction_ei(const std::vector<optics::Mask>& masks, const DiffractionOptions& options = {});
+double diffraction_ei(const std::vector<optics::Mask>& masks,
+                      const DiffractionOptions& options = {});
 
 }  // namespace vekta::instrument

@@ -7,9 +7,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/errors.hpp"
 #include "instrument/least_squares.hpp"
 #include "instrument/units_conversion.hpp"
-#include "core/errors.hpp"
 
 namespace vekta::instrument {
 namespace {
@@ -58,7 +58,9 @@ std::string number_text(double v) {
 
 ModelCurve::ModelCurve(std::vector<double> capillary_number, std::vector<double> D_xy,
                        std::string source)
-    : ca_(std::move(capillary_number)), d_(std::move(D_xy)), source_(std::move(source)),
+    : ca_(std::move(capillary_number)),
+      d_(std::move(D_xy)),
+      source_(std::move(source)),
       spline_(make_spline(ca_, d_)) {
   increasing_ = std::adjacent_find(d_.begin(), d_.end(), std::greater_equal<>()) == d_.end();
 }
@@ -106,33 +108,37 @@ class LeastSquares {
 };
 
 /// [log G_lo, log G_hi]: every stress maps inside [Ca_min, Ca_max]; InputError if empty.
-std::pair<double, double> admissible_log_range(const MeasuredCurve& curve,
-                                               const ModelCurve& model, double length_um) {
-  const auto [lo, hi] = std::minmax_element(
-      curve.points.begin(), curve.points.end(),
-      [](const CurvePoint& a, const CurvePoint& b) { return a.shear_stress_Pa < b.shear_stress_Pa; });
-  const double g_lo = std::log(shear_modulus_uN_per_m(hi->shear_stress_Pa, model.Ca_max(), length_um));
-  const double g_hi = std::log(shear_modulus_uN_per_m(lo->shear_stress_Pa, model.Ca_min(), length_um));
+std::pair<double, double> admissible_log_range(const MeasuredCurve& curve, const ModelCurve& model,
+                                               double length_um) {
+  const auto [lo, hi] = std::minmax_element(curve.points.begin(), curve.points.end(),
+                                            [](const CurvePoint& a, const CurvePoint& b) {
+                                              return a.shear_stress_Pa < b.shear_stress_Pa;
+                                            });
+  const double g_lo =
+      std::log(shear_modulus_uN_per_m(hi->shear_stress_Pa, model.Ca_max(), length_um));
+  const double g_hi =
+      std::log(shear_modulus_uN_per_m(lo->shear_stress_Pa, model.Ca_min(), length_um));
   if (g_lo <= g_hi) return {g_lo, g_hi};
   // No G_s fits: with the lowest stress at Ca_min, name the first point beyond Ca_max.
   for (const CurvePoint& p : curve.points) {
     const double ca = capillary_number(p.shear_stress_Pa, std::exp(g_hi), length_um);
     if (ca > model.Ca_max())
-      throw InputError(curve.source_path, "line " + std::to_string(p.line) + ", column shear_stress_Pa",
-                       number_text(p.shear_stress_Pa),
-                       "outside the model's range: the stresses span a factor " +
-                           number_text(hi->shear_stress_Pa / lo->shear_stress_Pa) +
-                           ", the model " + model.source() + " covers Ca " +
-                           number_text(model.Ca_min()) + " to " + number_text(model.Ca_max()) +
-                           " (a factor " + number_text(model.Ca_max() / model.Ca_min()) +
-                           "); with the lowest stress at Ca_min this point is at Ca = " +
-                           number_text(ca) + " (extend the sweep or drop the point)");
+      throw InputError(
+          curve.source_path, "line " + std::to_string(p.line) + ", column shear_stress_Pa",
+          number_text(p.shear_stress_Pa),
+          "outside the model's range: the stresses span a factor " +
+              number_text(hi->shear_stress_Pa / lo->shear_stress_Pa) + ", the model " +
+              model.source() + " covers Ca " + number_text(model.Ca_min()) + " to " +
+              number_text(model.Ca_max()) + " (a factor " +
+              number_text(model.Ca_max() / model.Ca_min()) +
+              "); with the lowest stress at Ca_min this point is at Ca = " + number_text(ca) +
+              " (extend the sweep or drop the point)");
   }
   throw std::logic_error("admissible_log_range: no point outside");  // unreachable
 }
 
-std::vector<PointResidual> residuals_at(const MeasuredCurve& curve, const LeastSquares& f,
-                                        double g, double length_um, double sigma_hat) {
+std::vector<PointResidual> residuals_at(const MeasuredCurve& curve, const LeastSquares& f, double g,
+                                        double length_um, double sigma_hat) {
   std::vector<PointResidual> out;
   for (const CurvePoint& p : curve.points) {
     PointResidual r;
@@ -212,7 +218,8 @@ double inverted_G_s(const ModelCurve& model, double D, double stress_Pa, double 
 std::vector<PointInversion> invert_per_point(const MeasuredCurve& curve, const ModelCurve& model,
                                              double length_um, double confidence) {
   if (!model.increasing())
-    throw InputError(model.source(), "D_xy", "", "per-point inversion needs an increasing D_xy(Ca)");
+    throw InputError(model.source(), "D_xy", "",
+                     "per-point inversion needs an increasing D_xy(Ca)");
   const double z = quantile(boost::math::normal(), 0.5 * (1.0 + confidence));
   std::vector<PointInversion> out;
   for (const CurvePoint& p : curve.points) {
@@ -222,10 +229,10 @@ std::vector<PointInversion> invert_per_point(const MeasuredCurve& curve, const M
       q.capillary_number = *ca;
       q.G_s_uN_per_m = shear_modulus_uN_per_m(p.shear_stress_Pa, *ca, length_um);
       if (p.EI_sd) {  // larger EI -> larger Ca -> smaller G_s
-        q.low_uN_per_m = inverted_G_s(model, p.EI + z * *p.EI_sd, p.shear_stress_Pa, length_um,
-                                      q.low_clipped);
-        q.high_uN_per_m = inverted_G_s(model, p.EI - z * *p.EI_sd, p.shear_stress_Pa, length_um,
-                                       q.high_clipped);
+        q.low_uN_per_m =
+            inverted_G_s(model, p.EI + z * *p.EI_sd, p.shear_stress_Pa, length_um, q.low_clipped);
+        q.high_uN_per_m =
+            inverted_G_s(model, p.EI - z * *p.EI_sd, p.shear_stress_Pa, length_um, q.high_clipped);
       }
     }
     out.push_back(q);

@@ -58,10 +58,10 @@ struct FitResult {
   double confidence = 0.95;
   /// G_s for which every measured stress maps inside [Ca_min, Ca_max].
   double range_low_uN_per_m = 0.0, range_high_uN_per_m = 0.0;
-  bool weighted = false;        // the CSV's SDs were used (weights 1/sd²)
-  double objective = 0.0;       // χ² = Σ r²/sd² (weighted) or S = Σ r² (unweighted)
-  int degrees_of_freedom = 0;   // n - 1
-  double sigma_hat = 0.0;       // sqrt(Σ r²/(n-1)): the residual SD (both cases)
+  bool weighted = false;       // the CSV's SDs were used (weights 1/sd²)
+  double objective = 0.0;      // χ² = Σ r²/sd² (weighted) or S = Σ r² (unweighted)
+  int degrees_of_freedom = 0;  // n - 1
+  double sigma_hat = 0.0;      // sqrt(Σ r²/(n-1)): the residual SD (both cases)
   /// χ²/(n-1) of a weighted fit (NaN unweighted). Far above 1, the model does not describe the
   /// data within their SDs, and the Δχ² interval is then too narrow to mean much.
   double reduced_chi2 = 0.0;

@@ -4,8 +4,8 @@
 #include <boost/math/distributions/students_t.hpp>
 #include <cmath>
 
-#include "instrument/least_squares.hpp"
 #include "core/errors.hpp"
+#include "instrument/least_squares.hpp"
 
 namespace vekta::instrument {
 namespace {
@@ -50,7 +50,8 @@ double residual_sd(const std::vector<Point>& pts, double EI_max, double SS_half_
 
 /// {ρ: (b - ρ a)² <= t² Var(b - ρ a)}, the interval of ρ = b/a [Fieller1954]; unbounded unless a
 /// is significantly non-zero (a² > t² Var a).
-std::pair<double, double> fieller(double a, double b, double v_aa, double v_ab, double v_bb, double t) {
+std::pair<double, double> fieller(double a, double b, double v_aa, double v_ab, double v_bb,
+                                  double t) {
   const double A = a * a - t * t * v_aa, B = a * b - t * t * v_ab, C = b * b - t * t * v_bb;
   if (!(A > 0.0)) return {-kInf, kInf};
   const double root = std::sqrt(std::max(B * B - A * C, 0.0));
@@ -75,7 +76,7 @@ LineweaverBurkFit linear_form(const std::vector<Point>& pts, double confidence) 
   f.SS_half_over_EI_max_Pa.value = b;
   f.r_squared = sxy * sxy / (sxx * syy);
   f.residual_sd = residual_sd(pts, f.EI_max.value, f.SS_half_Pa.value);
-  if (pts.size() < 3) return f;  // an exact line: no interval
+  if (pts.size() < 3) return f;                                // an exact line: no interval
   const double s2 = std::max(syy - b * sxy, 0.0) / (n - 2.0);  // residual variance of 1/EI
   const double v_bb = s2 / sxx, v_aa = s2 * (1.0 / n + mx * mx / sxx), v_ab = -mx * s2 / sxx;
   const double t = quantile(boost::math::students_t(n - 2.0), 0.5 * (1.0 + confidence));
@@ -94,9 +95,9 @@ LineweaverBurkFit linear_form(const std::vector<Point>& pts, double confidence) 
 class LbObjective {
  public:
   explicit LbObjective(std::vector<Point> pts) : pts_(std::move(pts)) {
-    const auto [lo, hi] = std::minmax_element(pts_.begin(), pts_.end(), [](const Point& p, const Point& q) {
-      return p.stress_Pa < q.stress_Pa;
-    });
+    const auto [lo, hi] = std::minmax_element(
+        pts_.begin(), pts_.end(),
+        [](const Point& p, const Point& q) { return p.stress_Pa < q.stress_Pa; });
     u_lo_ = std::log(lo->stress_Pa / kSearchFactor);
     u_hi_ = std::log(hi->stress_Pa * kSearchFactor);
   }
@@ -143,7 +144,8 @@ class LbObjective {
 /// threshold at the range's end is unbounded (-inf or +inf).
 template <class F>
 Estimate profile_interval(F profile, double x_hat, double lo, double hi, double threshold) {
-  if (!(profile(x_hat) < threshold)) return {std::exp(x_hat), std::exp(x_hat), std::exp(x_hat)};  // S_min = 0
+  if (!(profile(x_hat) < threshold))
+    return {std::exp(x_hat), std::exp(x_hat), std::exp(x_hat)};  // S_min = 0
   bool at_lo = false, at_hi = false;
   const double a = interval_end(profile, threshold, x_hat, lo, at_lo);
   const double b = interval_end(profile, threshold, x_hat, hi, at_hi);

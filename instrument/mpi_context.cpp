@@ -16,7 +16,9 @@ bool g_active = false;  // a Session is open (MPI initialised, not finalised)
 
 /// Between two tests of a pending request: short against a case (seconds to hours), long
 /// enough that a waiting rank costs nothing measurable.
-void nap() { std::this_thread::sleep_for(std::chrono::milliseconds(10)); }
+void nap() {
+  std::this_thread::sleep_for(std::chrono::milliseconds(10));
+}
 
 /// Waits for `request` by testing it between naps (MPI_Wait would spin a core).
 void wait(MPI_Request& request) {
@@ -34,7 +36,9 @@ enum Kind : std::uint64_t { ask = 0, finished_item = 1, rank_done = 2 };
 
 }  // namespace
 
-bool launched() { return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr; }
+bool launched() {
+  return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr;
+}
 
 Session::Session() : uncaught_(std::uncaught_exceptions()) {
   if (g_active) throw std::logic_error("MPI session opened twice");
@@ -75,7 +79,8 @@ std::vector<std::string> Session::all_gather(const std::string& bytes) const {
     total += sizes[k];
   }
   std::string all(static_cast<size_t>(total), '\0');
-  MPI_Iallgatherv(bytes.data(), n, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR, MPI_COMM_WORLD, &r);
+  MPI_Iallgatherv(bytes.data(), n, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR,
+                  MPI_COMM_WORLD, &r);
   wait(r);
   std::vector<std::string> out;
   for (size_t k = 0; k < sizes.size(); ++k)
@@ -129,7 +134,8 @@ void Dealer::serve(const std::function<bool()>& done, const std::function<void()
         MPI_Iprobe(MPI_ANY_SOURCE, kToRoot, MPI_COMM_WORLD, &flag, &st);
         if (!flag) break;
         std::uint64_t m[2];
-        MPI_Recv(m, 2, MPI_UINT64_T, st.MPI_SOURCE, kToRoot, MPI_COMM_WORLD, MPI_STATUS_IGNORE);  // arrived
+        MPI_Recv(m, 2, MPI_UINT64_T, st.MPI_SOURCE, kToRoot, MPI_COMM_WORLD,
+                 MPI_STATUS_IGNORE);  // arrived
         busy = true;
         if (m[0] == ask) {
           std::uint64_t k;

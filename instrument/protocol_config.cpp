@@ -5,8 +5,8 @@
 #include <optional>
 #include <sstream>
 
-#include "instrument/rheoscope.hpp"
 #include "core/errors.hpp"
+#include "instrument/rheoscope.hpp"
 #include "io/toml_reader.hpp"
 #include "stokes/options.hpp"
 
@@ -111,7 +111,8 @@ RheoscopeConfig read_rheoscope(io::TableReader r, const ProtocolCellConfig& cell
   if (c.G_s_cv > 0.0 && cell.G_s_uN_per_m.size() != 1) {
     std::ostringstream cv;
     cv << c.G_s_cv;
-    r.fail("G_s_cv", cv.str(), "a G_s population needs exactly one (mean) value in [cell] G_s_uN_per_m");
+    r.fail("G_s_cv", cv.str(),
+           "a G_s population needs exactly one (mean) value in [cell] G_s_uN_per_m");
   }
   const auto has = [&](CellGeometry g) {
     return std::find(cell.geometries.begin(), cell.geometries.end(), g) != cell.geometries.end();
@@ -198,8 +199,9 @@ std::vector<Case> expand_cases(const ProtocolConfig& protocol) {
   for (const CellGeometry geometry : protocol.cell.geometries) {
     for (const double gs : simulated_G_s(protocol)) {
       for (const double sigma : protocol.sweep.shear_stress_Pa) {
-        PhysicalCase phys{sigma, protocol.medium.viscosity_mPa_s, protocol.cell.viscosity_ratio,
-                          gs, geometry, protocol.model.length_unit};
+        PhysicalCase phys{
+            sigma,    protocol.medium.viscosity_mPa_s, protocol.cell.viscosity_ratio, gs,
+            geometry, protocol.model.length_unit};
         const DimensionlessCase d = to_dimensionless(phys);
         cases.push_back(Case{static_cast<int>(cases.size()), sigma, gs, geometry,
                              d.capillary_number, d.viscosity_ratio, d.shear_rate_per_s,

@@ -1,6 +1,7 @@
 #pragma once
-// The typed instrument protocol (docs/usage.md, "Protocol files"; docs/method.md §9): physical inputs, read from
-// TOML and validated in one place; expand_cases() turns it into the dimensionless cases.
+// The typed instrument protocol (docs/usage.md, "Protocol files"; docs/method.md §9): physical
+// inputs, read from TOML and validated in one place; expand_cases() turns it into the dimensionless
+// cases.
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,7 +14,9 @@ namespace vekta::instrument {
 enum class InstrumentKind { ektacytometer, rheoscope };
 inline constexpr auto kInstrumentNames = names::table<InstrumentKind>(
     {{InstrumentKind::ektacytometer, "ektacytometer"}, {InstrumentKind::rheoscope, "rheoscope"}});
-inline std::string to_string(InstrumentKind k) { return std::string(names::name_of(kInstrumentNames, k)); }
+inline std::string to_string(InstrumentKind k) {
+  return std::string(names::name_of(kInstrumentNames, k));
+}
 
 struct MediumConfig {
   double viscosity_mPa_s = 30.0;  // PVP medium at 37 °C, about 30 mPa·s (an assumption)

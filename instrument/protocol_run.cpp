@@ -3,21 +3,23 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <chrono>
-#include <cstdio>
-#include <filesystem>
 #include <atomic>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <thread>
 #include <sstream>
+#include <thread>
 
 #include "config/scene_config.hpp"
+#include "core/errors.hpp"
+#include "dynamics/run_file.hpp"
 #include "dynamics/simulation.hpp"
 #include "geometry/refine.hpp"
 #include "geometry/surface_mesh.hpp"
@@ -26,8 +28,6 @@
 #include "instrument/mpi_context.hpp"
 #include "instrument/rheoscope.hpp"
 #include "instrument/silhouette.hpp"
-#include "dynamics/run_file.hpp"
-#include "core/errors.hpp"
 #include "io/h5file.hpp"
 
 namespace vekta::instrument {
@@ -86,7 +86,9 @@ std::optional<std::string> recorded(const std::string& text, const char* comment
 }
 
 /// Where the case of scene text `text` started, as recorded in it ("rest" if it is not).
-std::string recorded_start(const std::string& text) { return recorded(text, kStartComment).value_or("rest"); }
+std::string recorded_start(const std::string& text) {
+  return recorded(text, kStartComment).value_or("rest");
+}
 
 /// How much N_B grows per refinement.
 constexpr int kRefineStep = 2;
@@ -129,9 +131,10 @@ std::pair<Resolution, std::string> case_mesh(const ProtocolConfig& p, const std:
                                              const CaseResult* previous) {
   if (auto m = refined_mesh(file)) return *m;
   Resolution r = resolution_for(p.accuracy.D_xy_abs_tol, p.output.images);
-  if (!fs::exists(file) && previous && has_result(previous->status) && previous->resolution.points > r.points &&
-      previous->final_x.cols() > 0)
-    return {previous->resolution, mesh_text(previous->resolution) + ": continues the ramp from case " +
+  if (!fs::exists(file) && previous && has_result(previous->status) &&
+      previous->resolution.points > r.points && previous->final_x.cols() > 0)
+    return {previous->resolution, mesh_text(previous->resolution) +
+                                      ": continues the ramp from case " +
                                       std::to_string(previous->c.index) + ", which ran on it (" +
                                       previous->mesh_reason + ")"};
   return {r, rule_reason(p, r)};
@@ -181,21 +184,27 @@ std::string case_file(const std::string& output, int index) {
 /// A case file that finished ("complete") and holds its steady-state analysis. A file of the
 /// same name from another protocol (another Ca, viscosity ratio, geometry or mesh) is an input
 /// error: reusing it would put a wrong case into the curve.
-bool finished(const std::string& path, const config::SceneConfig& expected, analysis::SteadyState* st) {
+bool finished(const std::string& path, const config::SceneConfig& expected,
+              analysis::SteadyState* st) {
   if (!fs::exists(path)) return false;
   const io::H5File h5(path, io::H5File::Mode::read_only);
   if (h5.exists("/scene/text")) {
-    const config::SceneConfig was = config::parse_scene(h5.read_string("/scene/text"), path + ":/scene/text");
-    const bool same = was.cell.shape == expected.cell.shape && was.flow.capillary_number == expected.flow.capillary_number &&
+    const config::SceneConfig was =
+        config::parse_scene(h5.read_string("/scene/text"), path + ":/scene/text");
+    const bool same = was.cell.shape == expected.cell.shape &&
+                      was.flow.capillary_number == expected.flow.capillary_number &&
                       was.flow.viscosity_ratio == expected.flow.viscosity_ratio &&
-                      was.mesh.elements == expected.mesh.elements && was.mesh.points == expected.mesh.points;
+                      was.mesh.elements == expected.mesh.elements &&
+                      was.mesh.points == expected.mesh.points;
     if (!same)
-      throw InputError(path, "/scene/text", "Ca " + std::to_string(was.flow.capillary_number) + ", mesh (" +
-                                                std::to_string(was.mesh.elements) + "," + std::to_string(was.mesh.points) + ")",
-                       "this case file belongs to another protocol (expected Ca " +
-                           std::to_string(expected.flow.capillary_number) + ", mesh (" +
-                           std::to_string(expected.mesh.elements) + "," + std::to_string(expected.mesh.points) +
-                           ")): remove it or choose another output");
+      throw InputError(
+          path, "/scene/text",
+          "Ca " + std::to_string(was.flow.capillary_number) + ", mesh (" +
+              std::to_string(was.mesh.elements) + "," + std::to_string(was.mesh.points) + ")",
+          "this case file belongs to another protocol (expected Ca " +
+              std::to_string(expected.flow.capillary_number) + ", mesh (" +
+              std::to_string(expected.mesh.elements) + "," + std::to_string(expected.mesh.points) +
+              ")): remove it or choose another output");
   }
   if (!h5.exists("/steady/D_xy_mean") || h5.attribute("/", "status") != "complete") return false;
   *st = dynamics::read_steady(h5);
@@ -209,7 +218,8 @@ bool finished(const std::string& path, const config::SceneConfig& expected, anal
 
 /// The silhouettes of the frames that sample the last whole period (frames are equally spaced
 /// in time), or of the last frame when the run found no period: 256² pixels of 0.1 µm.
-std::vector<optics::Mask> period_masks(const std::string& run_file, const analysis::SteadyState& st) {
+std::vector<optics::Mask> period_masks(const std::string& run_file,
+                                       const analysis::SteadyState& st) {
   const io::H5File h5(run_file, io::H5File::Mode::read_only);
   const auto ne = static_cast<int>(h5.read_doubles("/mesh/n_elements")[0]);
   const auto nb = static_cast<int>(h5.read_doubles("/mesh/n_b")[0]);
@@ -225,7 +235,8 @@ std::vector<optics::Mask> period_masks(const std::string& run_file, const analys
   };
   std::vector<optics::Mask> masks;
   for (size_t f = 0; f < t.size(); ++f)
-    if (st.period > 0 && t[f] >= st.t_start && t[f] < st.t_start + st.period) masks.push_back(mask_of(f));
+    if (st.period > 0 && t[f] >= st.t_start && t[f] < st.t_start + st.period)
+      masks.push_back(mask_of(f));
   if (masks.empty() && !t.empty()) masks.push_back(mask_of(t.size() - 1));
   return masks;
 }
@@ -258,12 +269,13 @@ std::vector<Seed> read_seeds(const std::vector<std::string>& paths) {
     const io::H5File h5(path, io::H5File::Mode::read_only);
     if (!h5.exists("/steady/converged") || h5.attribute("/", "status") != "complete") continue;
     if (!dynamics::read_steady(h5).converged) continue;
-    const config::SceneConfig sc = config::parse_scene(h5.read_string("/scene/text"), path + ":/scene/text");
+    const config::SceneConfig sc =
+        config::parse_scene(h5.read_string("/scene/text"), path + ":/scene/text");
     const dynamics::RunState last = dynamics::read_checkpoint(h5);
     char label[64];
     std::snprintf(label, sizeof label, " (Ca %.4g)", sc.flow.capillary_number);
-    seeds.push_back({sc.cell.shape, sc.flow.viscosity_ratio, sc.flow.capillary_number, sc.mesh.elements, sc.mesh.points,
-                     last.x, last.prestress.alpha, path + label});
+    seeds.push_back({sc.cell.shape, sc.flow.viscosity_ratio, sc.flow.capillary_number,
+                     sc.mesh.elements, sc.mesh.points, last.x, last.prestress.alpha, path + label});
   }
   return seeds;
 }
@@ -273,7 +285,8 @@ std::vector<std::string> seed_files(const std::vector<std::string>& curves) {
   std::vector<std::string> files;
   for (const std::string& curve : curves) {
     const fs::path dir(curve + ".cases");
-    if (!fs::is_directory(dir)) throw InputError(curve, "--seed", curve, "no case directory " + dir.string());
+    if (!fs::is_directory(dir))
+      throw InputError(curve, "--seed", curve, "no case directory " + dir.string());
     std::vector<std::string> found;
     for (const fs::directory_entry& e : fs::directory_iterator(dir))
       if (e.path().extension() == ".h5" && e.path().filename().string().rfind("case_", 0) == 0)
@@ -311,9 +324,10 @@ struct RefinedStart {
 /// One run of case `c` on mesh `res` (reused, resumed, or new from `refined`, the ramp, a seed
 /// or rest), recorded in its case file with where it started and why it has its mesh.
 /// `wall_earlier`: the wall time of the case's failed attempts, counted towards its own.
-CaseResult run_attempt(const Case& c, const ProtocolConfig& p, const ProtocolRunOptions& opt, Resolution res,
-                       const std::string& mesh_reason, const RefinedStart* refined, double wall_earlier,
-                       const CaseResult* previous, const std::vector<Seed>& seeds, std::function<int()> threads) {
+CaseResult run_attempt(const Case& c, const ProtocolConfig& p, const ProtocolRunOptions& opt,
+                       Resolution res, const std::string& mesh_reason, const RefinedStart* refined,
+                       double wall_earlier, const CaseResult* previous,
+                       const std::vector<Seed>& seeds, std::function<int()> threads) {
   CaseResult r;
   r.c = c;
   r.resolution = res;
@@ -328,7 +342,8 @@ CaseResult run_attempt(const Case& c, const ProtocolConfig& p, const ProtocolRun
     const dynamics::RunState last = dynamics::read_checkpoint(h5);
     r.final_x = last.x;
     r.final_alpha = last.prestress.alpha;
-    if (h5.has_attribute("/", "wall_seconds")) r.wall_seconds = std::stod(h5.attribute("/", "wall_seconds"));
+    if (h5.has_attribute("/", "wall_seconds"))
+      r.wall_seconds = std::stod(h5.attribute("/", "wall_seconds"));
     if (h5.has_attribute("/", "start")) r.start = h5.attribute("/", "start");
     return r;
   }
@@ -343,11 +358,15 @@ CaseResult run_attempt(const Case& c, const ProtocolConfig& p, const ProtocolRun
   std::string case_text = text;
   if (ro.resume) {
     const io::H5File h5(r.run_file, io::H5File::Mode::read_only);
-    if (h5.has_attribute("/", "wall_seconds")) wall_before += std::stod(h5.attribute("/", "wall_seconds"));
-    r.start = h5.has_attribute("/", "start") ? h5.attribute("/", "start") : recorded_start(h5.read_string("/scene/text"));
+    if (h5.has_attribute("/", "wall_seconds"))
+      wall_before += std::stod(h5.attribute("/", "wall_seconds"));
+    r.start = h5.has_attribute("/", "start") ? h5.attribute("/", "start")
+                                             : recorded_start(h5.read_string("/scene/text"));
   } else {
     const Eigen::Index nodes =
-        geometry::SurfaceMesh(geometry::Topology::with_elements(scene.mesh.elements), scene.mesh.points).n_nodes();
+        geometry::SurfaceMesh(geometry::Topology::with_elements(scene.mesh.elements),
+                              scene.mesh.points)
+            .n_nodes();
     if (refined) {
       ro.initial_x = &refined->x;
       ro.initial_alpha = refined->alpha;
@@ -371,8 +390,8 @@ CaseResult run_attempt(const Case& c, const ProtocolConfig& p, const ProtocolRun
   dynamics::Simulation sim(config::parse_scene(case_text, r.run_file + ":/scene/text"));
   const dynamics::RunOutcome out = sim.run(ro);
   r.status = out.status == dynamics::RunStatus::complete ? CaseStatus::complete
-              : out.status == dynamics::RunStatus::failed ? CaseStatus::failed
-                                                          : CaseStatus::interrupted;
+             : out.status == dynamics::RunStatus::failed ? CaseStatus::failed
+                                                         : CaseStatus::interrupted;
   r.failure = out.failure;
   r.steady = out.steady;
   if (out.status == dynamics::RunStatus::complete) {
@@ -380,7 +399,8 @@ CaseResult run_attempt(const Case& c, const ProtocolConfig& p, const ProtocolRun
     r.final_x = out.final_x;
     r.final_alpha = out.final_alpha;
   }
-  r.wall_seconds = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.wall_seconds =
+      wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   io::H5File h5(r.run_file, io::H5File::Mode::read_write);
   char wall[32];
   std::snprintf(wall, sizeof wall, "%.17g", r.wall_seconds);  // read back exactly by std::stod
@@ -394,8 +414,9 @@ CaseResult run_attempt(const Case& c, const ProtocolConfig& p, const ProtocolRun
 /// N_B is allowed, again on N_B + 2 from its frame kRefineBacktrack before the failure. Each
 /// failed attempt's file is kept beside the case's (failed_attempt_file), and its wall time
 /// counts towards the case's.
-CaseResult run_case(const Case& c, const ProtocolConfig& p, const ProtocolRunOptions& opt, const CaseResult* previous,
-                    const std::vector<Seed>& seeds, std::function<int()> threads) {
+CaseResult run_case(const Case& c, const ProtocolConfig& p, const ProtocolRunOptions& opt,
+                    const CaseResult* previous, const std::vector<Seed>& seeds,
+                    std::function<int()> threads) {
   const std::string file = case_file(opt.output_path, c.index);
   auto [res, reason] = case_mesh(p, file, previous);
   CaseResult r = run_attempt(c, p, opt, res, reason, nullptr, 0.0, previous, seeds, threads);
@@ -411,30 +432,36 @@ CaseResult run_case(const Case& c, const ProtocolConfig& p, const ProtocolRunOpt
     std::optional<RefinedStart> start;
     char restart[64] = "restarted from its start";
     if (f.frame > 0) {
-      const geometry::SurfaceMesh fine(geometry::Topology::with_elements(finer.elements), finer.points);
+      const geometry::SurfaceMesh fine(geometry::Topology::with_elements(finer.elements),
+                                       finer.points);
       char at[64];
       std::snprintf(at, sizeof at, "refined from %s at t = %.4g", mesh_text(res).c_str(), f.t);
-      start = RefinedStart{geometry::interpolate_to_mesh(coarse, f.x, fine), f.alpha,
-                           std::string(at) + " (that attempt, " + fs::path(kept).filename().string() +
-                               ", started from " + r.start + ")"};
+      start =
+          RefinedStart{geometry::interpolate_to_mesh(coarse, f.x, fine), f.alpha,
+                       std::string(at) + " (that attempt, " + fs::path(kept).filename().string() +
+                           ", started from " + r.start + ")"};
       std::snprintf(restart, sizeof restart, "restarted from its shape at t = %.4g", f.t);
     }
     char at[160];
-    std::snprintf(at, sizeof at, "%s: %s failed at t = %.4g, %s: ", mesh_text(finer).c_str(), mesh_text(res).c_str(),
-                  f.t_failed, restart);
+    std::snprintf(at, sizeof at, "%s: %s failed at t = %.4g, %s: ", mesh_text(finer).c_str(),
+                  mesh_text(res).c_str(), f.t_failed, restart);
     reason = std::string(at) + r.failure;
     if (!opt.quiet)
-      std::fprintf(stderr, "\nvekta protocol: case %d (Ca %.3g) failed on %s at t = %.4g (%s); refined to %s, %s "
-                   "(the failed attempt is kept as %s)\n",
-                   c.index, c.capillary_number, mesh_text(res).c_str(), f.t_failed, r.failure.c_str(),
-                   mesh_text(finer).c_str(), restart, kept.c_str());
+      std::fprintf(
+          stderr,
+          "\nvekta protocol: case %d (Ca %.3g) failed on %s at t = %.4g (%s); refined to %s, %s "
+          "(the failed attempt is kept as %s)\n",
+          c.index, c.capillary_number, mesh_text(res).c_str(), f.t_failed, r.failure.c_str(),
+          mesh_text(finer).c_str(), restart, kept.c_str());
     res = finer;
-    r = run_attempt(c, p, opt, res, reason, start ? &*start : nullptr, r.wall_seconds, previous, seeds, threads);
+    r = run_attempt(c, p, opt, res, reason, start ? &*start : nullptr, r.wall_seconds, previous,
+                    seeds, threads);
   }
   return r;
 }
 
-void write_curve(const std::string& path, const ProtocolConfig& p, const std::vector<CaseResult>& rs) {
+void write_curve(const std::string& path, const ProtocolConfig& p,
+                 const std::vector<CaseResult>& rs) {
   io::H5File h5(path, io::H5File::Mode::create);
   h5.write_string("/protocol/text", p.text);
   std::vector<CurveRow> rows;
@@ -495,11 +522,14 @@ CaseResult result_from_json(const nlohmann::json& j, const Case& c) {
   CaseResult r;
   r.c = c;
   r.resolution = {j.at("elements").get<int>(), j.at("points").get<int>()};
-  r.status = names::value_of(kCaseStatusNames, j.at("status").get<std::string>(), "rank message", "status");
+  r.status = names::value_of(kCaseStatusNames, j.at("status").get<std::string>(), "rank message",
+                             "status");
   r.failure = j.at("failure").get<std::string>();
   const nlohmann::json& st = j.at("steady");
-  for (const analysis::SteadyField& f : analysis::kSteadyFields) r.steady.*f.member = st.at(f.name).get<double>();
-  r.steady.regime = names::value_of(analysis::kRegimeNames, st.at("regime").get<std::string>(), j.at("run_file").get<std::string>(), "regime");
+  for (const analysis::SteadyField& f : analysis::kSteadyFields)
+    r.steady.*f.member = st.at(f.name).get<double>();
+  r.steady.regime = names::value_of(analysis::kRegimeNames, st.at("regime").get<std::string>(),
+                                    j.at("run_file").get<std::string>(), "regime");
   r.steady.periods = st.at("periods").get<int>();
   r.steady.converged = st.at("converged").get<bool>();
   r.EI_diffraction = j.at("EI_diffraction").get<double>();
@@ -513,7 +543,8 @@ CaseResult result_from_json(const nlohmann::json& j, const Case& c) {
 
 /// Every rank's results on every rank: each rank holds those of the chains it ran (a case is
 /// run by exactly one rank) and receives the others'.
-void gather_results(const mpi::Session& mpi, std::vector<CaseResult>& results, const std::vector<Case>& cases) {
+void gather_results(const mpi::Session& mpi, std::vector<CaseResult>& results,
+                    const std::vector<Case>& cases) {
   nlohmann::json mine = nlohmann::json::array();
   for (const CaseResult& r : results)
     if (r.status != CaseStatus::pending) mine.push_back(result_json(r));
@@ -561,11 +592,16 @@ Resolution resolution_for(double tol, bool images) {
   // measured error is at most about 2/3 of the tolerance; (10,8) and finer by the spectral decay
   // of those differences (about 10x per two points of N_B).
   Resolution r{10, 12};
-  if (tol >= 0.04) r = {10, 4};
-  else if (tol >= 0.005) r = {10, 5};
-  else if (tol >= 0.002) r = {10, 6};
-  else if (tol >= 0.0005) r = {10, 8};
-  else if (tol >= 0.0002) r = {10, 10};
+  if (tol >= 0.04)
+    r = {10, 4};
+  else if (tol >= 0.005)
+    r = {10, 5};
+  else if (tol >= 0.002)
+    r = {10, 6};
+  else if (tol >= 0.0005)
+    r = {10, 8};
+  else if (tol >= 0.0002)
+    r = {10, 10};
   // Pictures show the element edges as notches where the normals jump: the largest kink over the
   // steady period is 43-67 deg on (10,5), 23-33 on (10,6), 14-24 on (10,8) (the same study), so
   // a case with images runs on (10,8) at least.
@@ -584,7 +620,8 @@ std::vector<std::vector<size_t>> chain_layout(const std::vector<Case>& cases, in
     const size_t n = idx.size(), k = std::min<size_t>(static_cast<size_t>(chains), n);
     for (size_t c = 0, first = 0; c < k; ++c) {
       const size_t last = first + n / k + (c < n % k ? 1 : 0);
-      order.emplace_back(idx.begin() + static_cast<std::ptrdiff_t>(first), idx.begin() + static_cast<std::ptrdiff_t>(last));
+      order.emplace_back(idx.begin() + static_cast<std::ptrdiff_t>(first),
+                         idx.begin() + static_cast<std::ptrdiff_t>(last));
       first = last;
     }
   }
@@ -622,10 +659,13 @@ std::vector<CaseResult> run_protocol(const ProtocolConfig& p, const ProtocolRunO
   if (mpi) {
     // A case file of another protocol is found before any case runs (an error on one rank ends
     // every rank); no rank opens a case file for writing before every rank has read the seeds.
-    for (size_t k = static_cast<size_t>(mpi->rank()); k < cases.size(); k += static_cast<size_t>(mpi->size())) {
+    for (size_t k = static_cast<size_t>(mpi->rank()); k < cases.size();
+         k += static_cast<size_t>(mpi->size())) {
       const Resolution r = case_mesh(p, own[k], nullptr).first;
       analysis::SteadyState unused;
-      finished(own[k], config::parse_scene(case_scene(cases[k], p, r, opt.t_max, opt.case_numerics), own[k] + ":/scene/text"),
+      finished(own[k],
+               config::parse_scene(case_scene(cases[k], p, r, opt.t_max, opt.case_numerics),
+                                   own[k] + ":/scene/text"),
                &unused);
     }
     mpi->barrier();
@@ -639,7 +679,8 @@ std::vector<CaseResult> run_protocol(const ProtocolConfig& p, const ProtocolRunO
   // Under mpirun a rank runs at most its share of the chains at once: rank 0 answers its own
   // requests first, and with a worker per thread it would take every chain before the others ask.
   const size_t ranks = mpi ? static_cast<size_t>(mpi->size()) : 1;
-  const int workers = std::max(1, std::min(threads, static_cast<int>((order.size() + ranks - 1) / ranks)));
+  const int workers =
+      std::max(1, std::min(threads, static_cast<int>((order.size() + ranks - 1) / ranks)));
   std::atomic<int> running{workers};
   const auto share = [&] { return std::max(1, threads / std::max(1, running.load())); };
   if (!opt.quiet && root) {
@@ -649,16 +690,21 @@ std::vector<CaseResult> run_protocol(const ProtocolConfig& p, const ProtocolRunO
       std::snprintf(where, sizeof where, "%d ranks of %d threads", mpi->size(), threads);
     else
       std::snprintf(where, sizeof where, "%d threads", threads);
-    std::fprintf(stderr, "vekta protocol %s: %zu cases in %zu chains on %s, mesh (%d,%d); each case runs "
+    std::fprintf(stderr,
+                 "vekta protocol %s: %zu cases in %zu chains on %s, mesh (%d,%d); each case runs "
                  "until its shape repeats to %g over a period (at most t = %g)\n",
                  p.name.c_str(), cases.size(), order.size(), where, r.elements, r.points,
                  0.5 * p.accuracy.D_xy_abs_tol, opt.t_max);
     if (chains != p.sweep.chains)
-      std::fprintf(stderr, "vekta protocol %s: more ranks than chains: each ramp is cut into up to %d chains, as "
-                   "[sweep] chains = %d would cut it\n", p.name.c_str(), chains, chains);
+      std::fprintf(
+          stderr,
+          "vekta protocol %s: more ranks than chains: each ramp is cut into up to %d chains, as "
+          "[sweep] chains = %d would cut it\n",
+          p.name.c_str(), chains, chains);
   }
   ProtocolRunOptions case_opt = opt;
-  case_opt.case_progress = !opt.quiet && workers == 1 && !mpi;  // one case at a time: its own progress line
+  case_opt.case_progress =
+      !opt.quiet && workers == 1 && !mpi;  // one case at a time: its own progress line
   std::string rank_prefix;
   if (mpi) rank_prefix = "rank " + std::to_string(mpi->rank()) + ":";
   const auto start = std::chrono::steady_clock::now();
@@ -693,7 +739,8 @@ std::vector<CaseResult> run_protocol(const ProtocolConfig& p, const ProtocolRunO
             ++run_cases;
           }
           if (opt.quiet) continue;
-          const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          const double elapsed =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           // ETA: the mean wall time of the cases run so far, for the cases left, over the chains
           // running at once (a ramp's later cases start from a steady state and are usually
           // shorter than its first, so this errs long). A rank does not know the others' cases.
@@ -706,11 +753,14 @@ std::vector<CaseResult> run_protocol(const ProtocolConfig& p, const ProtocolRunO
           char reading[48] = "not converged";
           if (results[k].steady.converged)
             std::snprintf(reading, sizeof reading, "D_xy %.4f", results[k].steady.D_xy_mean);
-          std::fprintf(stderr, "%s%s case %zu/%zu (%zu done%s): %.3g Pa, G_s %.3g uN/m, Ca %.3g: %s, %s (%.0f s, from %s); "
+          std::fprintf(stderr,
+                       "%s%s case %zu/%zu (%zu done%s): %.3g Pa, G_s %.3g uN/m, Ca %.3g: %s, %s "
+                       "(%.0f s, from %s); "
                        "elapsed %.1f min%s\n",
                        case_opt.case_progress ? "\n" : "", mpi ? rank_prefix.c_str() : " ", k + 1,
-                       cases.size(), done, mpi ? " here" : "", cases[k].shear_stress_Pa, cases[k].G_s_uN_per_m,
-                       cases[k].capillary_number, to_string(results[k].status).c_str(), reading, results[k].wall_seconds,
+                       cases.size(), done, mpi ? " here" : "", cases[k].shear_stress_Pa,
+                       cases[k].G_s_uN_per_m, cases[k].capillary_number,
+                       to_string(results[k].status).c_str(), reading, results[k].wall_seconds,
                        results[k].start.c_str(), elapsed / 60.0, eta);
         }
       }
@@ -724,21 +774,24 @@ std::vector<CaseResult> run_protocol(const ProtocolConfig& p, const ProtocolRunO
   for (int w = dealer ? 0 : 1; w < workers; ++w) pool.emplace_back(worker, w);
   if (dealer) {
     bool told = false;
-    dealer->serve([&] { return running.load() == 0; },
-                  [&] {
-                    if (told || !root || !stopped()) return;
-                    told = true;  // mpirun ends every rank when one dies or on Ctrl-C: say what is left
-                    std::vector<bool> finished_case(cases.size(), false);
-                    for (size_t k : dealer->reported()) finished_case[k] = true;
-                    std::string left;  // numbered as in the progress lines (case_000.h5 is case 1)
-                    for (size_t k = 0; k < cases.size(); ++k)
-                      if (!finished_case[k]) left += (left.empty() ? "" : ", ") + std::to_string(k + 1);
-                    std::fprintf(stderr, "vekta protocol %s: stopped by a signal; unfinished cases: %s of %zu (%s); "
-                                 "running ones checkpoint if they have the time, and the same command (any number "
-                                 "of ranks) resumes them\n",
-                                 p.name.c_str(), left.empty() ? "none" : left.c_str(), cases.size(),
-                                 (opt.output_path + ".cases").c_str());
-                  });
+    dealer->serve(
+        [&] { return running.load() == 0; },
+        [&] {
+          if (told || !root || !stopped()) return;
+          told = true;  // mpirun ends every rank when one dies or on Ctrl-C: say what is left
+          std::vector<bool> finished_case(cases.size(), false);
+          for (size_t k : dealer->reported()) finished_case[k] = true;
+          std::string left;  // numbered as in the progress lines (case_000.h5 is case 1)
+          for (size_t k = 0; k < cases.size(); ++k)
+            if (!finished_case[k]) left += (left.empty() ? "" : ", ") + std::to_string(k + 1);
+          std::fprintf(
+              stderr,
+              "vekta protocol %s: stopped by a signal; unfinished cases: %s of %zu (%s); "
+              "running ones checkpoint if they have the time, and the same command (any number "
+              "of ranks) resumes them\n",
+              p.name.c_str(), left.empty() ? "none" : left.c_str(), cases.size(),
+              (opt.output_path + ".cases").c_str());
+        });
   } else {
     worker(0);
   }
@@ -747,7 +800,8 @@ std::vector<CaseResult> run_protocol(const ProtocolConfig& p, const ProtocolRunO
     if (e) std::rethrow_exception(e);
   if (mpi) gather_results(*mpi, results, cases);
   for (size_t k = 0; k < cases.size(); ++k)
-    if (results[k].status == CaseStatus::pending) {  // a chain not taken: the sweep was stopped first
+    if (results[k].status ==
+        CaseStatus::pending) {  // a chain not taken: the sweep was stopped first
       results[k].c = cases[k];
       results[k].resolution = resolution_for(p.accuracy.D_xy_abs_tol, p.output.images);
       results[k].run_file = own[k];

@@ -19,11 +19,11 @@ class Session;
 
 struct ProtocolRunOptions {
   std::string output_path = "curve.h5";
-  int threads = 0;          // cases run in parallel (ramps in parallel); 0: OpenMP default
+  int threads = 0;  // cases run in parallel (ramps in parallel); 0: OpenMP default
   bool quiet = false;
   bool case_progress = false;  // set by run_protocol: the running case's own progress line
-  double t_max = 200.0;     // upper bound on each case's time, in units of 1/G
-  bool ramp = true;         // each stress starts from the previous stress's final shape
+  double t_max = 200.0;        // upper bound on each case's time, in units of 1/G
+  bool ramp = true;            // each stress starts from the previous stress's final shape
   /// Curve files whose converged cases a case with no ramp predecessor may start from (the
   /// nearest Ca of the same geometry, viscosity ratio and mesh); the run's own reused cases are
   /// always candidates.
@@ -51,12 +51,18 @@ Resolution resolution_for(double D_xy_abs_tol, bool images);
 /// interrupted (resumable).
 enum class CaseStatus { pending, complete, reused, failed, interrupted };
 inline constexpr auto kCaseStatusNames =
-    names::table<CaseStatus>({{CaseStatus::pending, "pending"}, {CaseStatus::complete, "complete"},
-                              {CaseStatus::reused, "reused"}, {CaseStatus::failed, "failed"},
+    names::table<CaseStatus>({{CaseStatus::pending, "pending"},
+                              {CaseStatus::complete, "complete"},
+                              {CaseStatus::reused, "reused"},
+                              {CaseStatus::failed, "failed"},
                               {CaseStatus::interrupted, "interrupted"}});
-inline std::string to_string(CaseStatus s) { return std::string(names::name_of(kCaseStatusNames, s)); }
+inline std::string to_string(CaseStatus s) {
+  return std::string(names::name_of(kCaseStatusNames, s));
+}
 /// Whether the case has its answer: complete or reused.
-inline bool has_result(CaseStatus s) { return s == CaseStatus::complete || s == CaseStatus::reused; }
+inline bool has_result(CaseStatus s) {
+  return s == CaseStatus::complete || s == CaseStatus::reused;
+}
 
 struct CaseResult {
   Case c;
@@ -64,13 +70,13 @@ struct CaseResult {
   CaseStatus status = CaseStatus::pending;
   std::string failure;
   analysis::SteadyState steady;
-  double EI_diffraction = 0.0;      // EI of the incoherent sum of the frames' diffraction patterns
-  std::vector<double> frame_D_xy;   // silhouette-ellipse D_xy of the frames of the last period
+  double EI_diffraction = 0.0;     // EI of the incoherent sum of the frames' diffraction patterns
+  std::vector<double> frame_D_xy;  // silhouette-ellipse D_xy of the frames of the last period
   double wall_seconds = 0.0;
-  std::string run_file;             // the case's own results file
-  std::string start;                // where the case started: rest, the ramp, or a seeded case
-  std::string mesh_reason;          // why the case ran on its mesh: the resolution rule, or a refinement
-  Eigen::Matrix3Xd final_x;         // last shape and prestress: where the next ramp step starts
+  std::string run_file;      // the case's own results file
+  std::string start;         // where the case started: rest, the ramp, or a seeded case
+  std::string mesh_reason;   // why the case ran on its mesh: the resolution rule, or a refinement
+  Eigen::Matrix3Xd final_x;  // last shape and prestress: where the next ramp step starts
   double final_alpha = 0.0;
 };
 
@@ -78,7 +84,8 @@ struct CaseResult {
 struct RheoscopeReading {
   double shear_stress_Pa = 0.0;
   RheoscopeDistribution distribution;
-  bool converged = false;  // every stratum reached its periodic state (a --t-max cap may stop one short)
+  bool converged =
+      false;  // every stratum reached its periodic state (a --t-max cap may stop one short)
 };
 
 /// The readings of a rheoscope protocol at each stress whose cases all finished: the cases of

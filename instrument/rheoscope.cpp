@@ -45,7 +45,9 @@ std::vector<double> lognormal_nodes(double mean, double cv, int K) {
 namespace {
 
 /// Uniform in [0, 1) from the top 53 bits of a 64-bit Mersenne twister (portable bits).
-double uniform(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
+double uniform(std::mt19937_64& g) {
+  return static_cast<double>(g() >> 11) * 0x1.0p-53;
+}
 
 size_t pick(std::mt19937_64& g, size_t n) {
   return std::min(n - 1, static_cast<size_t>(uniform(g) * static_cast<double>(n)));
@@ -65,10 +67,12 @@ RheoscopeDistribution sample_rheoscope(const std::vector<RheoscopeStratum>& stra
   if (cells < 2) throw std::invalid_argument("sample_rheoscope: needs at least two cells");
   std::vector<const RheoscopeStratum*> by_geometry[2];
   for (const RheoscopeStratum& s : strata) {
-    if (s.frame_D_xy.empty()) throw std::invalid_argument("sample_rheoscope: a stratum has no frames");
+    if (s.frame_D_xy.empty())
+      throw std::invalid_argument("sample_rheoscope: a stratum has no frames");
     by_geometry[s.swollen ? 1 : 0].push_back(&s);
   }
-  if ((swollen_fraction < 1.0 && by_geometry[0].empty()) || (swollen_fraction > 0.0 && by_geometry[1].empty()))
+  if ((swollen_fraction < 1.0 && by_geometry[0].empty()) ||
+      (swollen_fraction > 0.0 && by_geometry[1].empty()))
     throw std::invalid_argument("sample_rheoscope: no stratum for a geometry that can be drawn");
   std::mt19937_64 g(seed);
   RheoscopeDistribution d;

@@ -28,12 +28,12 @@ struct RheoscopeStratum {
 
 struct RheoscopeDistribution {
   int cells = 0;
-  double mean = 0, sd = 0;           // sample mean and SD (n - 1) of the cells' D_xy
-  double p025 = 0, p975 = 0;         // sample 2.5th and 97.5th percentiles
+  double mean = 0, sd = 0;    // sample mean and SD (n - 1) of the cells' D_xy
+  double p025 = 0, p975 = 0;  // sample 2.5th and 97.5th percentiles
   double min = 0, max = 0;
-  std::vector<double> bin_edges;     // histogram: width 0.01, covering [min, max]
+  std::vector<double> bin_edges;  // histogram: width 0.01, covering [min, max]
   std::vector<int> counts;
-  std::vector<double> samples;       // the cells' D_xy, in drawing order
+  std::vector<double> samples;  // the cells' D_xy, in drawing order
 };
 
 /// Draws `cells` cells: swollen with probability swollen_fraction, else normal; the stratum

@@ -30,7 +30,8 @@ std::vector<std::array<double, 2>> convex_hull(std::vector<std::array<double, 2>
 std::vector<std::array<double, 2>> xy_silhouette(const geometry::SurfaceMesh& mesh,
                                                  const Eigen::Matrix3Xd& x_um, int samples) {
   const spectral::LagrangeBasis basis(mesh.gll().nodes);
-  const Eigen::MatrixXd L = basis.interpolation_matrix(Eigen::VectorXd::LinSpaced(samples, -1.0, 1.0));
+  const Eigen::MatrixXd L =
+      basis.interpolation_matrix(Eigen::VectorXd::LinSpaced(samples, -1.0, 1.0));
   const int nb = mesh.n_b();
   std::vector<std::array<double, 2>> pts;
   for (int e = 0; e < mesh.n_elements(); ++e) {
@@ -47,7 +48,8 @@ std::vector<std::array<double, 2>> xy_silhouette(const geometry::SurfaceMesh& me
   return convex_hull(std::move(pts));
 }
 
-optics::Mask silhouette_mask(const std::vector<std::array<double, 2>>& outline_um, int n, double pixel_um) {
+optics::Mask silhouette_mask(const std::vector<std::array<double, 2>>& outline_um, int n,
+                             double pixel_um) {
   double cx = 0, cy = 0;
   for (const auto& v : outline_um) {
     cx += v[0];

@@ -21,6 +21,7 @@ std::vector<std::array<double, 2>> xy_silhouette(const geometry::SurfaceMesh& me
                                                  const Eigen::Matrix3Xd& x_um, int samples = 16);
 
 /// Rasterised silhouette, centred on the centroid of the outline: an n x n mask.
-optics::Mask silhouette_mask(const std::vector<std::array<double, 2>>& outline_um, int n, double pixel_um);
+optics::Mask silhouette_mask(const std::vector<std::array<double, 2>>& outline_um, int n,
+                             double pixel_um);
 
 }  // namespace vekta::instrument

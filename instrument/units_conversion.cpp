@@ -5,10 +5,8 @@
 
 namespace vekta::instrument {
 
-
 geometry::EvansFung evans_fung(CellGeometry g) {
-  return g == CellGeometry::normal ? geometry::EvansFung::normal()
-                                   : geometry::EvansFung::swollen();
+  return g == CellGeometry::normal ? geometry::EvansFung::normal() : geometry::EvansFung::swollen();
 }
 
 geometry::ShapeKind shape_kind(CellGeometry g) {
@@ -33,8 +31,7 @@ double shear_stress_Pa(double capillary_number, double G_s_uN_per_m, double leng
   return capillary_number * G_s_uN_per_m / length_um;
 }
 
-double shear_modulus_uN_per_m(double shear_stress_Pa, double capillary_number,
-                              double length_um) {
+double shear_modulus_uN_per_m(double shear_stress_Pa, double capillary_number, double length_um) {
   return length_um * shear_stress_Pa / capillary_number;
 }
 

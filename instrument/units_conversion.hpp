@@ -10,9 +10,11 @@ namespace vekta::instrument {
 
 /// The cell's rest shape: Evans-Fung normal (300 mOsm) or swollen (217 mOsm).
 enum class CellGeometry { normal, swollen };
-inline constexpr auto kCellGeometryNames =
-    names::table<CellGeometry>({{CellGeometry::normal, "normal"}, {CellGeometry::swollen, "swollen"}});
-inline std::string to_string(CellGeometry g) { return std::string(names::name_of(kCellGeometryNames, g)); }
+inline constexpr auto kCellGeometryNames = names::table<CellGeometry>(
+    {{CellGeometry::normal, "normal"}, {CellGeometry::swollen, "swollen"}});
+inline std::string to_string(CellGeometry g) {
+  return std::string(names::name_of(kCellGeometryNames, g));
+}
 geometry::EvansFung evans_fung(CellGeometry g);
 geometry::ShapeKind shape_kind(CellGeometry g);
 

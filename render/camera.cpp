@@ -78,17 +78,14 @@ Camera camera_orbit(const Eigen::Vector3d& centre, double radius, double aspect,
                     const OrbitView& orbit) {
   const double deg = std::numbers::pi / 180.0;
   const double az = orbit.azimuth_deg * deg, el = orbit.elevation_deg * deg;
-  const Eigen::Vector3d dir(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
-                            std::sin(el));
+  const Eigen::Vector3d dir(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
   // A sphere of radius r subtends 2 asin(r/d); 70 % of the vertical field of view.
   const double half_fov = 0.5 * orbit.fovy_deg * deg;
-  const double dist = orbit.distance > 0.0
-                          ? orbit.distance
-                          : radius / std::sin(0.70 * half_fov);
+  const double dist = orbit.distance > 0.0 ? orbit.distance : radius / std::sin(0.70 * half_fov);
   Camera cam;
   cam.view = look_at(centre + dist * dir, centre, Eigen::Vector3d::UnitZ());
-  cam.projection = perspective(orbit.fovy_deg, aspect, std::max(1e-3, dist - 2.0 * radius),
-                               dist + 2.0 * radius);
+  cam.projection =
+      perspective(orbit.fovy_deg, aspect, std::max(1e-3, dist - 2.0 * radius), dist + 2.0 * radius);
   cam.orthographic = false;
   return cam;
 }

@@ -11,8 +11,8 @@ Image log_intensity_image(const std::vector<double>& intensity, int n, int crop,
   const auto at = [&](int x, int y) {
     x = std::clamp(x, 0, n - 1);
     y = std::clamp(y, 0, n - 1);
-    const double v = intensity[static_cast<size_t>(y) * static_cast<size_t>(n) +
-                               static_cast<size_t>(x)];
+    const double v =
+        intensity[static_cast<size_t>(y) * static_cast<size_t>(n) + static_cast<size_t>(x)];
     return std::clamp(1.0 + std::log10(std::max(v, 1e-300)) / decades, 0.0, 1.0);
   };
   const double scale = crop / static_cast<double>(std::max(width, height));

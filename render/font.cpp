@@ -32,7 +32,7 @@ std::vector<char32_t> decode_utf8(const std::string& s) {
 Font::Font(const std::string& path) {
   if (!std::filesystem::exists(path))
     throw RenderError("font file " + path +
-                             " is missing (install the Debian package fonts-dejavu-core)");
+                      " is missing (install the Debian package fonts-dejavu-core)");
   if (FT_Init_FreeType(&library_) != 0) throw RenderError("FreeType: cannot initialise");
   if (FT_New_Face(library_, path.c_str(), 0, &face_) != 0) {
     FT_Done_FreeType(library_);

@@ -1,9 +1,9 @@
 #include "render/gl_renderer.hpp"
 
 #define GL_GLEXT_PROTOTYPES
-#include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <GL/osmesa.h>
 
 namespace vekta::render {
 
@@ -88,8 +88,8 @@ GLuint link_program() {
 GLuint colormap_texture() {
   std::vector<float> rgb;
   for (const Color& c : viridis_table(256))
-    rgb.insert(rgb.end(), {static_cast<float>(c.r), static_cast<float>(c.g),
-                           static_cast<float>(c.b)});
+    rgb.insert(rgb.end(),
+               {static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b)});
   GLuint tex = 0;
   glGenTextures(1, &tex);
   glBindTexture(GL_TEXTURE_1D, tex);
@@ -130,7 +130,9 @@ GlRenderer::GlRenderer(int width, int height, int supersample)
   }
 }
 
-GlRenderer::~GlRenderer() { OSMesaDestroyContext(ctx_->osmesa); }
+GlRenderer::~GlRenderer() {
+  OSMesaDestroyContext(ctx_->osmesa);
+}
 
 namespace {
 
@@ -181,8 +183,8 @@ Raster GlRenderer::draw(const TriangleMesh& tri, const Camera& camera, const Sur
   const double norm = 1.0 / (255.0 * ss_ * ss_);
   for (int Y = 0; Y < H; ++Y)
     for (int X = 0; X < W; ++X) {
-      const size_t src = 4 * (static_cast<size_t>(Y) * static_cast<size_t>(W) +
-                              static_cast<size_t>(X));
+      const size_t src =
+          4 * (static_cast<size_t>(Y) * static_cast<size_t>(W) + static_cast<size_t>(X));
       const size_t dst = r.offset(X / ss_, height_ - 1 - Y / ss_);
       for (size_t c = 0; c < 4; ++c) r.rgba[dst + c] += norm * ctx_->buffer[src + c];
     }

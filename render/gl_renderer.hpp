@@ -23,7 +23,7 @@ struct SurfaceStyle {
   Shading shading = Shading::phong;
   bool use_colormap = false;  // colour by TriangleMesh::value through viridis over `range`
   ValueRange range{};
-  Color base{0.78, 0.22, 0.20};  // surface colour without a colour map
+  Color base{0.78, 0.22, 0.20};    // surface colour without a colour map
   double background_level = 0.80;  // brightfield: the grey of the empty field
 };
 

@@ -15,7 +15,8 @@ Color mix(const Color& a, const Color& b, double t) {
 }
 
 Image::Image(int width, int height, const Color& fill)
-    : width_(width), height_(height),
+    : width_(width),
+      height_(height),
       px_(static_cast<size_t>(width) * static_cast<size_t>(height), fill) {
   if (width < 1 || height < 1) throw std::invalid_argument("Image: empty size");
 }
@@ -57,7 +58,7 @@ std::vector<unsigned char> to_rgb8(const Image& image) {
 
 void write_png(const Image& image, const std::string& path) {
   const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "wb"),
-                                                            &std::fclose);
+                                                             &std::fclose);
   if (!file) throw std::runtime_error("cannot open " + path + " for writing");
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -76,8 +77,8 @@ void write_png(const Image& image, const std::string& path) {
   }
   png_init_io(png, file.get());
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width()),
-               static_cast<png_uint_32>(image.height()), 8, PNG_COLOR_TYPE_RGB,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+               static_cast<png_uint_32>(image.height()), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   png_write_image(png, rows.data());
   png_write_end(png, nullptr);
@@ -109,15 +110,16 @@ void draw_segments(Image& image, const std::vector<Segment2>& segments, double w
       for (int x = xa; x <= xb; ++x) {
         // Pixel centres at (x + ½, y + ½); one pixel of linear fall-off at the line's edge.
         const double d = distance_to_segment(x + 0.5, y + 0.5, s);
-        double& cov = coverage[static_cast<size_t>(y) * static_cast<size_t>(w) +
-                               static_cast<size_t>(x)];
+        double& cov =
+            coverage[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)];
         cov = std::max(cov, std::clamp(0.5 * width_px + 0.5 - d, 0.0, 1.0));
       }
   }
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
-      image.blend(x, y, c, coverage[static_cast<size_t>(y) * static_cast<size_t>(w) +
-                                    static_cast<size_t>(x)]);
+      image.blend(
+          x, y, c,
+          coverage[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)]);
 }
 
 namespace {

@@ -12,7 +12,9 @@ std::string format_number(double v, int digits) {
   return buf;
 }
 
-int label_px(int image_height) { return std::max(11, image_height / 42); }
+int label_px(int image_height) {
+  return std::max(11, image_height / 42);
+}
 
 void draw_colorbar(Image& image, const Font& font, const ValueRange& range,
                    const std::string& title, const Rect& where, const Color& ink) {

@@ -48,9 +48,9 @@ std::pair<int, int> parse_size(const std::string& s) {
 
 void check_frame(const RunFile& run, int k, const std::string& key) {
   if (k < 0 || k >= run.n_frames())
-    throw InputError(run.path(), key, std::to_string(k),
-                     "frame out of range: the run has frames 0.." +
-                         std::to_string(run.n_frames() - 1));
+    throw InputError(
+        run.path(), key, std::to_string(k),
+        "frame out of range: the run has frames 0.." + std::to_string(run.n_frames() - 1));
 }
 
 std::vector<int> parse_frames(const RunFile& run, const std::string& spec) {
@@ -77,7 +77,8 @@ std::vector<int> default_montage(int n_frames) {
 
 std::vector<int> select_frames(const RunFile& run, const RenderOptions& opt, View view) {
   if (view == View::montage) {
-    if (opt.time || opt.frame) throw bad_option("--view", "montage", "takes --frames, not --time or --frame");
+    if (opt.time || opt.frame)
+      throw bad_option("--view", "montage", "takes --frames, not --time or --frame");
     return opt.frames.empty() ? default_montage(run.n_frames()) : parse_frames(run, opt.frames);
   }
   if (!opt.frames.empty()) throw bad_option("--frames", opt.frames, "needs --view montage");
@@ -92,15 +93,19 @@ std::vector<int> select_frames(const RunFile& run, const RenderOptions& opt, Vie
 ViewSettings settings_from(const RenderOptions& opt) {
   ViewSettings s;
   s.view = names::value_of(kViewNames, opt.view, "command line", "--view");
-  s.tile_view = names::find(kViewNames, opt.tile_view).value_or(View::montage);  // montage: rejected below
+  s.tile_view =
+      names::find(kViewNames, opt.tile_view).value_or(View::montage);  // montage: rejected below
   if (s.tile_view != View::three_d && s.tile_view != View::xy && s.tile_view != View::xz)
     throw bad_option("--tile-view", opt.tile_view, "use 3d, xy or xz");
   s.color = names::value_of(kColorFieldNames, opt.color, "command line", "--color");
   std::tie(s.width, s.height) = parse_size(opt.size);
   s.supersample = std::max(s.width, s.height) <= 4096 ? 2 : 1;
-  if (!(std::abs(opt.elevation_deg) < 89.0)) throw bad_option("--elevation", std::to_string(opt.elevation_deg), "must lie in (-89, 89)");
-  if (!(opt.distance >= 0.0)) throw bad_option("--distance", std::to_string(opt.distance), "must be >= 0");
-  if (opt.samples < 2 || opt.samples > 128) throw bad_option("--samples", std::to_string(opt.samples), "must lie in [2, 128]");
+  if (!(std::abs(opt.elevation_deg) < 89.0))
+    throw bad_option("--elevation", std::to_string(opt.elevation_deg), "must lie in (-89, 89)");
+  if (!(opt.distance >= 0.0))
+    throw bad_option("--distance", std::to_string(opt.distance), "must be >= 0");
+  if (opt.samples < 2 || opt.samples > 128)
+    throw bad_option("--samples", std::to_string(opt.samples), "must lie in [2, 128]");
   s.orbit = {opt.azimuth_deg, opt.elevation_deg, opt.distance, s.orbit.fovy_deg};
   s.samples = opt.samples;
   return s;

@@ -51,9 +51,9 @@ RunFile::RunFile(const std::string& path) : path_(path) {
   t_ = read("/frames/t", nullptr);
   std::vector<unsigned long long> shape;
   x_ = read("/frames/x", &shape);
-  const std::vector<unsigned long long> want{t_.size(), static_cast<unsigned long long>(n_elements_),
-                                             static_cast<unsigned long long>(n_b_),
-                                             static_cast<unsigned long long>(n_b_), 3};
+  const std::vector<unsigned long long> want{
+      t_.size(), static_cast<unsigned long long>(n_elements_),
+      static_cast<unsigned long long>(n_b_), static_cast<unsigned long long>(n_b_), 3};
   if (shape != want || t_.empty())
     throw InputError(path_, "/frames/x", "", "shape does not match /frames/t and /mesh");
   const auto h5 = open(path_);

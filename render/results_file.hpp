@@ -9,14 +9,18 @@
 
 namespace vekta::render {
 
-/// The surface fields a picture can be coloured by (docs/results-format.md: /frames/<name>, per node).
+/// The surface fields a picture can be coloured by (docs/results-format.md: /frames/<name>, per
+/// node).
 enum class ColorField { none, tension_max, tension_min, area_dilation, prestress };
-inline constexpr auto kColorFieldNames = names::table<ColorField>({{ColorField::none, "none"},
-                                                                   {ColorField::tension_max, "tension_max"},
-                                                                   {ColorField::tension_min, "tension_min"},
-                                                                   {ColorField::area_dilation, "area_dilation"},
-                                                                   {ColorField::prestress, "prestress"}});
-inline std::string to_string(ColorField f) { return std::string(names::name_of(kColorFieldNames, f)); }
+inline constexpr auto kColorFieldNames =
+    names::table<ColorField>({{ColorField::none, "none"},
+                              {ColorField::tension_max, "tension_max"},
+                              {ColorField::tension_min, "tension_min"},
+                              {ColorField::area_dilation, "area_dilation"},
+                              {ColorField::prestress, "prestress"}});
+inline std::string to_string(ColorField f) {
+  return std::string(names::name_of(kColorFieldNames, f));
+}
 
 class RunFile {
  public:
@@ -45,7 +49,8 @@ class RunFile {
   int frame_at_time(double t) const;
 
  private:
-  std::vector<double> read(const std::string& dataset, std::vector<unsigned long long>* shape) const;
+  std::vector<double> read(const std::string& dataset,
+                           std::vector<unsigned long long>* shape) const;
   double prestress_at(double t) const;
 
   std::string path_;

@@ -11,8 +11,8 @@ namespace vekta::render {
 namespace {
 
 /// One element's nodal values of component c as a matrix V(i, j), shape [N_B, N_B].
-Eigen::MatrixXd element_values(const geometry::SurfaceMesh& mesh, const Eigen::MatrixXd& f,
-                               int e, int c) {
+Eigen::MatrixXd element_values(const geometry::SurfaceMesh& mesh, const Eigen::MatrixXd& f, int e,
+                               int c) {
   const int nb = mesh.n_b();
   Eigen::MatrixXd v(nb, nb);
   for (int j = 0; j < nb; ++j)

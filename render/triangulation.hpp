@@ -12,9 +12,9 @@ namespace vekta::render {
 /// Vertices element-major: vertex (e, k, l) with k along xi, l along eta is
 /// e (m+1)^2 + k + (m+1) l on the (m+1) x (m+1) grid xi_k = -1 + 2k/m.
 struct TriangleMesh {
-  Eigen::Matrix3Xd position;        // shape [3, V], solver unit
-  Eigen::Matrix3Xd normal;          // outward unit normal t_xi x t_eta / |.|, shape [3, V]
-  Eigen::VectorXd value;            // interpolated scalar field, shape [V] (0 when absent)
+  Eigen::Matrix3Xd position;         // shape [3, V], solver unit
+  Eigen::Matrix3Xd normal;           // outward unit normal t_xi x t_eta / |.|, shape [3, V]
+  Eigen::VectorXd value;             // interpolated scalar field, shape [V] (0 when absent)
   std::vector<std::uint32_t> index;  // triangles, 3 per triangle, counter-clockwise seen from n
 };
 

@@ -19,7 +19,8 @@ Framing framing_of(const std::vector<TriangleMesh>& surfaces) {
   Framing fr{bounds(surfaces.at(0).position), 0.0};
   for (const TriangleMesh& s : surfaces) fr.box.include(bounds(s.position));
   for (const TriangleMesh& s : surfaces)
-    fr.radius = std::max(fr.radius, (s.position.colwise() - fr.box.centre()).colwise().norm().maxCoeff());
+    fr.radius =
+        std::max(fr.radius, (s.position.colwise() - fr.box.centre()).colwise().norm().maxCoeff());
   return fr;
 }
 
@@ -49,8 +50,7 @@ struct Picture {
 };
 
 Picture load(const RunFile& run, const std::vector<int>& frames, const ViewSettings& s) {
-  const geometry::SurfaceMesh mesh(geometry::Topology::with_elements(run.n_elements()),
-                                   run.n_b());
+  const geometry::SurfaceMesh mesh(geometry::Topology::with_elements(run.n_elements()), run.n_b());
   Picture p;
   std::vector<TriangleMesh> surfaces;
   for (int f : frames) {
@@ -121,15 +121,16 @@ void draw_cross_section(Image& img, const Camera& cam, const TriangleMesh& surfa
 /// One frame drawn in a w x h image.
 Image draw_cell(View v, const Picture& p, const Frame& f, GlRenderer& gl, const ViewSettings& s) {
   const Camera cam = camera_for(v, p, gl.width(), gl.height(), s);
-  Image img = composite(gl.draw(f.surface, cam, style_for(v, p)),
-                        v == View::xy ? kBrightField : kWhite);
+  Image img =
+      composite(gl.draw(f.surface, cam, style_for(v, p)), v == View::xy ? kBrightField : kWhite);
   if (v == View::xz) draw_cross_section(img, cam, f.surface, !p.colored);
   return img;
 }
 
 double pixels_per_um(View v, const Picture& p, int w, int h, double um_per_unit) {
-  return h / (2.0 * ortho_half_height(p.framing, v == View::xy ? 1 : 2, w / static_cast<double>(h)) *
-              um_per_unit);
+  return h /
+         (2.0 * ortho_half_height(p.framing, v == View::xy ? 1 : 2, w / static_cast<double>(h)) *
+          um_per_unit);
 }
 
 std::string time_label(const RunFile& run, double t) {
@@ -139,7 +140,9 @@ std::string time_label(const RunFile& run, double t) {
 }
 
 /// Width of the right-hand panel that holds the colour bar (0 without a colour map).
-int panel_width(const Picture& p, int width) { return p.colored ? std::max(90, width / 6) : 0; }
+int panel_width(const Picture& p, int width) {
+  return p.colored ? std::max(90, width / 6) : 0;
+}
 
 void add_colorbar(Image& img, const Font& font, const Picture& p, int panel) {
   const int h = img.height();
@@ -177,8 +180,8 @@ Image montage(const RunFile& run, const Picture& p, const ViewSettings& s, const
   const int px = label_px(std::max(th, s.height / 3));
   for (int k = 0; k < n; ++k) {
     Image tile = draw_cell(s.tile_view, p, p.frames[static_cast<size_t>(k)], gl, s);
-    font.draw(tile, 0.6 * px, 1.5 * px, "G t = " + format_number(p.frames[static_cast<size_t>(k)].t, 4),
-              px, kInk);
+    font.draw(tile, 0.6 * px, 1.5 * px,
+              "G t = " + format_number(p.frames[static_cast<size_t>(k)].t, 4), px, kInk);
     if (k == 0 && s.tile_view != View::three_d)
       draw_scale_bar(tile, font, pixels_per_um(s.tile_view, p, tw, th, run.um_per_unit()), kInk);
     img.paste(tile, (k % cols) * tw, (k / cols) * th);
@@ -197,12 +200,15 @@ Image diffraction(const RunFile& run, const Picture& p, const ViewSettings& s, c
   GlRenderer gl(n, n, s.supersample);
   SurfaceStyle flat;
   flat.shading = Shading::flat;
-  const Raster r = gl.draw(p.frames.at(0).surface,
-                           camera_xy(p.framing.box.centre(), half, 1.0, 2.0 * p.framing.radius), flat);
+  const Raster r =
+      gl.draw(p.frames.at(0).surface,
+              camera_xy(p.framing.box.centre(), half, 1.0, 2.0 * p.framing.radius), flat);
   optics::Mask mask{n, 2.0 * half / n, std::vector<double>(static_cast<size_t>(n) * n)};
   for (int y = 0; y < n; ++y)
-    for (int x = 0; x < n; ++x) mask.coverage[static_cast<size_t>(y) * n + static_cast<size_t>(x)] = r.alpha(x, y);
-  const std::vector<double> intensity = optics::centred_intensity(optics::diffraction_pattern({mask}, 1));
+    for (int x = 0; x < n; ++x)
+      mask.coverage[static_cast<size_t>(y) * n + static_cast<size_t>(x)] = r.alpha(x, y);
+  const std::vector<double> intensity =
+      optics::centred_intensity(optics::diffraction_pattern({mask}, 1));
   Image img = log_intensity_image(intensity, n, n / 2, s.width, s.height, 5.0);
   const int px = label_px(s.height);
   const Color ink{0.92, 0.92, 0.92};

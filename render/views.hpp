@@ -18,7 +18,9 @@ inline constexpr auto kViewNames = names::table<View>({{View::three_d, "3d"},
                                                        {View::xz, "xz"},
                                                        {View::montage, "montage"},
                                                        {View::diffraction, "diffraction"}});
-inline std::string to_string(View v) { return std::string(names::name_of(kViewNames, v)); }
+inline std::string to_string(View v) {
+  return std::string(names::name_of(kViewNames, v));
+}
 
 struct ViewSettings {
   View view = View::three_d;
@@ -26,8 +28,8 @@ struct ViewSettings {
   ColorField color = ColorField::none;
   int width = 800, height = 800;
   OrbitView orbit{};
-  int samples = 24;      // parametric cells per element edge
-  int supersample = 2;   // anti-aliasing: GL draws at supersample^2 times the pixels
+  int samples = 24;     // parametric cells per element edge
+  int supersample = 2;  // anti-aliasing: GL draws at supersample^2 times the pixels
 };
 
 /// The extent of the cell over a set of frames, so that every frame is drawn at one scale.

@@ -21,6 +21,7 @@ packages=(
   gnuplot-nox            # vekta plot (pngcairo terminal)
   python3-h5py           # checks that results files are readable with h5py
   python3-meshio         # tests read the XDMF of run files as ParaView would
+  clang-format           # the formatting check of CI (scripts/check_format.sh)
 )
 
 missing=()

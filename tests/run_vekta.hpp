@@ -1,11 +1,11 @@
 #pragma once
 // Runs the real `vekta` binary (VEKTA_BINARY) as a user would, capturing exit code and output.
+#include <sys/wait.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace vekta::testing {
 
@@ -19,8 +19,9 @@ struct RunResult {
 inline RunResult run_vekta(const std::string& args, const std::filesystem::path& dir,
                            const std::string& launcher = "") {
   const std::filesystem::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const int st = std::system((launcher + std::string(VEKTA_BINARY) + " " + args + " >" + out.string() +
-                              " 2>" + err.string() + " </dev/null").c_str());
+  const int st = std::system((launcher + std::string(VEKTA_BINARY) + " " + args + " >" +
+                              out.string() + " 2>" + err.string() + " </dev/null")
+                                 .c_str());
   auto slurp = [](const std::filesystem::path& p) {
     std::ifstream in(p);
     std::stringstream ss;

@@ -72,7 +72,8 @@ std::vector<double> unwrapped_inclination(const std::vector<double>& phi) {
 
 /// Whether the unwrapped inclination rises by kSwingBackDeg or more anywhere in [a, b] (above
 /// its running minimum): the cell swings back, which a tumbling cell never does.
-bool swings_back(const std::vector<double>& t, const std::vector<double>& theta, double a, double b) {
+bool swings_back(const std::vector<double>& t, const std::vector<double>& theta, double a,
+                 double b) {
   double lowest = INFINITY;
   for (size_t k = 0; k < t.size(); ++k) {
     if (t[k] < a || t[k] > b) continue;
@@ -112,7 +113,8 @@ void fill_window_means(const ShapeSeries& s, double a, double b, SteadyState& r)
 
 }  // namespace
 
-double time_average(const std::vector<double>& t, const std::vector<double>& y, double a, double b) {
+double time_average(const std::vector<double>& t, const std::vector<double>& y, double a,
+                    double b) {
   if (!(b > a)) throw std::invalid_argument("time_average: empty window");
   double sum = 0.0, prev_t = a, prev_y = interp(t, y, a);
   for (size_t k = 0; k < t.size(); ++k) {
@@ -181,17 +183,19 @@ std::vector<double> oscillation_maxima(const std::vector<double>& t, const std::
   return m;
 }
 
-SteadyState analyse_steady_state(const ShapeSeries& s, double tolerance, SteadyTest test, double flat_amplitude,
-                                 double flat_window) {
+SteadyState analyse_steady_state(const ShapeSeries& s, double tolerance, SteadyTest test,
+                                 double flat_amplitude, double flat_window) {
   SteadyState r;
   if (s.t.size() < 5) return r;
   const std::vector<double> wraps = wrap_times(s.t, s.phi_deg);
   const double t_end = s.t.back();
   // Still turning over: the last turn-over is within one and a half of the last cycle of the end.
-  const bool turning = wraps.size() >= 3 && t_end - wraps.back() <= 1.5 * (wraps.back() - wraps[wraps.size() - 2]);
+  const bool turning =
+      wraps.size() >= 3 && t_end - wraps.back() <= 1.5 * (wraps.back() - wraps[wraps.size() - 2]);
   if (turning) {  // tumbling or intermittent: average from one turn-over to the next
     const size_t n = wraps.size();
-    const bool swung = swings_back(s.t, unwrapped_inclination(s.phi_deg), wraps[n - 3], wraps[n - 1]);
+    const bool swung =
+        swings_back(s.t, unwrapped_inclination(s.phi_deg), wraps[n - 3], wraps[n - 1]);
     r.regime = swung ? Regime::intermittent : Regime::tumbling;
     r.period = wraps[n - 1] - wraps[n - 2];
     r.periods = static_cast<int>(n - 1);
@@ -232,28 +236,33 @@ SteadyState analyse_steady_state(const ShapeSeries& s, double tolerance, SteadyT
   r.periods = static_cast<int>(n - 1);
   r.period = peaks[n - 1] - peaks[n - 2];
   fill_window_means(s, peaks[n - 2], peaks[n - 1], r);
-  r.regime = r.phi_amplitude_deg >= kSwingingAmplitudeDeg ? Regime::swinging : Regime::tank_treading;
+  r.regime =
+      r.phi_amplitude_deg >= kSwingingAmplitudeDeg ? Regime::swinging : Regime::tank_treading;
   // A tank-treading cell's shape repeats every half turn of its membrane (its shape memory is
   // symmetric under a half turn): Π ω_tt = π, to 1e-3 in the converged runs. A shorter
   // oscillation (a fast mode after a stress step, 0.19 against 2.3 at Ca = 35) is a transient.
   const double half_turns = r.period * r.tank_treading_frequency / std::numbers::pi;
-  const bool periods_agree = n >= 3 && std::abs(r.period - (peaks[n - 2] - peaks[n - 3])) <= 0.1 * r.period;
+  const bool periods_agree =
+      n >= 3 && std::abs(r.period - (peaks[n - 2] - peaks[n - 3])) <= 0.1 * r.period;
   if (test == SteadyTest::section) {
     // The Poincaré map at the maxima of L: a settled orbit returns to the same shape.
     double change = 0.0;
     const double to_rad = std::numbers::pi / 180.0;
     for (const auto* y : {&s.L, &s.W, &s.S, &s.D_xy})
-      change = std::max(change, std::abs(interp(s.t, *y, peaks[n - 1]) - interp(s.t, *y, peaks[n - 2])));
+      change =
+          std::max(change, std::abs(interp(s.t, *y, peaks[n - 1]) - interp(s.t, *y, peaks[n - 2])));
     change = std::max(change, to_rad * std::abs(interp(s.t, s.phi_deg, peaks[n - 1]) -
                                                 interp(s.t, s.phi_deg, peaks[n - 2])));
     r.mean_change = change;
-    r.converged = change <= tolerance && (tracked ? std::abs(half_turns - 1.0) <= 0.02 : periods_agree);
+    r.converged =
+        change <= tolerance && (tracked ? std::abs(half_turns - 1.0) <= 0.02 : periods_agree);
   } else {
     const double prev = time_average(s.t, s.D_xy, peaks[n - 3], peaks[n - 2]);
     r.mean_change = std::abs(r.D_xy_mean - prev);
     // Converged: the last two period means agree, and so do the periods (to 10 %), so that a
     // transient whose maxima happen to give close means does not pass.
-    r.converged = r.mean_change <= tolerance && periods_agree && (!tracked || std::abs(half_turns - 1.0) <= 0.2);
+    r.converged = r.mean_change <= tolerance && periods_agree &&
+                  (!tracked || std::abs(half_turns - 1.0) <= 0.2);
   }
   // Phase lag: from the last complete period's L maximum to the next maximum of Φ.
   const std::vector<double> phi_peaks = local_maxima(s.t, s.phi_deg);

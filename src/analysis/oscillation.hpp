@@ -27,7 +27,9 @@ enum class SteadyTest {
 };
 inline constexpr auto kSteadyTestNames =
     names::table<SteadyTest>({{SteadyTest::section, "section"}, {SteadyTest::means, "means"}});
-inline std::string to_string(SteadyTest t) { return std::string(names::name_of(kSteadyTestNames, t)); }
+inline std::string to_string(SteadyTest t) {
+  return std::string(names::name_of(kSteadyTestNames, t));
+}
 
 /// What the cell does over the analysed window (the names of Skotheim & Secomb 2007 and
 /// Abkarian et al. 2007; Φ the inclination of the long axis in the shear plane):
@@ -55,18 +57,20 @@ inline constexpr double kSwingingAmplitudeDeg = 1.0;
 /// How far Φ must rise between two turn-overs for the cell to have swung back (intermittent):
 /// a tumbling cell's Φ only falls.
 inline constexpr double kSwingBackDeg = 2.0;
-inline std::string to_string(Regime r) { return std::string(names::name_of(kRegimeNames, r)); }
+inline std::string to_string(Regime r) {
+  return std::string(names::name_of(kRegimeNames, r));
+}
 
 struct SteadyState {
   Regime regime = Regime::transient;
-  bool converged = false;            // two successive whole-period means agree to tolerance
-  double t_start = 0.0;              // start of the averaging window
-  int periods = 0;                   // whole periods found
-  double period = 0.0;               // Π: between successive maxima of L (tumbling: of a half turn)
-  double phase_lag = 0.0;            // time from a maximum of L to the next maximum of Φ, / Π
+  bool converged = false;  // two successive whole-period means agree to tolerance
+  double t_start = 0.0;    // start of the averaging window
+  int periods = 0;         // whole periods found
+  double period = 0.0;     // Π: between successive maxima of L (tumbling: of a half turn)
+  double phase_lag = 0.0;  // time from a maximum of L to the next maximum of Φ, / Π
   double L_mean = 0, W_mean = 0, S_mean = 0, D_mean = 0, phi_mean_deg = 0, phi_amplitude_deg = 0;
   double D_xy_mean = 0, D_xy_min = 0, D_xy_max = 0, D_xy_range = 0;
-  double D_xy_p05 = 0, D_xy_p95 = 0;  // time-weighted 5th and 95th percentiles over the window
+  double D_xy_p05 = 0, D_xy_p95 = 0;   // time-weighted 5th and 95th percentiles over the window
   double tank_treading_frequency = 0;  // mean angular velocity of the material point, per 1/G
   /// What convergence was judged on: the largest change of the section state over the last
   /// period (section), or |difference| of the last two period means of D_xy (means).
@@ -108,7 +112,8 @@ inline constexpr SteadyField kSteadyFields[] = {
 /// within 20 % of 1). A signal whose L varies less than `flat_amplitude` over the last window is
 /// treated as steady (no oscillation), with period 0, converged when the means of the last two
 /// windows of length `flat_window` agree.
-SteadyState analyse_steady_state(const ShapeSeries& s, double tolerance, SteadyTest test = SteadyTest::section,
+SteadyState analyse_steady_state(const ShapeSeries& s, double tolerance,
+                                 SteadyTest test = SteadyTest::section,
                                  double flat_amplitude = 1e-6, double flat_window = 2.0);
 
 /// The smallest oscillation of L, relative to L, that counts as one (below: a ripple).

@@ -26,15 +26,16 @@ ShapeDiagnostics ShapeDiagnostics::scaled(double f) const {
   d.area *= f * f;
   d.volume *= f * f * f;
   d.centroid *= f;
-  for (double* v : {&d.ellipsoid.L, &d.ellipsoid.W, &d.ellipsoid.S, &d.ellipsoid.L_xy,
-                    &d.ellipsoid.B_xy})
+  for (double* v :
+       {&d.ellipsoid.L, &d.ellipsoid.W, &d.ellipsoid.S, &d.ellipsoid.L_xy, &d.ellipsoid.B_xy})
     *v *= f;
   return d;
 }
 
 nlohmann::json to_json(const ShapeDiagnostics& d) {
-  return {{"area", d.area},          {"volume", d.volume},      {"L", d.ellipsoid.L},
-          {"W", d.ellipsoid.W},      {"S", d.ellipsoid.S},      {"D", d.ellipsoid.D},
+  return {{"area", d.area},           {"volume", d.volume},
+          {"L", d.ellipsoid.L},       {"W", d.ellipsoid.W},
+          {"S", d.ellipsoid.S},       {"D", d.ellipsoid.D},
           {"D_xy", d.ellipsoid.D_xy}, {"phi_deg", d.ellipsoid.phi_deg}};
 }
 

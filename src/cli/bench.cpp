@@ -16,8 +16,8 @@
 #include "cli/export.hpp"
 #include "cli/gnuplot.hpp"
 #include "config/scene_config.hpp"
-#include "dynamics/simulation.hpp"
 #include "core/errors.hpp"
+#include "dynamics/simulation.hpp"
 #include "io/toml_reader.hpp"
 #include "stokes/options.hpp"
 
@@ -35,7 +35,8 @@ struct Setting {
   double dt = 5e-4;         // RK4 step (adaptive: the first step)
   double tolerance = 1e-6;  // adaptive local error
   long measure_steps = 0;   // > 0: time this many RK4 steps only and extrapolate
-  double extrapolate_to = 0.0;  // > 0: extrapolate to this time instead of t_end (a steady scene's answer)
+  double extrapolate_to =
+      0.0;  // > 0: extrapolate to this time instead of t_end (a steady scene's answer)
   int singular_radial = 0, singular_angular = 0;  // Duffy rule ([numerics]); 0: the scene's
   // Levers of the solver and of the time stepping; absent: the scene's.
   std::optional<config::SymmetryMode> symmetry;
@@ -73,7 +74,8 @@ Setting read_setting(io::TableReader r, const std::string& fallback_label, bool 
     r.fail(s.singular_radial > 0 ? "singular_angular" : "singular_radial", "(missing)",
            "give both singular_radial and singular_angular, or neither");
   if (s.measure_steps > 0 && s.scheme != config::TimeScheme::rk4)
-    r.fail("measure_steps", std::to_string(s.measure_steps), "only a fixed-step (rk4) setting can be extrapolated");
+    r.fail("measure_steps", std::to_string(s.measure_steps),
+           "only a fixed-step (rk4) setting can be extrapolated");
   const auto lever = [&](const char* key, auto& out, const auto& table) {
     if (r.has(key)) out = r.choice(key, table.entries[0].first, table);
   };
@@ -90,7 +92,8 @@ Setting read_setting(io::TableReader r, const std::string& fallback_label, bool 
     label << "tol " << s.tolerance;
   if (s.singular_radial > 0) label << " Duffy " << s.singular_radial << "x" << s.singular_angular;
   if (s.symmetry) label << " symmetry " << config::to_string(*s.symmetry);
-  if (s.preconditioner) label << " preconditioner " << names::name_of(config::kPreconditionerNames, *s.preconditioner);
+  if (s.preconditioner)
+    label << " preconditioner " << names::name_of(config::kPreconditionerNames, *s.preconditioner);
   if (s.controller) label << " " << config::to_string(*s.controller);
   if (s.fsal >= 0) label << (s.fsal ? " fsal" : " no-fsal");
   if (s.steady_test) label << " " << analysis::to_string(*s.steady_test);
@@ -114,12 +117,16 @@ BenchConfig load_bench(const std::string& path) {
   if (!fs::exists(scene_path)) bench.fail("scene", scene, "no such file: " + scene_path.string());
   b.scene = config::load_scene(scene_path.string());
   if (t_end > 0) b.scene.time.t_end = t_end;
-  if (b.scene.time.t_end <= 0) bench.fail("scene", scene, "the scene must be dynamic ([time] t_end > 0)");
-  b.reference = read_setting(io::TableReader(path, "reference", top.subtable("reference")), "reference", false);
+  if (b.scene.time.t_end <= 0)
+    bench.fail("scene", scene, "the scene must be dynamic ([time] t_end > 0)");
+  b.reference = read_setting(io::TableReader(path, "reference", top.subtable("reference")),
+                             "reference", false);
   const std::vector<const toml::table*> settings = top.tables("setting");
-  if (settings.empty()) top.fail("setting", "(missing)", "at least one [[setting]] block is required");
+  if (settings.empty())
+    top.fail("setting", "(missing)", "at least one [[setting]] block is required");
   for (size_t k = 0; k < settings.size(); ++k)
-    b.settings.push_back(read_setting(io::TableReader(path, "setting[" + std::to_string(k) + "]", settings[k]), "", true));
+    b.settings.push_back(read_setting(
+        io::TableReader(path, "setting[" + std::to_string(k) + "]", settings[k]), "", true));
   top.finish();
   return b;
 }
@@ -139,7 +146,8 @@ struct Row {
   double wall = 0, wall_per_step = 0, wall_per_evaluation = 0;
   bool extrapolated = false;
   double D = kNaN, D_xy = kNaN, D_xy_mean = kNaN, D_xy_range = kNaN, period = kNaN, t_steady = kNaN;
-  double err_D = kNaN, err_D_xy = kNaN, err_D_xy_mean = kNaN, err_D_xy_range = kNaN, err_period = kNaN;
+  double err_D = kNaN, err_D_xy = kNaN, err_D_xy_mean = kNaN, err_D_xy_range = kNaN,
+         err_period = kNaN;
   stokes::BieCounters solver;
   std::string symmetry;
 };
@@ -173,14 +181,17 @@ Row run_setting(const BenchConfig& b, const Setting& s, const fs::path& dir, boo
   }
   // The results file keeps the scene as run: the base text plus the bench's overrides.
   std::ostringstream note;
-  note << scene.text << "\n# vekta bench " << b.name << ", setting \"" << s.label << "\": [mesh] elements = "
-       << s.elements << ", points = " << s.points << "; [time] scheme = " << config::to_string(s.scheme)
-       << ", dt = " << s.dt << ", tolerance = " << s.tolerance << ", t_end = " << scene.time.t_end
+  note << scene.text << "\n# vekta bench " << b.name << ", setting \"" << s.label
+       << "\": [mesh] elements = " << s.elements << ", points = " << s.points
+       << "; [time] scheme = " << config::to_string(s.scheme) << ", dt = " << s.dt
+       << ", tolerance = " << s.tolerance << ", t_end = " << scene.time.t_end
        << "; [numerics] singular_radial = " << scene.numerics.singular_radial
-       << ", singular_angular = " << scene.numerics.singular_angular << "; [solver] symmetry = "
-       << config::to_string(scene.solver.symmetry) << ", preconditioner = " << names::name_of(config::kPreconditionerNames, scene.solver.precondition)
-       << "; [prestress] controller = " << config::to_string(scene.prestress.controller) << "; [time] fsal = "
-       << (scene.time.fsal ? "true" : "false") << "\n";
+       << ", singular_angular = " << scene.numerics.singular_angular
+       << "; [solver] symmetry = " << config::to_string(scene.solver.symmetry)
+       << ", preconditioner = "
+       << names::name_of(config::kPreconditionerNames, scene.solver.precondition)
+       << "; [prestress] controller = " << config::to_string(scene.prestress.controller)
+       << "; [time] fsal = " << (scene.time.fsal ? "true" : "false") << "\n";
   scene.text = note.str();
   std::string file = s.label;
   for (char& c : file)
@@ -199,7 +210,8 @@ Row run_setting(const BenchConfig& b, const Setting& s, const fs::path& dir, boo
   row.wall = out.wall_seconds;
   row.wall_per_step = out.steps > 0 ? out.wall_seconds / static_cast<double>(out.steps) : kNaN;
   row.evaluations = out.evaluations;
-  row.wall_per_evaluation = out.evaluations > 0 ? out.wall_seconds / static_cast<double>(out.evaluations) : kNaN;
+  row.wall_per_evaluation =
+      out.evaluations > 0 ? out.wall_seconds / static_cast<double>(out.evaluations) : kNaN;
   row.solver = out.solver;
   row.symmetry = sim.symmetry().name();
   if (row.extrapolated) {
@@ -225,25 +237,31 @@ std::string csv_number(double v) {
   return buf;
 }
 
-void write_csv(const std::string& path, const BenchConfig& b, const Row& ref, const std::vector<Row>& rows) {
+void write_csv(const std::string& path, const BenchConfig& b, const Row& ref,
+               const std::vector<Row>& rows) {
   std::ofstream f(path);
   if (!f) throw InputError(path, "-o", path, "cannot write the CSV file");
   f << "# vekta bench " << b.name << ": errors against the reference " << ref.setting.label
     << " (D(t_end) = " << csv_number(ref.D) << ", t_end = " << b.scene.time.t_end << ")\n"
-    << "label,elements,points,nodes,scheme,dt,tolerance,symmetry,status,steps,evaluations,wall_s,wall_per_step_s,"
-       "wall_per_evaluation_s,gmres_iterations,factorisations,extrapolated,D,err_D,D_xy,err_D_xy,D_xy_mean,"
+    << "label,elements,points,nodes,scheme,dt,tolerance,symmetry,status,steps,evaluations,wall_s,"
+       "wall_per_step_s,"
+       "wall_per_evaluation_s,gmres_iterations,factorisations,extrapolated,D,err_D,D_xy,err_D_xy,D_"
+       "xy_mean,"
        "err_D_xy_mean,D_xy_range,err_D_xy_range,period,err_period,t_steady,dissertation_setting\n";
   for (const Row& r : rows) {
     const Setting& s = r.setting;
-    f << '"' << s.label << "\"," << s.elements << "," << s.points << "," << s.elements * s.points * s.points << ","
-      << config::to_string(s.scheme) << "," << csv_number(s.dt) << "," << csv_number(s.tolerance) << ",\""
-      << r.symmetry << "\"," << dynamics::to_string(r.status) << "," << (r.extrapolated ? r.steps_full : r.steps) << "," << r.evaluations
-      << "," << csv_number(r.wall) << "," << csv_number(r.wall_per_step) << "," << csv_number(r.wall_per_evaluation)
-      << "," << r.solver.iterations << "," << r.solver.factorisations << "," << (r.extrapolated ? 1 : 0) << ","
-      << csv_number(r.D) << "," << csv_number(r.err_D) << "," << csv_number(r.D_xy) << "," << csv_number(r.err_D_xy)
-      << "," << csv_number(r.D_xy_mean) << "," << csv_number(r.err_D_xy_mean) << "," << csv_number(r.D_xy_range)
-      << "," << csv_number(r.err_D_xy_range) << "," << csv_number(r.period) << "," << csv_number(r.err_period) << ","
-      << csv_number(r.t_steady) << "," << (is_dissertation_setting(s) ? 1 : 0) << "\n";
+    f << '"' << s.label << "\"," << s.elements << "," << s.points << ","
+      << s.elements * s.points * s.points << "," << config::to_string(s.scheme) << ","
+      << csv_number(s.dt) << "," << csv_number(s.tolerance) << ",\"" << r.symmetry << "\","
+      << dynamics::to_string(r.status) << "," << (r.extrapolated ? r.steps_full : r.steps) << ","
+      << r.evaluations << "," << csv_number(r.wall) << "," << csv_number(r.wall_per_step) << ","
+      << csv_number(r.wall_per_evaluation) << "," << r.solver.iterations << ","
+      << r.solver.factorisations << "," << (r.extrapolated ? 1 : 0) << "," << csv_number(r.D) << ","
+      << csv_number(r.err_D) << "," << csv_number(r.D_xy) << "," << csv_number(r.err_D_xy) << ","
+      << csv_number(r.D_xy_mean) << "," << csv_number(r.err_D_xy_mean) << ","
+      << csv_number(r.D_xy_range) << "," << csv_number(r.err_D_xy_range) << ","
+      << csv_number(r.period) << "," << csv_number(r.err_period) << "," << csv_number(r.t_steady)
+      << "," << (is_dissertation_setting(s) ? 1 : 0) << "\n";
   }
 }
 
@@ -265,38 +283,45 @@ void write_png(const std::string& png, const BenchConfig& b, const std::vector<R
     for (const Row& r : rows) {
       if (r.extrapolated) continue;
       if (!(r.err_D > 0)) {
-        d << "# not drawn (no error to plot on a log axis: the reference): " << r.setting.label << "\n";
+        d << "# not drawn (no error to plot on a log axis: the reference): " << r.setting.label
+          << "\n";
         continue;
       }
-      d << csv_number(r.wall) << " " << csv_number(r.err_D) << " " << quoted(r.setting.label) << "\n";
+      d << csv_number(r.wall) << " " << csv_number(r.err_D) << " " << quoted(r.setting.label)
+        << "\n";
     }
-    d << "\n\n# extrapolated wall time, drawn at the error of the same mesh when another setting measured it\n";
+    d << "\n\n# extrapolated wall time, drawn at the error of the same mesh when another setting "
+         "measured it\n";
     for (const Row& r : rows) {
       if (!r.extrapolated) continue;
       double err = kNaN;
       for (const Row& o : rows)
-        if (!o.extrapolated && o.setting.elements == r.setting.elements && o.setting.points == r.setting.points &&
-            o.err_D > 0)
+        if (!o.extrapolated && o.setting.elements == r.setting.elements &&
+            o.setting.points == r.setting.points && o.err_D > 0)
           err = o.err_D;
       d << csv_number(r.wall) << " " << csv_number(std::isnan(err) ? 1e-1 : err) << " "
         << quoted(r.setting.label + " (wall extrapolated)") << "\n";
     }
     if (!d) throw std::runtime_error("cannot write " + data.string());
   }
-  const bool extrapolated = std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.extrapolated; });
+  const bool extrapolated =
+      std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.extrapolated; });
   {
     std::ofstream gp(script);
     gp << "set terminal pngcairo size 1000,700 font 'DejaVu Sans,11'\n"
        << "set output '" << fs::absolute(png).string() << "'\n"
-       << "set logscale xy\nset autoscale\nset offsets graph 0.05, graph 0.25, graph 0.1, graph 0.1\n"
+       << "set logscale xy\nset autoscale\nset offsets graph 0.05, graph 0.25, graph 0.1, graph "
+          "0.1\n"
        << "set format y '10^{%L}'\nset grid\nset key off\n"
        << "set xlabel 'wall time (s)'\nset ylabel '|D - D_{ref}| at t_{end}'\n"
        << "set title 'vekta bench " << b.name << "' noenhanced\n"
-       << "plot '" << data.string() << "' index 0 using 1:2 with points pt 7 ps 1.5 lc rgb '#08519c', \\\n"
+       << "plot '" << data.string()
+       << "' index 0 using 1:2 with points pt 7 ps 1.5 lc rgb '#08519c', \\\n"
        << "     '' index 0 using 1:2:3 with labels offset 1,0.6 left font ',9' noenhanced";
     if (extrapolated)
       gp << ", \\\n     '' index 1 using 1:2 with points pt 6 ps 2 lc rgb '#e6550d', \\\n"
-         << "     '' index 1 using 1:2:3 with labels offset 1,-0.8 left font ',9' tc rgb '#e6550d' noenhanced";
+         << "     '' index 1 using 1:2:3 with labels offset 1,-0.8 left font ',9' tc rgb '#e6550d' "
+            "noenhanced";
     gp << "\n";
     if (!gp) throw std::runtime_error("cannot write " + script.string());
   }
@@ -313,9 +338,10 @@ int run_bench_command(const BenchOptions& opt) {
   fs::create_directories(dir);
   const Row ref = run_setting(b, b.reference, dir, opt.quiet);
   if (ref.status != dynamics::RunStatus::complete)
-    throw NumericalError(ref.t_reached, "bench reference " + ref.setting.label,
-                         dynamics::to_string(ref.status) + (ref.failure.empty() ? "" : ": " + ref.failure),
-                         "choose a finer or more stable reference");
+    throw NumericalError(
+        ref.t_reached, "bench reference " + ref.setting.label,
+        dynamics::to_string(ref.status) + (ref.failure.empty() ? "" : ": " + ref.failure),
+        "choose a finer or more stable reference");
   std::vector<Row> rows;
   for (const Setting& s : b.settings) {
     Row r = run_setting(b, s, dir, opt.quiet);
@@ -336,42 +362,48 @@ int run_bench_command(const BenchOptions& opt) {
   j["bench"] = b.name;
   j["csv"] = opt.csv_path;
   auto num = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
-  j["reference"] = {{"label", ref.setting.label}, {"D", ref.D},           {"D_xy", ref.D_xy},
-                    {"D_xy_mean", num(ref.D_xy_mean)}, {"D_xy_range", num(ref.D_xy_range)},
-                    {"wall_s", ref.wall}, {"steps", ref.steps}};
+  j["reference"] = {{"label", ref.setting.label},
+                    {"D", ref.D},
+                    {"D_xy", ref.D_xy},
+                    {"D_xy_mean", num(ref.D_xy_mean)},
+                    {"D_xy_range", num(ref.D_xy_range)},
+                    {"wall_s", ref.wall},
+                    {"steps", ref.steps}};
   for (const Row& r : rows)
-    j["settings"].push_back({{"label", r.setting.label},
-                             {"status", dynamics::to_string(r.status)},
-                             {"wall_s", num(r.wall)},
-                             {"extrapolated", r.extrapolated},
-                             {"steps", r.extrapolated ? r.steps_full : r.steps},
-                             {"evaluations", r.evaluations},
-                             {"wall_per_evaluation_s", num(r.wall_per_evaluation)},
-                             {"gmres_iterations", r.solver.iterations},
-                             {"factorisations", r.solver.factorisations},
-                             {"symmetry", r.symmetry},
-                             {"D", num(r.D)},
-                             {"err_D", num(r.err_D)},
-                             {"D_xy", num(r.D_xy)},
-                             {"err_D_xy", num(r.err_D_xy)},
-                             {"D_xy_mean", num(r.D_xy_mean)},
-                             {"err_D_xy_mean", num(r.err_D_xy_mean)},
-                             {"err_D_xy_range", num(r.err_D_xy_range)},
-                             {"t_steady", num(r.t_steady)},
-                             {"err_period", num(r.err_period)},
-                             {"wall_ratio_to_dissertation", diss ? num(r.wall / diss->wall) : nullptr},
-                             {"dissertation_setting", is_dissertation_setting(r.setting)}});
+    j["settings"].push_back(
+        {{"label", r.setting.label},
+         {"status", dynamics::to_string(r.status)},
+         {"wall_s", num(r.wall)},
+         {"extrapolated", r.extrapolated},
+         {"steps", r.extrapolated ? r.steps_full : r.steps},
+         {"evaluations", r.evaluations},
+         {"wall_per_evaluation_s", num(r.wall_per_evaluation)},
+         {"gmres_iterations", r.solver.iterations},
+         {"factorisations", r.solver.factorisations},
+         {"symmetry", r.symmetry},
+         {"D", num(r.D)},
+         {"err_D", num(r.err_D)},
+         {"D_xy", num(r.D_xy)},
+         {"err_D_xy", num(r.err_D_xy)},
+         {"D_xy_mean", num(r.D_xy_mean)},
+         {"err_D_xy_mean", num(r.err_D_xy_mean)},
+         {"err_D_xy_range", num(r.err_D_xy_range)},
+         {"t_steady", num(r.t_steady)},
+         {"err_period", num(r.err_period)},
+         {"wall_ratio_to_dissertation", diss ? num(r.wall / diss->wall) : nullptr},
+         {"dissertation_setting", is_dissertation_setting(r.setting)}});
   if (opt.json) {
     std::cout << j.dump(2) << "\n";
   } else if (!opt.quiet) {
     std::printf("vekta bench %s: reference %s, D(t_end) = %.8f (%.1f s)\n", b.name.c_str(),
                 ref.setting.label.c_str(), ref.D, ref.wall);
-    std::printf("  %-44s %10s %10s %12s %12s %12s %s\n", "setting", "wall (s)", "ratio", "ms/eval", "|D - D_ref|",
-                "|Dxy_mean err|", "");
+    std::printf("  %-44s %10s %10s %12s %12s %12s %s\n", "setting", "wall (s)", "ratio", "ms/eval",
+                "|D - D_ref|", "|Dxy_mean err|", "");
     for (const Row& r : rows)
-      std::printf("  %-44s %10.1f %10.3g %12.3g %12.3e %12.3e %s%s\n", r.setting.label.c_str(), r.wall,
-                  diss ? r.wall / diss->wall : kNaN, 1e3 * r.wall_per_evaluation, r.err_D, r.err_D_xy_mean,
-                  r.extrapolated ? "wall extrapolated " : "", is_dissertation_setting(r.setting) ? "[dissertation]" : "");
+      std::printf("  %-44s %10.1f %10.3g %12.3g %12.3e %12.3e %s%s\n", r.setting.label.c_str(),
+                  r.wall, diss ? r.wall / diss->wall : kNaN, 1e3 * r.wall_per_evaluation, r.err_D,
+                  r.err_D_xy_mean, r.extrapolated ? "wall extrapolated " : "",
+                  is_dissertation_setting(r.setting) ? "[dissertation]" : "");
     std::printf("  wrote %s\n", opt.csv_path.c_str());
   }
   return kExitOk;

@@ -4,9 +4,9 @@
 namespace vekta::cli {
 
 struct BenchOptions {
-  std::string bench_path;            // bench file (TOML): a scene, a reference and settings
+  std::string bench_path;  // bench file (TOML): a scene, a reference and settings
   std::string csv_path = "bench.csv";
-  std::string png_path;              // optional: error against wall time (gnuplot)
+  std::string png_path;  // optional: error against wall time (gnuplot)
   bool json = false;
   bool quiet = false;
 };

@@ -14,9 +14,11 @@ namespace vekta::cli {
 
 double time_of_max_D_xy(const std::string& run_file, double t_start) {
   const io::H5File h5(run_file, io::H5File::Mode::read_only);
-  const std::vector<double> t = h5.read_doubles("/timeseries/t"), d = h5.read_doubles("/timeseries/D_xy");
+  const std::vector<double> t = h5.read_doubles("/timeseries/t"),
+                            d = h5.read_doubles("/timeseries/D_xy");
   if (t.empty() || t.size() != d.size())
-    throw InputError(run_file, "/timeseries/D_xy", "", "empty, or its length differs from /timeseries/t");
+    throw InputError(run_file, "/timeseries/D_xy", "",
+                     "empty, or its length differs from /timeseries/t");
   size_t best = 0;
   for (size_t k = 0; k < t.size(); ++k)
     if (t[k] >= t_start && (t[best] < t_start || d[k] > d[best])) best = k;
@@ -35,11 +37,13 @@ CaseImages render_case_images(const std::string& run_file, double t_start, const
   ro.size = size;
   ro.view = "xy";
   ro.output = out.xy_png;
-  if (render::run_render(ro) != 0) throw std::runtime_error("the renderer could not start (OSMesa or font)");
+  if (render::run_render(ro) != 0)
+    throw std::runtime_error("the renderer could not start (OSMesa or font)");
   ro.view = "3d";
   ro.color = "tension_max";
   ro.output = out.three_d_png;
-  if (render::run_render(ro) != 0) throw std::runtime_error("the renderer could not start (OSMesa or font)");
+  if (render::run_render(ro) != 0)
+    throw std::runtime_error("the renderer could not start (OSMesa or font)");
   return out;
 #else
   (void)t_start, (void)stem, (void)size;

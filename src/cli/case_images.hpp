@@ -1,7 +1,7 @@
 #pragma once
-// The pictures of one case of a protocol (docs/usage.md, "vekta render": off-screen cell images for reports):
-// the cell as the instrument sees it (xy) and in 3-D coloured by the largest principal tension,
-// at the frame nearest the time of maximum D_xy of its averaging window.
+// The pictures of one case of a protocol (docs/usage.md, "vekta render": off-screen cell images for
+// reports): the cell as the instrument sees it (xy) and in 3-D coloured by the largest principal
+// tension, at the frame nearest the time of maximum D_xy of its averaging window.
 #include <string>
 
 namespace vekta::cli {

@@ -22,10 +22,12 @@ CurveFile read_curve_file(const std::string& path) {
     throw InputError(path, "/curve", "", "not a curve file written by vekta protocol");
   CurveFile out;
   out.path = path;
-  out.protocol = instrument::parse_protocol(h5.read_string("/protocol/text"), path + ":/protocol/text");
+  out.protocol =
+      instrument::parse_protocol(h5.read_string("/protocol/text"), path + ":/protocol/text");
   const std::vector<instrument::Case> cases = instrument::expand_cases(out.protocol);
   const std::vector<instrument::CurveRow> rows = instrument::read_curve_table(
-      h5, path, {"shear_stress_Pa", "D_xy_mean", "D_xy_p05", "D_xy_p95", "EI_diffraction", "converged"});
+      h5, path,
+      {"shear_stress_Pa", "D_xy_mean", "D_xy_p05", "D_xy_p95", "EI_diffraction", "converged"});
   if (rows.size() != cases.size())
     throw InputError(path, "/curve/shear_stress_Pa", std::to_string(rows.size()) + " rows",
                      "the stored protocol has " + std::to_string(cases.size()) + " cases");

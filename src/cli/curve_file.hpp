@@ -1,6 +1,6 @@
 #pragma once
-// The curve file of `vekta protocol` (docs/results-format.md: /protocol/text, /curve/*) read back per case,
-// with the path of each case's own results file.
+// The curve file of `vekta protocol` (docs/results-format.md: /protocol/text, /curve/*) read back
+// per case, with the path of each case's own results file.
 #include <string>
 #include <vector>
 
@@ -10,9 +10,10 @@
 namespace vekta::cli {
 
 struct CurveCase {
-  instrument::Case c;           // the protocol's case (physical and dimensionless)
-  instrument::CurveRow row;     // its row of the curve table (wall_seconds 0: reused from an earlier run)
-  std::string run_file;         // CURVE.h5.cases/case_NNN.h5
+  instrument::Case c;  // the protocol's case (physical and dimensionless)
+  instrument::CurveRow
+      row;               // its row of the curve table (wall_seconds 0: reused from an earlier run)
+  std::string run_file;  // CURVE.h5.cases/case_NNN.h5
   bool converged() const { return row.converged != 0.0; }
 };
 

@@ -36,13 +36,18 @@ int run_export_command(const ExportOptions& opt) {
   for (const std::string& input : opt.inputs)
     for (const std::string& run : run_files(input)) {
       const io::XdmfExport x = io::export_xdmf(run);
-      files.push_back({{"run_file", run}, {"xdmf", x.xdmf_path}, {"frames", x.frames},
-                       {"points", x.points}, {"cells", x.cells}, {"fields", x.fields}});
+      files.push_back({{"run_file", run},
+                       {"xdmf", x.xdmf_path},
+                       {"frames", x.frames},
+                       {"points", x.points},
+                       {"cells", x.cells},
+                       {"fields", x.fields}});
       if (!opt.json && !opt.quiet)
-        std::cout << x.xdmf_path << ": " << x.frames << " frames, " << x.points << " points, " << x.cells
-                  << " quadrilaterals\n";
+        std::cout << x.xdmf_path << ": " << x.frames << " frames, " << x.points << " points, "
+                  << x.cells << " quadrilaterals\n";
     }
-  if (opt.json) std::cout << nlohmann::json{{"status", "complete"}, {"files", files}}.dump(2) << "\n";
+  if (opt.json)
+    std::cout << nlohmann::json{{"status", "complete"}, {"files", files}}.dump(2) << "\n";
   return kExitOk;
 }
 
@@ -51,7 +56,9 @@ std::string write_xdmf_after_run(const std::string& run_file) {
   const std::string xdmf = io::xdmf_path(run_file);
   std::error_code ec;
   if (std::filesystem::exists(xdmf, ec) &&
-      std::filesystem::last_write_time(xdmf, ec) >= std::filesystem::last_write_time(run_file, ec) && !ec)
+      std::filesystem::last_write_time(xdmf, ec) >=
+          std::filesystem::last_write_time(run_file, ec) &&
+      !ec)
     return xdmf;
   try {
     return io::export_xdmf(run_file).xdmf_path;

@@ -20,9 +20,10 @@ struct FitOptions {
   bool quiet = false;
 };
 
-/// The JSON summary of `vekta fit` (docs/results-format.md, "vekta fit"): with a model, the G_s fit, its residuals
-/// and fitted curve (and `per_point` when asked); always `lorca_parameters`, the Lineweaver-
-/// Burk EI_max and SS½ of the measured curve (every point) and of the model's simulated curves.
+/// The JSON summary of `vekta fit` (docs/results-format.md, "vekta fit"): with a model, the G_s
+/// fit, its residuals and fitted curve (and `per_point` when asked); always `lorca_parameters`, the
+/// Lineweaver-Burk EI_max and SS½ of the measured curve (every point) and of the model's simulated
+/// curves.
 nlohmann::json fit_summary(const FitOptions& opt);
 
 /// The Lineweaver-Burk EI_max and SS½ of a curve file's simulated curves (D_xy_mean and

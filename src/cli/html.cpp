@@ -19,7 +19,8 @@ std::string base64(const std::string& bytes) {
   for (size_t i = 0; i < bytes.size(); i += 3) {
     const size_t n = std::min<size_t>(3, bytes.size() - i);
     unsigned v = 0;
-    for (size_t k = 0; k < 3; ++k) v = (v << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+    for (size_t k = 0; k < 3; ++k)
+      v = (v << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
     for (size_t k = 0; k < 4; ++k) out += k <= n ? kAlphabet[(v >> (18 - 6 * k)) & 63u] : '=';
   }
   return out;
@@ -27,7 +28,9 @@ std::string base64(const std::string& bytes) {
 
 }  // namespace
 
-std::string escape(const std::string& text) { return io::xml_escaped(text); }
+std::string escape(const std::string& text) {
+  return io::xml_escaped(text);
+}
 
 std::string number(double v) {
   if (std::isnan(v)) return "n/a";
@@ -45,7 +48,8 @@ std::string interval(double lo, double hi) {
   return out;
 }
 
-std::string element(const std::string& tag, const std::string& content, const std::string& attributes) {
+std::string element(const std::string& tag, const std::string& content,
+                    const std::string& attributes) {
   std::string out = "<";
   out.append(tag);
   if (!attributes.empty()) out.append(" ").append(attributes);
@@ -53,8 +57,8 @@ std::string element(const std::string& tag, const std::string& content, const st
   return out;
 }
 
-std::string table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows,
-                  const std::string& css_class) {
+std::string table(const std::vector<std::string>& header,
+                  const std::vector<std::vector<std::string>>& rows, const std::string& css_class) {
   std::string head, body;
   for (const std::string& h : header) head += element("th", escape(h));
   for (const auto& row : rows) {
@@ -74,8 +78,8 @@ std::string png_image(const std::string& path, const std::string& alt, int width
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "file", "", "cannot read the picture to embed");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return "<img src=\"data:image/png;base64," + base64(bytes) + "\" alt=\"" + escape(alt) + "\" width=\"" +
-         std::to_string(width_px) + "\"/>";
+  return "<img src=\"data:image/png;base64," + base64(bytes) + "\" alt=\"" + escape(alt) +
+         "\" width=\"" + std::to_string(width_px) + "\"/>";
 }
 
 }  // namespace vekta::cli::html

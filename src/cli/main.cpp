@@ -21,14 +21,17 @@ namespace {
 /// `--stress-range LO HI` (Pa) of fit, plot and report: the fitting window, set when parsed.
 void add_stress_range(CLI::App* cmd, double& lo_Pa, double& hi_Pa) {
   cmd->add_option_function<std::vector<double>>(
-         "--stress-range", [&lo_Pa, &hi_Pa](const std::vector<double>& v) { lo_Pa = v[0], hi_Pa = v[1]; },
+         "--stress-range",
+         [&lo_Pa, &hi_Pa](const std::vector<double>& v) { lo_Pa = v[0], hi_Pa = v[1]; },
          "Fit only the points in [LO, HI] Pa")
       ->expected(2);
 }
 
 // SIGINT asks a running simulation to checkpoint and stop (exit 130); the only process state.
 std::atomic<bool> g_interrupted{false};
-extern "C" void on_sigint(int) { g_interrupted.store(true); }
+extern "C" void on_sigint(int) {
+  g_interrupted.store(true);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -40,47 +43,62 @@ int main(int argc, char** argv) {
   CLI::App* simulate = app.add_subcommand("simulate", "Run one cell in one flow (a scene file)");
   simulate->add_option("scene", sim.scene_path, "Scene file (TOML)");
   simulate->add_option("--resume", sim.resume_path, "Continue the run in this results file");
-  simulate->add_option("--t-end", sim.t_end,
-                       "Run to this time (units of 1/G) whatever the scene's t_end and until; with --resume, "
-                       "continues a complete run too")
+  simulate
+      ->add_option(
+          "--t-end", sim.t_end,
+          "Run to this time (units of 1/G) whatever the scene's t_end and until; with --resume, "
+          "continues a complete run too")
       ->check(CLI::PositiveNumber);
   sim.interrupted = &g_interrupted;
   std::signal(SIGINT, on_sigint);
 
   cli::ProtocolOptions prot;
-  CLI::App* protocol = app.add_subcommand("protocol", "Run an instrument protocol (a sweep of cases)");
+  CLI::App* protocol =
+      app.add_subcommand("protocol", "Run an instrument protocol (a sweep of cases)");
   protocol->add_option("protocol", prot.protocol_path, "Protocol file (TOML)")->required();
-  protocol->add_option("-o,--output", prot.output_path, "Curve file (HDF5); cases go to OUTPUT.cases/");
+  protocol->add_option("-o,--output", prot.output_path,
+                       "Curve file (HDF5); cases go to OUTPUT.cases/");
   protocol->add_flag("--json", prot.json, "Print a JSON summary on stdout");
   protocol->add_flag("--quiet", prot.quiet, "No progress on stderr");
   protocol->add_option("--threads", prot.threads,
                        "Threads for the cases, ramps in parallel (per rank under mpirun); "
                        "0: OMP_NUM_THREADS or all cores");
   protocol->add_option("--t-max", prot.t_max, "Upper bound on each case's time (units of 1/G)");
-  protocol->add_flag("--no-ramp", prot.no_ramp, "Start every stress from rest instead of the previous one");
+  protocol->add_flag("--no-ramp", prot.no_ramp,
+                     "Start every stress from rest instead of the previous one");
   protocol->add_option("--seed", prot.seeds,
-                       "Curve file whose converged cases may start a chain (nearest Ca, same geometry, lambda, mesh)");
+                       "Curve file whose converged cases may start a chain (nearest Ca, same "
+                       "geometry, lambda, mesh)");
   prot.interrupted = &g_interrupted;
 
   cli::FitOptions fit;
   CLI::App* fit_cmd = app.add_subcommand("fit", "Fit G_s to a measured EI curve (CSV)");
-  fit_cmd->add_option("curve", fit.csv_path, "Measured curve: shear_stress_Pa,EI[,EI_sd]")->required();
-  fit_cmd->add_option("--model", fit.model_path,
-                      "Curve file (HDF5) or protocol (TOML); default: the shipped master curve (data/model/)");
-  fit_cmd->add_option("--geometry", fit.geometry, "Without --model: the master curve's cell, normal or swollen")
+  fit_cmd->add_option("curve", fit.csv_path, "Measured curve: shear_stress_Pa,EI[,EI_sd]")
+      ->required();
+  fit_cmd->add_option(
+      "--model", fit.model_path,
+      "Curve file (HDF5) or protocol (TOML); default: the shipped master curve (data/model/)");
+  fit_cmd
+      ->add_option("--geometry", fit.geometry,
+                   "Without --model: the master curve's cell, normal or swollen")
       ->capture_default_str();
-  fit_cmd->add_option("--viscosity-ratio", fit.viscosity_ratio, "Without --model: the master curve's lambda")
+  fit_cmd
+      ->add_option("--viscosity-ratio", fit.viscosity_ratio,
+                   "Without --model: the master curve's lambda")
       ->capture_default_str();
-  fit_cmd->add_flag("--lb", fit.lb, "EI_max and SS½ (Lineweaver-Burk, linear and non-linear), 95 % intervals");
+  fit_cmd->add_flag("--lb", fit.lb,
+                    "EI_max and SS½ (Lineweaver-Burk, linear and non-linear), 95 % intervals");
   fit_cmd->add_flag("--per-point", fit.per_point, "Also invert each point: G_s against stress");
   add_stress_range(fit_cmd, fit.stress_min_Pa, fit.stress_max_Pa);
   fit_cmd->add_flag("--json", fit.json, "Print a JSON summary on stdout");
   fit_cmd->add_flag("--quiet", fit.quiet, "No progress on stderr");
 
   cli::PlotOptions plot;
-  CLI::App* plot_cmd = app.add_subcommand("plot", "Plot an EI curve, or rheoscope D_xy distributions (gnuplot)");
-  plot_cmd->add_option("curve", plot.curve_paths,
-                       "Curve file written by vekta protocol; or rheoscope files, drawn side by side")
+  CLI::App* plot_cmd =
+      app.add_subcommand("plot", "Plot an EI curve, or rheoscope D_xy distributions (gnuplot)");
+  plot_cmd
+      ->add_option("curve", plot.curve_paths,
+                   "Curve file written by vekta protocol; or rheoscope files, drawn side by side")
       ->required();
   plot_cmd->add_option("--data", plot.data_path, "Measured curve (CSV): points, error bars, fit");
   plot_cmd->add_option("-o,--output", plot.output_path, "Output PNG");
@@ -90,24 +108,34 @@ int main(int argc, char** argv) {
   simulate->add_flag("--quiet", sim.quiet, "No progress on stderr");
 
   cli::BenchOptions bench;
-  CLI::App* bench_cmd = app.add_subcommand("bench", "Speed against error: one scene at several resolutions");
-  bench_cmd->add_option("bench", bench.bench_path, "Bench file (TOML): scene, [reference], [[setting]]")->required();
-  bench_cmd->add_option("-o,--output", bench.csv_path, "Table (CSV); runs go to OUTPUT stem + .runs/");
+  CLI::App* bench_cmd =
+      app.add_subcommand("bench", "Speed against error: one scene at several resolutions");
+  bench_cmd
+      ->add_option("bench", bench.bench_path, "Bench file (TOML): scene, [reference], [[setting]]")
+      ->required();
+  bench_cmd->add_option("-o,--output", bench.csv_path,
+                        "Table (CSV); runs go to OUTPUT stem + .runs/");
   bench_cmd->add_option("--png", bench.png_path, "Also plot error against wall time (PNG)");
   bench_cmd->add_flag("--json", bench.json, "Print a JSON summary on stdout");
   bench_cmd->add_flag("--quiet", bench.quiet, "No progress on stderr");
 
   cli::ReportOptions rep;
-  CLI::App* report_cmd = app.add_subcommand("report", "One self-contained HTML report of a protocol run (and a fit)");
-  report_cmd->add_option("curve", rep.curve_path, "Curve file written by vekta protocol")->required();
-  report_cmd->add_option("--data", rep.data_path, "Measured curve (CSV): the G_s fit and its tables");
+  CLI::App* report_cmd =
+      app.add_subcommand("report", "One self-contained HTML report of a protocol run (and a fit)");
+  report_cmd->add_option("curve", rep.curve_path, "Curve file written by vekta protocol")
+      ->required();
+  report_cmd->add_option("--data", rep.data_path,
+                         "Measured curve (CSV): the G_s fit and its tables");
   add_stress_range(report_cmd, rep.stress_min_Pa, rep.stress_max_Pa);
   report_cmd->add_option("-o,--output", rep.output_path, "The report (HTML)")->required();
   report_cmd->add_flag("--quiet", rep.quiet, "Do not print the report's path");
 
   cli::ExportOptions exp;
-  CLI::App* export_cmd = app.add_subcommand("export", "Write RUN.xdmf beside results files (ParaView, meshio)");
-  export_cmd->add_option("files", exp.inputs, "Run files, or curve files of vekta protocol (their cases)")->required();
+  CLI::App* export_cmd =
+      app.add_subcommand("export", "Write RUN.xdmf beside results files (ParaView, meshio)");
+  export_cmd
+      ->add_option("files", exp.inputs, "Run files, or curve files of vekta protocol (their cases)")
+      ->required();
   export_cmd->add_flag("--json", exp.json, "Print a JSON summary on stdout");
   export_cmd->add_flag("--quiet", exp.quiet, "Print nothing on success");
 

@@ -10,8 +10,8 @@ namespace vekta::cli {
 
 struct ModelFromFile {
   instrument::ModelCurve curve;
-  double length_um;   // l of Ca = l σ / G_s
-  std::string file;   // the curve file it was read from
+  double length_um;  // l of Ca = l σ / G_s
+  std::string file;  // the curve file it was read from
 };
 
 /// The converged cases of the curve file (one geometry); InputError if fewer than two.

@@ -8,7 +8,7 @@ struct PlotOptions {
   /// Files written by `vekta protocol`: one ektacytometer curve, or one or more rheoscope files
   /// (their D_xy distributions side by side).
   std::vector<std::string> curve_paths;
-  std::string data_path;    // optional measured CSV: points with error bars and a fitted curve
+  std::string data_path;  // optional measured CSV: points with error bars and a fitted curve
   std::string output_path = "curve.png";
   double stress_min_Pa = 0.0, stress_max_Pa = 1e300;  // the points fitted (all are drawn)
   int width = 1000, height = 700;

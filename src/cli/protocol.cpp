@@ -8,11 +8,11 @@
 
 #include "cli/case_images.hpp"
 #include "cli/export.hpp"
+#include "core/errors.hpp"
 #include "instrument/curve_table.hpp"
 #include "instrument/mpi_context.hpp"
 #include "instrument/protocol_config.hpp"
 #include "instrument/protocol_run.hpp"
-#include "core/errors.hpp"
 #include "io/h5file.hpp"
 
 namespace vekta::cli {
@@ -26,9 +26,13 @@ void write_case_images(const instrument::CaseResult& r) {
 
 }  // namespace
 
-bool launched_by_mpirun() { return instrument::mpi::launched(); }
+bool launched_by_mpirun() {
+  return instrument::mpi::launched();
+}
 
-int exit_after_error(int code) { return instrument::mpi::Session::abort_if_active(code); }
+int exit_after_error(int code) {
+  return instrument::mpi::Session::abort_if_active(code);
+}
 
 int run_protocol_command(const ProtocolOptions& opt) {
   const instrument::ProtocolConfig protocol = instrument::load_protocol(opt.protocol_path);
@@ -61,13 +65,17 @@ int run_protocol_command(const ProtocolOptions& opt) {
 
   nlohmann::json cases = nlohmann::json::array();
   for (const instrument::CaseResult& r : results) {
-    const std::string xdmf = std::filesystem::exists(r.run_file) ? write_xdmf_after_run(r.run_file) : "";
+    const std::string xdmf =
+        std::filesystem::exists(r.run_file) ? write_xdmf_after_run(r.run_file) : "";
     nlohmann::json c = instrument::curve_row_json(instrument::curve_row(r));
     c.update({{"geometry", instrument::to_string(r.c.geometry)},
               {"regime", analysis::to_string(r.steady.regime)},
               {"status", instrument::to_string(r.status)},
               {"failure", r.failure},
-              {"mesh", {{"elements", r.resolution.elements}, {"points", r.resolution.points}, {"reason", r.mesh_reason}}},
+              {"mesh",
+               {{"elements", r.resolution.elements},
+                {"points", r.resolution.points},
+                {"reason", r.mesh_reason}}},
               {"start", r.start},
               {"run_file", r.run_file},
               {"xdmf", xdmf}});
@@ -88,11 +96,13 @@ int run_protocol_command(const ProtocolOptions& opt) {
                          {"D_xy_max", d.max},
                          {"histogram", {{"bin_edges", d.bin_edges}, {"counts", d.counts}}}});
     if (!opt.json && !opt.quiet)
-      std::printf("rheoscope %.4g Pa: %d cells, D_xy %.4f +- %.4f (SD); 2-SD interval [%.4f, %.4f], width %.4f; "
-                  "2.5-97.5 %% [%.4f, %.4f]%s\n",
-                  r.shear_stress_Pa, d.cells, d.mean, d.sd, d.mean - 2 * d.sd, d.mean + 2 * d.sd, 4 * d.sd,
-                  d.p025, d.p975,
-                  r.converged ? "" : " (not converged: a case stopped before its periodic state)");
+      std::printf(
+          "rheoscope %.4g Pa: %d cells, D_xy %.4f +- %.4f (SD); 2-SD interval [%.4f, %.4f], width "
+          "%.4f; "
+          "2.5-97.5 %% [%.4f, %.4f]%s\n",
+          r.shear_stress_Pa, d.cells, d.mean, d.sd, d.mean - 2 * d.sd, d.mean + 2 * d.sd, 4 * d.sd,
+          d.p025, d.p975,
+          r.converged ? "" : " (not converged: a case stopped before its periodic state)");
   }
   const std::string status = failed ? "failed" : interrupted ? "interrupted" : "complete";
   if (opt.json) {
@@ -100,8 +110,8 @@ int run_protocol_command(const ProtocolOptions& opt) {
     if (protocol.instrument == instrument::InstrumentKind::rheoscope) j["rheoscope"] = rheoscope;
     std::cout << j.dump(2) << "\n";
   } else if (!opt.quiet) {
-    std::cout << "vekta protocol " << protocol.name << ": " << results.size() << " cases, " << status
-              << "; curve in " << opt.output_path << "\n";
+    std::cout << "vekta protocol " << protocol.name << ": " << results.size() << " cases, "
+              << status << "; curve in " << opt.output_path << "\n";
   }
   return code;
 }

@@ -12,7 +12,7 @@ struct ReportOptions {
   std::string data_path;    // optional measured CSV: the G_s fit and its tables
   std::string output_path;  // the HTML file
   double stress_min_Pa = 0.0, stress_max_Pa = 1e300;  // the G_s fit's window (as vekta fit)
-  int image_px = 440;       // side of each cell picture
+  int image_px = 440;                                 // side of each cell picture
   bool quiet = false;
 };
 

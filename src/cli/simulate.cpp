@@ -6,10 +6,10 @@
 
 #include "analysis/shape_diagnostics.hpp"
 #include "config/scene_config.hpp"
+#include "core/errors.hpp"
 #include "dynamics/run_file.hpp"
 #include "dynamics/simulation.hpp"
 #include "geometry/reference_shape.hpp"
-#include "core/errors.hpp"
 #include "io/h5file.hpp"
 
 namespace vekta::cli {
@@ -27,14 +27,13 @@ void write_diagnostics(io::H5File& h5, const std::string& group,
   for (const auto& [k, v] : j.items()) h5.write_scalar(group + "/" + k, v.get<double>());
 }
 
-
 /// A static scene (t_end = 0): geometry and diagnostics only.
 int run_static(const config::SceneConfig& scene, const SimulateOptions& opt) {
   const geometry::SurfaceMesh mesh(geometry::Topology::with_elements(scene.mesh.elements),
                                    scene.mesh.points);
   const geometry::ReferenceShape shape = config::reference_shape(scene.cell);
-  const Eigen::Matrix3Xd x =
-      geometry::place_shape(mesh, shape, geometry::tilt_and_roll(scene.cell.tilt_deg, scene.cell.roll_deg));
+  const Eigen::Matrix3Xd x = geometry::place_shape(
+      mesh, shape, geometry::tilt_and_roll(scene.cell.tilt_deg, scene.cell.roll_deg));
   const units::LengthScales& scales = shape.scales();
   const analysis::ShapeDiagnostics initial =
       analysis::shape_diagnostics(mesh, x).scaled(scales.to_R0());
@@ -59,17 +58,16 @@ int run_static(const config::SceneConfig& scene, const SimulateOptions& opt) {
   summary["xdmf"] = write_xdmf_after_run(opt.output_path);
   summary["initial"] = analysis::to_json(initial);
   summary["initial"]["length_unit"] = report_unit(scene.cell);
-  summary["scales"] = {{"a_eq_um", scales.a_eq_um},
-                       {"R0_um", scales.R0_um},
-                       {"solver_unit_um", scales.unit_um}};
-  summary["mesh"] = {{"elements", mesh.n_elements()}, {"points", mesh.n_b()},
-                     {"nodes", mesh.n_nodes()}};
+  summary["scales"] = {
+      {"a_eq_um", scales.a_eq_um}, {"R0_um", scales.R0_um}, {"solver_unit_um", scales.unit_um}};
+  summary["mesh"] = {
+      {"elements", mesh.n_elements()}, {"points", mesh.n_b()}, {"nodes", mesh.n_nodes()}};
   if (opt.json) {
     std::cout << summary.dump(2) << "\n";
   } else if (!opt.quiet) {
     const auto& e = initial.ellipsoid;
-    std::cout << "vekta simulate: " << geometry::to_string(scene.cell.shape) << ", N_E = "
-              << mesh.n_elements() << ", N_B = " << mesh.n_b() << "\n"
+    std::cout << "vekta simulate: " << geometry::to_string(scene.cell.shape)
+              << ", N_E = " << mesh.n_elements() << ", N_B = " << mesh.n_b() << "\n"
               << "  area " << initial.area << ", volume " << initial.volume << " ("
               << report_unit(scene.cell) << " units)\n"
               << "  L " << e.L << "  W " << e.W << "  S " << e.S << "  D " << e.D << "  D_xy "
@@ -127,13 +125,14 @@ int run_dynamic(const config::SceneConfig& scene, const SimulateOptions& opt, bo
     return kExitNumerical;
   }
   if (out.status == dynamics::RunStatus::interrupted) {
-    std::cerr << "vekta: interrupted at t = " << out.final.t << "; resume with: vekta simulate --resume "
-              << ro.output_path << "\n";
+    std::cerr << "vekta: interrupted at t = " << out.final.t
+              << "; resume with: vekta simulate --resume " << ro.output_path << "\n";
     return kExitInterrupted;
   }
   if (out.already_complete) {
     if (!opt.quiet)
-      std::cerr << "vekta simulate: " << ro.output_path << " is already complete at t = " << out.final.t
+      std::cerr << "vekta simulate: " << ro.output_path
+                << " is already complete at t = " << out.final.t
                 << "; nothing to run (--t-end T continues it to T)\n";
     return kExitOk;
   }
@@ -163,7 +162,8 @@ int run_simulate(const SimulateOptions& opt) {
         throw InputError(opt.resume_path, "/checkpoint", "", "no checkpoint to resume from");
       text = h5.read_string("/scene/text");
     }
-    return run_dynamic(with_t_end(config::parse_scene(text, opt.resume_path + ":/scene/text")), opt, true);
+    return run_dynamic(with_t_end(config::parse_scene(text, opt.resume_path + ":/scene/text")), opt,
+                       true);
   }
   if (opt.scene_path.empty())
     throw InputError("(command line)", "scene", "", "a scene file or --resume RUN.h5 is required");

@@ -23,19 +23,20 @@ CellConfig read_cell(io::TableReader r) {
   c.law = r.choice("law", c.law, mechanics::kLawNames);
   if (c.law == mechanics::LawKind::mooney_rivlin) {
     if (r.has("C"))
-      r.fail("C", r.value_text("C"),
-             "law = \"mooney_rivlin\" takes its parameter as psi (in [0, 1]): use psi instead of C");
+      r.fail(
+          "C", r.value_text("C"),
+          "law = \"mooney_rivlin\" takes its parameter as psi (in [0, 1]): use psi instead of C");
     c.psi = r.number("psi", c.psi, 0.0, 1.0);
   } else {
     if (r.has("psi"))
       r.fail("psi", r.value_text("psi"),
-             "psi is the parameter of law = \"mooney_rivlin\"; law = \"" + to_string(c.law) + "\" takes C");
+             "psi is the parameter of law = \"mooney_rivlin\"; law = \"" + to_string(c.law) +
+                 "\" takes C");
     c.C = r.positive("C", c.C, 1e6);
   }
   c.tilt_deg = r.number("tilt_deg", c.tilt_deg, -90.0, 90.0);
   c.roll_deg = r.number("roll_deg", c.roll_deg, -90.0, 90.0);
-  const std::vector<double> axes =
-      r.numbers("axes", {c.axes[0], c.axes[1], c.axes[2]}, 1e-6, 1e6);
+  const std::vector<double> axes = r.numbers("axes", {c.axes[0], c.axes[1], c.axes[2]}, 1e-6, 1e6);
   if (axes.size() != 3) r.fail("axes", "", "expected three semi-axes [a, b, c]");
   c.axes = {axes[0], axes[1], axes[2]};
   c.length_unit = r.choice("length_unit", c.length_unit, units::kErythrocyteLengthNames);
@@ -50,7 +51,8 @@ FlowConfig read_flow(io::TableReader r) {
   f.viscosity_ratio = r.positive("viscosity_ratio", f.viscosity_ratio, 1e4);
   if (r.has("ca_schedule")) {
     const std::vector<double> flat = r.flat_pairs("ca_schedule", 0.0, 1e6);
-    for (size_t k = 0; k + 1 < flat.size(); k += 2) f.ca_schedule.emplace_back(flat[k], flat[k + 1]);
+    for (size_t k = 0; k + 1 < flat.size(); k += 2)
+      f.ca_schedule.emplace_back(flat[k], flat[k + 1]);
     if (f.ca_schedule.front().first != 0.0)
       r.fail("ca_schedule", "", "the first step must be at t = 0");
     for (size_t k = 1; k < f.ca_schedule.size(); ++k)
@@ -113,7 +115,8 @@ NumericsConfig read_numerics(io::TableReader r, geometry::ShapeKind shape) {
   NumericsConfig n;
   n.stability = r.positive("stability", n.stability, 100.0);
   n.prestress_max_dt = r.number("prestress_max_dt", n.prestress_max_dt, 0.0, 1.0);
-  n.prestress_max_dt_per_sqrt_ca = r.positive("prestress_max_dt_per_sqrt_ca", n.prestress_max_dt_per_sqrt_ca, 1.0);
+  n.prestress_max_dt_per_sqrt_ca =
+      r.positive("prestress_max_dt_per_sqrt_ca", n.prestress_max_dt_per_sqrt_ca, 1.0);
   n.gmres_restart = r.integer("gmres_restart", n.gmres_restart, 5, 1000);
   n.gmres_max_iterations = r.integer("gmres_max_iterations", n.gmres_max_iterations, 10, 100000);
   n.preconditioner_refresh = r.integer("preconditioner_refresh", n.preconditioner_refresh, 1, 1000);
@@ -122,7 +125,8 @@ NumericsConfig read_numerics(io::TableReader r, geometry::ShapeKind shape) {
   n.singular_angular = r.integer("singular_angular", n.singular_angular, 2, 64);
   if ((n.singular_radial > 0) != (n.singular_angular > 0))
     r.fail(n.singular_radial > 0 ? "singular_angular" : "singular_radial", "(missing)",
-           "give both singular_radial and singular_angular (the fixed Duffy rule), or neither (the sized rule)");
+           "give both singular_radial and singular_angular (the fixed Duffy rule), or neither (the "
+           "sized rule)");
   n.smoothing = r.boolean("smoothing", n.smoothing);
   // The C0 hinge penalty on normal jumps across element edges (mechanics/membrane.hpp).
   if (geometry::is_erythrocyte(shape)) n.hinge_penalty = kErythrocyteHingePenalty;
@@ -155,11 +159,13 @@ SceneConfig read_scene(const toml::table& root, const std::string& label) {
   s.prestress =
       read_prestress(io::TableReader(label, "prestress", top.subtable("prestress")), s.cell.shape);
   s.solver = read_solver(io::TableReader(label, "solver", top.subtable("solver")));
-  s.numerics = read_numerics(io::TableReader(label, "numerics", top.subtable("numerics")), s.cell.shape);
+  s.numerics =
+      read_numerics(io::TableReader(label, "numerics", top.subtable("numerics")), s.cell.shape);
   s.output = read_output(io::TableReader(label, "output", top.subtable("output")));
   if (top.has("monitor")) {  // removed: its limits are in [numerics]
     reject_moved_keys(io::TableReader(label, "monitor", top.subtable("monitor")), "monitor");
-    top.fail("monitor", "", "the [monitor] table was removed: volume_drift and area_drift are in [numerics]");
+    top.fail("monitor", "",
+             "the [monitor] table was removed: volume_drift and area_drift are in [numerics]");
   }
   top.finish();
   return s;
@@ -197,33 +203,39 @@ nlohmann::json to_json(const SceneConfig& s) {
                {"viscosity_ratio", s.flow.viscosity_ratio},
                {"ca_schedule", s.flow.ca_schedule}};
   j["mesh"] = {{"elements", s.mesh.elements}, {"points", s.mesh.points}};
-  j["time"] = {{"t_end", s.time.t_end},   {"scheme", to_string(s.time.scheme)},
-               {"dt", s.time.dt},         {"tolerance", s.time.tolerance},
-               {"until", to_string(s.time.until)}, {"fsal", s.time.fsal},
+  j["time"] = {{"t_end", s.time.t_end},
+               {"scheme", to_string(s.time.scheme)},
+               {"dt", s.time.dt},
+               {"tolerance", s.time.tolerance},
+               {"until", to_string(s.time.until)},
+               {"fsal", s.time.fsal},
                {"steady_tolerance", s.time.steady_tolerance},
                {"steady_test", analysis::to_string(s.time.steady_test)}};
-  j["prestress"] = {{"mode", to_string(s.prestress.mode)}, {"alpha", s.prestress.alpha},
+  j["prestress"] = {{"mode", to_string(s.prestress.mode)},
+                    {"alpha", s.prestress.alpha},
                     {"controller", to_string(s.prestress.controller)},
                     {"relaxation_time", s.prestress.relaxation_time}};
-  j["solver"] = {{"gmres_tolerance", s.solver.gmres_tolerance},
-                 {"symmetry", to_string(s.solver.symmetry)},
-                 {"preconditioner", std::string(names::name_of(kPreconditionerNames, s.solver.precondition))}};
+  j["solver"] = {
+      {"gmres_tolerance", s.solver.gmres_tolerance},
+      {"symmetry", to_string(s.solver.symmetry)},
+      {"preconditioner", std::string(names::name_of(kPreconditionerNames, s.solver.precondition))}};
   const NumericsConfig& n = s.numerics;
-  j["numerics"] = {{"stability", n.stability},
-                   {"prestress_max_dt", n.prestress_max_dt},
-                   {"prestress_max_dt_per_sqrt_ca", n.prestress_max_dt_per_sqrt_ca},
-                   {"gmres_restart", n.gmres_restart},
-                   {"gmres_max_iterations", n.gmres_max_iterations},
-                   {"preconditioner_refresh", n.preconditioner_refresh},
-                   {"deflate", n.deflate},
-                   {"singular_radial", n.singular_radial},
-                   {"singular_angular", n.singular_angular},
-                   {"smoothing", n.smoothing},
-                   {"hinge_penalty", n.hinge_penalty},
-                   {"hinge_reference", std::string(names::name_of(kHingeReferenceNames, n.hinge_from_rest))},
-                   {"volume_correction", n.volume_correction},
-                   {"volume_drift", n.volume_drift},
-                   {"area_drift", n.area_drift}};
+  j["numerics"] = {
+      {"stability", n.stability},
+      {"prestress_max_dt", n.prestress_max_dt},
+      {"prestress_max_dt_per_sqrt_ca", n.prestress_max_dt_per_sqrt_ca},
+      {"gmres_restart", n.gmres_restart},
+      {"gmres_max_iterations", n.gmres_max_iterations},
+      {"preconditioner_refresh", n.preconditioner_refresh},
+      {"deflate", n.deflate},
+      {"singular_radial", n.singular_radial},
+      {"singular_angular", n.singular_angular},
+      {"smoothing", n.smoothing},
+      {"hinge_penalty", n.hinge_penalty},
+      {"hinge_reference", std::string(names::name_of(kHingeReferenceNames, n.hinge_from_rest))},
+      {"volume_correction", n.volume_correction},
+      {"volume_drift", n.volume_drift},
+      {"area_drift", n.area_drift}};
   j["output"] = {{"frame_interval", s.output.frame_interval},
                  {"checkpoint_interval", s.output.checkpoint_interval}};
   return j;
@@ -235,7 +247,8 @@ double law_parameter(const CellConfig& cell) {
 
 geometry::ReferenceShape reference_shape(const CellConfig& cell) {
   switch (cell.shape) {
-    case geometry::ShapeKind::sphere: return geometry::ReferenceShape::sphere(1.0);  // the radius is the unit
+    case geometry::ShapeKind::sphere:
+      return geometry::ReferenceShape::sphere(1.0);  // the radius is the unit
     case geometry::ShapeKind::ellipsoid:
       return geometry::ReferenceShape::ellipsoid(cell.axes[0], cell.axes[1], cell.axes[2]);
     case geometry::ShapeKind::biconcave:

@@ -17,22 +17,25 @@ namespace vekta::config {
 
 enum class FlowKind { shear, extensional, quiescent };
 
-inline constexpr auto kFlowNames = names::table<FlowKind>(
-    {{FlowKind::shear, "shear"}, {FlowKind::extensional, "extensional"}, {FlowKind::quiescent, "quiescent"}});
-inline std::string to_string(FlowKind k) { return std::string(names::name_of(kFlowNames, k)); }
+inline constexpr auto kFlowNames = names::table<FlowKind>({{FlowKind::shear, "shear"},
+                                                           {FlowKind::extensional, "extensional"},
+                                                           {FlowKind::quiescent, "quiescent"}});
+inline std::string to_string(FlowKind k) {
+  return std::string(names::name_of(kFlowNames, k));
+}
 
 struct CellConfig {
   geometry::ShapeKind shape = geometry::ShapeKind::biconcave;
   mechanics::LawKind law = mechanics::LawKind::skalak;
-  double C = 1.0;                               // Skalak K/G_s ([cell] C; unused by the other laws)
-  double psi = 1.0;                             // Mooney-Rivlin Psi in [0, 1] ([cell] psi; 1: neo-Hookean)
-  double tilt_deg = 20.0;                       // initial inclination in the shear plane
+  double C = 1.0;          // Skalak K/G_s ([cell] C; unused by the other laws)
+  double psi = 1.0;        // Mooney-Rivlin Psi in [0, 1] ([cell] psi; 1: neo-Hookean)
+  double tilt_deg = 20.0;  // initial inclination in the shear plane
   /// Rotation about the flow axis x after the tilt, out of the shear plane: a seed for the
   /// symmetry-breaking motions (rolling, kayaking) that the symmetric solve excludes. It breaks
   /// the mirror y -> -y, so the solve is the full one; /timeseries/asymmetry is measured against
   /// the mirror group of the unrolled start (docs/validation.md, "Symmetry").
   double roll_deg = 0.0;
-  std::array<double, 3> axes{2.0, 1.0, 0.5};    // ellipsoid semi-axes (a, b, c), in units l
+  std::array<double, 3> axes{2.0, 1.0, 0.5};  // ellipsoid semi-axes (a, b, c), in units l
   /// The solver unit l of an erythrocyte, so also the l of Ca = mu G l / G_s. a_eq by default:
   /// the convention that reproduces the dissertation's Fig. 6.8 regression (measured: D_xy within
   /// 0.001-0.004 of it at Ca = 1.25-2.25 with l = a_eq, 0.053-0.056 below it with l = R0;
@@ -42,16 +45,20 @@ struct CellConfig {
 
 struct FlowConfig {
   FlowKind type = FlowKind::shear;
-  double capillary_number = 1.5;   // Ca = mu G l / G_s
-  double viscosity_ratio = 0.1;    // lambda
+  double capillary_number = 1.5;  // Ca = mu G l / G_s
+  double viscosity_ratio = 0.1;   // lambda
   /// Optional schedule of (t, Ca) steps; empty: Ca is constant. The first step is at t = 0.
   std::vector<std::pair<double, double>> ca_schedule;
 };
 
 enum class PrestressMode { off, fixed, adaptive };
-inline constexpr auto kPrestressModeNames = names::table<PrestressMode>(
-    {{PrestressMode::off, "off"}, {PrestressMode::fixed, "fixed"}, {PrestressMode::adaptive, "adaptive"}});
-inline std::string to_string(PrestressMode m) { return std::string(names::name_of(kPrestressModeNames, m)); }
+inline constexpr auto kPrestressModeNames =
+    names::table<PrestressMode>({{PrestressMode::off, "off"},
+                                 {PrestressMode::fixed, "fixed"},
+                                 {PrestressMode::adaptive, "adaptive"}});
+inline std::string to_string(PrestressMode m) {
+  return std::string(names::name_of(kPrestressModeNames, m));
+}
 
 /// How adaptive prestress holds the area (dynamics/capsule_model.hpp).
 enum class AreaControl {
@@ -60,7 +67,9 @@ enum class AreaControl {
 };
 inline constexpr auto kAreaControlNames =
     names::table<AreaControl>({{AreaControl::constraint, "constraint"}, {AreaControl::pid, "pid"}});
-inline std::string to_string(AreaControl c) { return std::string(names::name_of(kAreaControlNames, c)); }
+inline std::string to_string(AreaControl c) {
+  return std::string(names::name_of(kAreaControlNames, c));
+}
 
 struct PrestressConfig {
   PrestressMode mode = PrestressMode::off;  // default: adaptive for erythrocytes, off otherwise
@@ -77,24 +86,30 @@ struct MeshConfig {
   int points = 12;    // N_B: GLL points per direction
 };
 
-/// rk4: fixed step; adaptive: Bogacki-Shampine 3(2); rkc: Runge-Kutta-Chebyshev (stabilised explicit,
-/// for stiff membranes: its stages grow with the stiffness instead of its steps shrinking).
+/// rk4: fixed step; adaptive: Bogacki-Shampine 3(2); rkc: Runge-Kutta-Chebyshev (stabilised
+/// explicit, for stiff membranes: its stages grow with the stiffness instead of its steps
+/// shrinking).
 enum class TimeScheme { rk4, adaptive, rkc };
 enum class StopRule { t_end, steady };
-inline constexpr auto kStopRuleNames = names::table<StopRule>({{StopRule::t_end, "t_end"}, {StopRule::steady, "steady"}});
+inline constexpr auto kStopRuleNames =
+    names::table<StopRule>({{StopRule::t_end, "t_end"}, {StopRule::steady, "steady"}});
 inline constexpr auto kTimeSchemeNames = names::table<TimeScheme>(
     {{TimeScheme::rk4, "rk4"}, {TimeScheme::adaptive, "adaptive"}, {TimeScheme::rkc, "rkc"}});
-inline std::string to_string(StopRule r) { return std::string(names::name_of(kStopRuleNames, r)); }
-inline std::string to_string(TimeScheme s) { return std::string(names::name_of(kTimeSchemeNames, s)); }
+inline std::string to_string(StopRule r) {
+  return std::string(names::name_of(kStopRuleNames, r));
+}
+inline std::string to_string(TimeScheme s) {
+  return std::string(names::name_of(kTimeSchemeNames, s));
+}
 
 struct TimeConfig {
-  double t_end = 0.0;         // in units of 1/G
+  double t_end = 0.0;  // in units of 1/G
   /// adaptive: reuse the last stage of a step as the first of the next (first same as last)
   /// when nothing changed the state between them.
   bool fsal = true;
   TimeScheme scheme = TimeScheme::rk4;
-  double dt = 5e-4;           // RK4 step; the adaptive scheme's first step
-  double tolerance = 1e-6;    // adaptive: local error per step, max-norm, in units of l
+  double dt = 5e-4;                  // RK4 step; the adaptive scheme's first step
+  double tolerance = 1e-6;           // adaptive: local error per step, max-norm, in units of l
   StopRule until = StopRule::t_end;  // "steady": stop once the period averages converge
   /// until = "steady": absolute tolerance of the steady test (analysis/oscillation.hpp): on the
   /// shape's change over one period at the maxima of L (section) or on successive period means
@@ -115,7 +130,9 @@ inline constexpr double kErythrocyteHingePenalty = 0.05;
 enum class SymmetryMode { automatic, none };
 inline constexpr auto kSymmetryNames =
     names::table<SymmetryMode>({{SymmetryMode::automatic, "auto"}, {SymmetryMode::none, "none"}});
-inline std::string to_string(SymmetryMode m) { return std::string(names::name_of(kSymmetryNames, m)); }
+inline std::string to_string(SymmetryMode m) {
+  return std::string(names::name_of(kSymmetryNames, m));
+}
 /// [solver] preconditioner: "lu" (true) or "none" (false), SolverConfig::precondition.
 inline constexpr auto kPreconditionerNames = names::table<bool>({{true, "lu"}, {false, "none"}});
 /// [numerics] hinge_reference: "rest" (true) or "flat" (false), NumericsConfig::hinge_from_rest.
@@ -125,7 +142,8 @@ inline constexpr auto kHingeReferenceNames = names::table<bool>({{true, "rest"},
 struct SolverConfig {
   double gmres_tolerance = stokes::BieOptions{}.gmres_tolerance;
   SymmetryMode symmetry = SymmetryMode::automatic;
-  bool precondition = stokes::BieOptions{}.preconditioner == stokes::Preconditioner::lu;  // "lu" or "none"
+  bool precondition =
+      stokes::BieOptions{}.preconditioner == stokes::Preconditioner::lu;  // "lu" or "none"
 };
 
 /// [numerics]: the expert knobs, in one table (docs/usage.md, "The [numerics] table"). Each
@@ -143,11 +161,13 @@ struct NumericsConfig {
   double prestress_max_dt = 0.0;
   double prestress_max_dt_per_sqrt_ca = 7e-3;  // 8.6e-3 at Ca = 1.5: 0.6 of the measured limit
   // GMRES and its preconditioner (stokes/options.hpp); the defaults are the solver's own.
-  int gmres_restart = stokes::BieOptions{}.gmres_restart;                // Krylov vectors per GMRES cycle
-  int gmres_max_iterations = stokes::BieOptions{}.gmres_max_iterations;  // over all cycles, per solve
+  int gmres_restart = stokes::BieOptions{}.gmres_restart;  // Krylov vectors per GMRES cycle
+  int gmres_max_iterations =
+      stokes::BieOptions{}.gmres_max_iterations;  // over all cycles, per solve
   /// lu: refactor once a solve needed more than this many GMRES iterations (stokes/options.hpp).
   int preconditioner_refresh = stokes::BieOptions{}.preconditioner_refresh;
-  bool deflate = stokes::BieOptions{}.deflate_flux;  // Wielandt deflation of the flux mode (stokes/options.hpp)
+  bool deflate = stokes::BieOptions{}
+                     .deflate_flux;  // Wielandt deflation of the flux mode (stokes/options.hpp)
   /// Duffy rule (stokes/options.hpp, duffy_rule.hpp): 0, 0 the default rule sized per triangle
   /// and N_B; both > 0 the fixed rule of that many radial x angular points (10 x 6 reproduces
   /// the runs of docs/ made before the sized rule).

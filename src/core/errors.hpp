@@ -1,5 +1,6 @@
 #pragma once
-// The two failure classes a user sees, with the process exit code each maps to (docs/usage.md, "Exit codes").
+// The two failure classes a user sees, with the process exit code each maps to (docs/usage.md,
+// "Exit codes").
 #include <stdexcept>
 #include <string>
 
@@ -12,7 +13,9 @@ class InputError : public std::runtime_error {
              const std::string& problem)
       : std::runtime_error(file + ": " + key + (value.empty() ? "" : " = " + value) + ": " +
                            problem),
-        file_(file), key_(key), value_(value) {}
+        file_(file),
+        key_(key),
+        value_(value) {}
   const std::string& file() const { return file_; }
   const std::string& key() const { return key_; }
   const std::string& value() const { return value_; }
@@ -28,7 +31,8 @@ class NumericalError : public std::runtime_error {
                  const std::string& suggestion)
       : std::runtime_error("numerical failure at t = " + std::to_string(t) + ": " + quantity +
                            ": " + detail + (suggestion.empty() ? "" : " (" + suggestion + ")")),
-        t_(t), quantity_(quantity) {}
+        t_(t),
+        quantity_(quantity) {}
   double time() const { return t_; }
   const std::string& quantity() const { return quantity_; }
 

@@ -21,7 +21,8 @@ struct NameTable {
 
 namespace detail {
 template <class E, std::size_t N, std::size_t... I>
-constexpr NameTable<E, N> make_table(const std::pair<E, std::string_view> (&e)[N], std::index_sequence<I...>) {
+constexpr NameTable<E, N> make_table(const std::pair<E, std::string_view> (&e)[N],
+                                     std::index_sequence<I...>) {
   return NameTable<E, N>{{{e[I]...}}};
 }
 }  // namespace detail
@@ -64,7 +65,8 @@ std::string allowed(const NameTable<E, N>& t) {
 /// The value named `name`; an InputError (file, key, the name, the allowed names) if there is
 /// none. (io::TableReader::choice does the same with the value's TOML text, quotes included.)
 template <class E, std::size_t N>
-E value_of(const NameTable<E, N>& t, std::string_view name, const std::string& file, const std::string& key) {
+E value_of(const NameTable<E, N>& t, std::string_view name, const std::string& file,
+           const std::string& key) {
   if (const std::optional<E> v = find(t, name)) return *v;
   throw InputError(file, key, std::string(name), "expected " + allowed(t));
 }

@@ -2,7 +2,4 @@
 
 #include <stdexcept>
 
-namespace vekta::units {
-
-
-}  // namespace vekta::units
+namespace vekta::units {}  // namespace vekta::units

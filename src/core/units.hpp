@@ -8,9 +8,11 @@ namespace vekta::units {
 
 /// Which erythrocyte length serves as the solver's length unit l (docs/method.md §1).
 enum class ErythrocyteLength { a_eq, R0 };
-inline constexpr auto kErythrocyteLengthNames =
-    names::table<ErythrocyteLength>({{ErythrocyteLength::a_eq, "a_eq"}, {ErythrocyteLength::R0, "R0"}});
-inline std::string to_string(ErythrocyteLength l) { return std::string(names::name_of(kErythrocyteLengthNames, l)); }
+inline constexpr auto kErythrocyteLengthNames = names::table<ErythrocyteLength>(
+    {{ErythrocyteLength::a_eq, "a_eq"}, {ErythrocyteLength::R0, "R0"}});
+inline std::string to_string(ErythrocyteLength l) {
+  return std::string(names::name_of(kErythrocyteLengthNames, l));
+}
 
 struct LengthScales {
   double a_eq_um = 1.0;  // radius of the sphere of equal volume

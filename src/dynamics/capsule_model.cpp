@@ -21,15 +21,17 @@ CapsuleModel::CapsuleModel(const geometry::SurfaceMesh& mesh, const Eigen::Matri
 void CapsuleModel::throw_if_unconverged(double t, const stokes::BieResult& r) const {
   if (r.converged) return;
   char what[96];
-  std::snprintf(what, sizeof what, "no convergence in %d iterations, relative residual %.3e (tolerance %.1e)",
+  std::snprintf(what, sizeof what,
+                "no convergence in %d iterations, relative residual %.3e (tolerance %.1e)",
                 r.iterations, r.residual, params_.bie.gmres_tolerance);
   throw NumericalError(t, "GMRES", what, "reduce the time step or raise [solver] gmres_tolerance");
 }
 
 void CapsuleModel::throw_symmetry_broken(double t, const stokes::SymmetryBroken& e) const {
-  throw NumericalError(t, "symmetry", e.what(),
-                       "a symmetry-breaking mode has grown, or the state is near-singular; [solver] symmetry = "
-                       "\"none\" solves without the reduction");
+  throw NumericalError(
+      t, "symmetry", e.what(),
+      "a symmetry-breaking mode has grown, or the state is near-singular; [solver] symmetry = "
+      "\"none\" solves without the reduction");
 }
 
 void CapsuleModel::remove_normal_flux(const Eigen::Matrix3Xd& x, const mechanics::MembraneState& m,
@@ -48,7 +50,8 @@ CapsuleModel::Evaluation CapsuleModel::evaluate(double t, const Eigen::Matrix3Xd
                                                 const stokes::NearField* near) {
   Evaluation ev;
   ev.alpha = alpha;
-  ev.membrane = mechanics::compute_membrane_state(mesh_, ref_, x, params_.law, alpha, params_.hinge_penalty);
+  ev.membrane =
+      mechanics::compute_membrane_state(mesh_, ref_, x, params_.law, alpha, params_.hinge_penalty);
   if (params_.smoothing) smoother_.smooth_load(x, ev.membrane.load);
   stokes::LinearFlow flow;
   flow.grad = params_.flow_gradient;
@@ -65,17 +68,16 @@ CapsuleModel::Evaluation CapsuleModel::evaluate(double t, const Eigen::Matrix3Xd
   return ev;
 }
 
-CapsuleModel::Evaluation CapsuleModel::evaluate_constrained(double t, const Eigen::Matrix3Xd& x, double alpha_guess,
-                                                            const AreaConstraint& constraint,
-                                                            const Eigen::Matrix3Xd* guess,
-                                                            const Eigen::Matrix3Xd* dguess,
-                                                            const stokes::NearField* near) {
+CapsuleModel::Evaluation CapsuleModel::evaluate_constrained(
+    double t, const Eigen::Matrix3Xd& x, double alpha_guess, const AreaConstraint& constraint,
+    const Eigen::Matrix3Xd* guess, const Eigen::Matrix3Xd* dguess, const stokes::NearField* near) {
   // ∂f/∂α by a forward difference: the load is smooth in α (the stretches scale by 1 + α), so
   // the difference is accurate to ~ε relative, and only its product with the small correction
   // α - α_g enters u.
   constexpr double kAlphaStep = 1e-6;
   Evaluation ev;
-  ev.membrane = mechanics::compute_membrane_state(mesh_, ref_, x, params_.law, alpha_guess, params_.hinge_penalty);
+  ev.membrane = mechanics::compute_membrane_state(mesh_, ref_, x, params_.law, alpha_guess,
+                                                  params_.hinge_penalty);
   const mechanics::MembraneState shifted = mechanics::compute_membrane_state(
       mesh_, ref_, x, params_.law, alpha_guess + kAlphaStep, params_.hinge_penalty);
   Eigen::Matrix3Xd dload = (shifted.load - ev.membrane.load) / kAlphaStep;
@@ -88,7 +90,8 @@ CapsuleModel::Evaluation CapsuleModel::evaluate_constrained(double t, const Eige
   const double ca = params_.capillary_number.at(t);
   stokes::BiePair pair;
   try {
-    pair = bie_.solve_with_response(x, ev.membrane.load, dload, flow, params_.viscosity_ratio, ca, guess, dguess, near);
+    pair = bie_.solve_with_response(x, ev.membrane.load, dload, flow, params_.viscosity_ratio, ca,
+                                    guess, dguess, near);
   } catch (const stokes::SymmetryBroken& e) {
     throw_symmetry_broken(t, e);
   }
@@ -105,7 +108,8 @@ CapsuleModel::Evaluation CapsuleModel::evaluate_constrained(double t, const Eige
   const double target = -(area(x) - constraint.area0) / constraint.relaxation_time;
   const double rate0 = area_rate(x, ev.u), rate1 = area_rate(x, ev.du);
   if (!(std::abs(rate1) > 0.0) || !std::isfinite(rate0))
-    throw NumericalError(t, "prestress", "the area does not respond to the prestress (dA/dt per unit alpha = 0)",
+    throw NumericalError(t, "prestress",
+                         "the area does not respond to the prestress (dA/dt per unit alpha = 0)",
                          "use [prestress] controller = \"pid\"");
   const double d_alpha = (target - rate0) / rate1;
   ev.u += d_alpha * ev.du;
@@ -117,19 +121,22 @@ double CapsuleModel::area(const Eigen::Matrix3Xd& x) const {
   const Eigen::MatrixXd xa = quad_.d_xi(x), xb = quad_.d_eta(x);
   double a = 0.0;
   for (Eigen::Index q = 0; q < xa.cols(); ++q)
-    a += quad_.parametric_weights()(q) * Eigen::Vector3d(xa.col(q)).cross(Eigen::Vector3d(xb.col(q))).norm();
+    a += quad_.parametric_weights()(q) *
+         Eigen::Vector3d(xa.col(q)).cross(Eigen::Vector3d(xb.col(q))).norm();
   return a;
 }
 
 double CapsuleModel::area_rate(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v) const {
   // d/dt |x_ξ × x_η| = n · (v_ξ × x_η + x_ξ × v_η)
-  const Eigen::MatrixXd xa = quad_.d_xi(x), xb = quad_.d_eta(x), va = quad_.d_xi(v), vb = quad_.d_eta(v);
+  const Eigen::MatrixXd xa = quad_.d_xi(x), xb = quad_.d_eta(x), va = quad_.d_xi(v),
+                        vb = quad_.d_eta(v);
   double r = 0.0;
   for (Eigen::Index q = 0; q < xa.cols(); ++q) {
     const Eigen::Vector3d a = xa.col(q), b = xb.col(q);
     const Eigen::Vector3d c = a.cross(b);
     r += quad_.parametric_weights()(q) *
-         c.dot(Eigen::Vector3d(va.col(q)).cross(b) + a.cross(Eigen::Vector3d(vb.col(q)))) / c.norm();
+         c.dot(Eigen::Vector3d(va.col(q)).cross(b) + a.cross(Eigen::Vector3d(vb.col(q)))) /
+         c.norm();
   }
   return r;
 }
@@ -146,7 +153,8 @@ Eigen::Matrix3Xd CapsuleModel::quadrature_area_normal(const Eigen::Matrix3Xd& x)
   return an;
 }
 
-double CapsuleModel::normal_flux(const Eigen::Matrix3Xd& area_normal, const Eigen::MatrixXd& v) const {
+double CapsuleModel::normal_flux(const Eigen::Matrix3Xd& area_normal,
+                                 const Eigen::MatrixXd& v) const {
   return (quad_.values(v).array() * area_normal.array()).sum();
 }
 

@@ -6,8 +6,8 @@
 
 #include "dynamics/flows.hpp"
 #include "geometry/surface_mesh.hpp"
-#include "mechanics/membrane.hpp"
 #include "geometry/surface_quadrature.hpp"
+#include "mechanics/membrane.hpp"
 #include "stokes/bie_solver.hpp"
 #include "stokes/symmetry.hpp"
 
@@ -18,9 +18,11 @@ struct ModelParameters {
   double viscosity_ratio;
   Eigen::Matrix3d flow_gradient;
   CaSchedule capillary_number;
-  bool smoothing = false;  // the dissertation's smoothing (docs/method.md §3): off, as the scene's default
+  bool smoothing =
+      false;  // the dissertation's smoothing (docs/method.md §3): off, as the scene's default
   stokes::BieOptions bie;
-  mechanics::HingePenalty hinge_penalty;  // C0 interior penalty on normal jumps at edges (mechanics/membrane.hpp)
+  mechanics::HingePenalty
+      hinge_penalty;  // C0 interior penalty on normal jumps at edges (mechanics/membrane.hpp)
   /// Remove the net normal flux Q = ∮ u·n dS from the solved velocity, u -= (Q/A) n (the exact
   /// velocity of an incompressible interior has Q = 0; the discrete one has its quadrature error).
   bool volume_correction = false;
@@ -41,24 +43,25 @@ class CapsuleModel {
                ModelParameters params);
 
   struct Evaluation {
-    Eigen::Matrix3Xd u;                  // interface velocity, shape [3, N]
-    Eigen::Matrix3Xd du;                 // constrained: the velocity per unit α, [3, N]
-    double alpha = 0.0;                  // the prestress u belongs to
-    mechanics::MembraneState membrane;   // load and tensions at the nodes (at the α passed in)
-    stokes::BieResult bie;               // solver report (u is moved out)
-    int iterations = 0;                  // GMRES iterations of the evaluation's solves
+    Eigen::Matrix3Xd u;                 // interface velocity, shape [3, N]
+    Eigen::Matrix3Xd du;                // constrained: the velocity per unit α, [3, N]
+    double alpha = 0.0;                 // the prestress u belongs to
+    mechanics::MembraneState membrane;  // load and tensions at the nodes (at the α passed in)
+    stokes::BieResult bie;              // solver report (u is moved out)
+    int iterations = 0;                 // GMRES iterations of the evaluation's solves
   };
   /// The interface velocity for shape x at time t with prestress alpha; `guess` warm-starts
   /// GMRES; `near` is the BIE near field to use (near_field() of the step's start shape), or
   /// null for x's own. Throws NumericalError if GMRES does not converge.
-  Evaluation evaluate(double t, const Eigen::Matrix3Xd& x, double alpha, const Eigen::Matrix3Xd* guess,
-                      const stokes::NearField* near = nullptr);
+  Evaluation evaluate(double t, const Eigen::Matrix3Xd& x, double alpha,
+                      const Eigen::Matrix3Xd* guess, const stokes::NearField* near = nullptr);
   /// The velocity for shape x at time t under the area constraint: with the load linearised
   /// about alpha_guess, f(α) = f(α_g) + (α - α_g) ∂f/∂α (the BIE is linear in the load), u(α) =
   /// u0 + (α - α_g) u1 and α solves Ȧ(u(α)) = -(A(x) - A0)/τ. dguess warm-starts u1.
   Evaluation evaluate_constrained(double t, const Eigen::Matrix3Xd& x, double alpha_guess,
                                   const AreaConstraint& constraint, const Eigen::Matrix3Xd* guess,
-                                  const Eigen::Matrix3Xd* dguess, const stokes::NearField* near = nullptr);
+                                  const Eigen::Matrix3Xd* dguess,
+                                  const stokes::NearField* near = nullptr);
   /// The area of x and its rate for velocity v: Σ_q w_q |x_ξ × x_η| and its derivative along v,
   /// on the Gauss-Legendre rule of M = 2 N_B points (the area the monitor measures).
   double area(const Eigen::Matrix3Xd& x) const;
@@ -83,12 +86,14 @@ class CapsuleModel {
   const mechanics::ReferenceGeometry& reference() const { return ref_; }
 
  private:
-  /// (x_ξ × x_η) w_q at the Gauss-Legendre points (M = 2 N_B, the volume's rule), shape [3, N_E M²].
+  /// (x_ξ × x_η) w_q at the Gauss-Legendre points (M = 2 N_B, the volume's rule),
+  /// shape [3, N_E M²].
   Eigen::Matrix3Xd quadrature_area_normal(const Eigen::Matrix3Xd& x) const;
   /// ∮ v·n dS over the interpolated surface, given its quadrature_area_normal.
   double normal_flux(const Eigen::Matrix3Xd& area_normal, const Eigen::MatrixXd& v) const;
   /// u -= (Q(u)/Q(n)) n: the velocity's net normal flux removed (volume_correction).
-  void remove_normal_flux(const Eigen::Matrix3Xd& x, const mechanics::MembraneState& m, Eigen::Matrix3Xd& u) const;
+  void remove_normal_flux(const Eigen::Matrix3Xd& x, const mechanics::MembraneState& m,
+                          Eigen::Matrix3Xd& u) const;
   void throw_if_unconverged(double t, const stokes::BieResult& r) const;
   /// The solver's SymmetryBroken as the run's numerical failure at time t (exit 3).
   [[noreturn]] void throw_symmetry_broken(double t, const stokes::SymmetryBroken& e) const;

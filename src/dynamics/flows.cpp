@@ -8,12 +8,15 @@ namespace vekta::dynamics {
 Eigen::Matrix3d flow_gradient(config::FlowKind kind) {
   Eigen::Matrix3d g = Eigen::Matrix3d::Zero();
   switch (kind) {
-    case config::FlowKind::shear: g(0, 2) = 1.0; break;  // u_x = z
+    case config::FlowKind::shear:
+      g(0, 2) = 1.0;
+      break;  // u_x = z
     case config::FlowKind::extensional:
       g(0, 0) = 1.0;   // u_x = x
       g(1, 1) = -1.0;  // u_y = -y
       break;
-    case config::FlowKind::quiescent: break;  // u∞ = 0: relaxation under membrane forces
+    case config::FlowKind::quiescent:
+      break;  // u∞ = 0: relaxation under membrane forces
   }
   return g;
 }

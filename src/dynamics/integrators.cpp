@@ -47,26 +47,31 @@ struct Chebyshev {
 
 }  // namespace
 
-int rkc_stages(double dt_rho) { return std::max(2, 1 + static_cast<int>(std::sqrt(1.0 + 1.54 * dt_rho))); }
+int rkc_stages(double dt_rho) {
+  return std::max(2, 1 + static_cast<int>(std::sqrt(1.0 + 1.54 * dt_rho)));
+}
 
-double rkc_stable_interval(int stages) { return 0.653 * stages * stages; }
+double rkc_stable_interval(int stages) {
+  return 0.653 * stages * stages;
+}
 
-ChebyshevStep rkc_step(const VelocityFn& u, double t, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& f0,
-                       double dt, int s) {
+ChebyshevStep rkc_step(const VelocityFn& u, double t, const Eigen::Matrix3Xd& x,
+                       const Eigen::Matrix3Xd& f0, double dt, int s) {
   s = std::max(s, 2);
   // Coefficients of the damped second-order RKC [SommeijerShampineVerwer1997, eqs. 2.6-2.8].
   const double eps = 2.0 / 13.0;
   const double w0 = 1.0 + eps / (s * s);
   const Chebyshev ch(s, w0);
   const double w1 = ch.dT(s) / ch.ddT(s);
-  // b_j = T_j''/T_j'^2 (b_0 = b_1 = b_2); stage times c_j = w1 T_j''/T_j' (c_0 = 0, c_1 = c_2/T_2').
+  // b_j = T_j''/T_j'^2 (b_0 = b_1 = b_2);
+  // stage times c_j = w1 T_j''/T_j' (c_0 = 0, c_1 = c_2/T_2').
   Eigen::ArrayXd b(s + 1), c(s + 1);
   b.tail(s - 1) = ch.ddT.tail(s - 1) / ch.dT.tail(s - 1).square();
   c.tail(s - 1) = w1 * ch.ddT.tail(s - 1) / ch.dT.tail(s - 1);
   b(0) = b(1) = b(2);
   c(0) = 0.0;
   c(1) = c(2) / ch.dT(2);
-  Eigen::Matrix3Xd y_prev2 = x;                       // Y_{j-2}
+  Eigen::Matrix3Xd y_prev2 = x;                         // Y_{j-2}
   Eigen::Matrix3Xd y_prev = x + (b(1) * w1 * dt) * f0;  // Y_1
   for (int j = 2; j <= s; ++j) {
     const double mu = 2.0 * b(j) * w0 / b(j - 1);
@@ -74,7 +79,8 @@ ChebyshevStep rkc_step(const VelocityFn& u, double t, const Eigen::Matrix3Xd& x,
     const double mut = 2.0 * b(j) * w1 / b(j - 1);
     const double gt = -(1.0 - b(j - 1) * ch.T(j - 1)) * mut;
     const Eigen::Matrix3Xd f = u(t + c(j - 1) * dt, y_prev);
-    // Y_j overwrites Y_{j-2} in place (a coefficient-wise expression: no aliasing), then the two swap.
+    // Y_j overwrites Y_{j-2} in place (a coefficient-wise expression: no aliasing), then the two
+    // swap.
     y_prev2 = (1.0 - mu - nu) * x + mu * y_prev + nu * y_prev2 + (mut * dt) * f + (gt * dt) * f0;
     y_prev.swap(y_prev2);
   }

@@ -35,8 +35,8 @@ struct ChebyshevStep {
   Eigen::Matrix3Xd x, f1;
   double error = 0.0;
 };
-ChebyshevStep rkc_step(const VelocityFn& u, double t, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& f0,
-                       double dt, int stages);
+ChebyshevStep rkc_step(const VelocityFn& u, double t, const Eigen::Matrix3Xd& x,
+                       const Eigen::Matrix3Xd& f0, double dt, int stages);
 /// The stages RKC needs for dt ρ (ρ: spectral radius of the Jacobian): 1 + sqrt(1 + 1.54 dt ρ).
 int rkc_stages(double dt_rho);
 /// The largest dt ρ that s stages keep stable: 0.653 s² (≈ the stability interval with ε = 2/13).

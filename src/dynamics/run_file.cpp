@@ -2,7 +2,6 @@
 
 #include <stdexcept>
 
-
 namespace vekta::dynamics {
 namespace {
 
@@ -81,7 +80,8 @@ RunState read_checkpoint(const io::H5File& h5, int n_nodes) {
   s.du = Eigen::Matrix3Xd::Zero(3, n_nodes);
   if (h5.exists("/checkpoint/du")) {
     const std::vector<double> du = h5.read_doubles("/checkpoint/du");
-    if (static_cast<int>(du.size()) == 3 * n_nodes) s.du = Eigen::Map<const Eigen::Matrix3Xd>(du.data(), 3, n_nodes);
+    if (static_cast<int>(du.size()) == 3 * n_nodes)
+      s.du = Eigen::Map<const Eigen::Matrix3Xd>(du.data(), 3, n_nodes);
   }
   s.t = c[0];
   s.step = static_cast<long>(c[1]);
@@ -120,7 +120,8 @@ analysis::SteadyState read_steady(const io::H5File& h5) {
   for (const analysis::SteadyField& f : analysis::kSteadyFields) st.*f.member = value(f.name);
   st.periods = static_cast<int>(value("periods"));
   st.converged = value("converged") != 0.0;
-  st.regime = names::value_of(analysis::kRegimeNames, h5.attribute("/steady", "regime"), h5.path(), "/steady regime");
+  st.regime = names::value_of(analysis::kRegimeNames, h5.attribute("/steady", "regime"), h5.path(),
+                              "/steady regime");
   return st;
 }
 

@@ -5,11 +5,11 @@
 #include <cstdio>
 #include <limits>
 
+#include "core/errors.hpp"
 #include "dynamics/integrators.hpp"
 #include "dynamics/run_file.hpp"
 #include "geometry/reference_shape.hpp"
 #include "geometry/surface_geometry.hpp"
-#include "core/errors.hpp"
 #include "io/h5file.hpp"
 
 namespace vekta::dynamics {
@@ -23,18 +23,24 @@ namespace {
 constexpr double kSymmetricViscosityRatio = 2.0;
 
 ModelParameters model_parameters(const config::SceneConfig& s, stokes::Symmetry symmetry) {
-  ModelParameters p{mechanics::MembraneLaw(s.cell.law, config::law_parameter(s.cell)), s.flow.viscosity_ratio,
+  ModelParameters p{mechanics::MembraneLaw(s.cell.law, config::law_parameter(s.cell)),
+                    s.flow.viscosity_ratio,
                     flow_gradient(s.flow.type),
                     s.flow.ca_schedule.empty() ? CaSchedule(s.flow.capillary_number)
                                                : CaSchedule(s.flow.ca_schedule),
-                    s.numerics.smoothing, stokes::BieOptions{}, mechanics::HingePenalty{}, false, std::move(symmetry)};
+                    s.numerics.smoothing,
+                    stokes::BieOptions{},
+                    mechanics::HingePenalty{},
+                    false,
+                    std::move(symmetry)};
   p.bie.gmres_tolerance = s.solver.gmres_tolerance;
   p.bie.gmres_restart = s.numerics.gmres_restart;
   p.bie.gmres_max_iterations = s.numerics.gmres_max_iterations;
   p.bie.deflate_flux = s.numerics.deflate;
   p.bie.singular_radial = s.numerics.singular_radial;
   p.bie.singular_angular = s.numerics.singular_angular;
-  p.bie.preconditioner = s.solver.precondition ? stokes::Preconditioner::lu : stokes::Preconditioner::none;
+  p.bie.preconditioner =
+      s.solver.precondition ? stokes::Preconditioner::lu : stokes::Preconditioner::none;
   p.bie.preconditioner_refresh = s.numerics.preconditioner_refresh;
   p.hinge_penalty = {s.numerics.hinge_penalty, s.numerics.hinge_from_rest};
   p.volume_correction = s.numerics.volume_correction;
@@ -46,8 +52,8 @@ ModelParameters model_parameters(const config::SceneConfig& s, stokes::Symmetry 
 /// (kSymmetricViscosityRatio, docs/validation.md "Symmetry"); "none" never.
 stokes::Symmetry scene_symmetry(const config::SceneConfig& s, const geometry::SurfaceMesh& mesh,
                                 const Eigen::Matrix3Xd& x) {
-  if (s.solver.symmetry == config::SymmetryMode::none || s.flow.viscosity_ratio > kSymmetricViscosityRatio ||
-      s.numerics.smoothing)
+  if (s.solver.symmetry == config::SymmetryMode::none ||
+      s.flow.viscosity_ratio > kSymmetricViscosityRatio || s.numerics.smoothing)
     return stokes::Symmetry::none(mesh);
   return stokes::Symmetry::detect(mesh, x, flow_gradient(s.flow.type));
 }
@@ -85,12 +91,14 @@ Simulation::Simulation(config::SceneConfig scene)
       mesh_(geometry::Topology::with_elements(scene_.mesh.elements), scene_.mesh.points),
       quad_(mesh_, 2 * scene_.mesh.points),
       shape_(config::reference_shape(scene_.cell)) {
-  x_ref_ = geometry::place_shape(mesh_, shape_, geometry::tilt_in_shear_plane(scene_.cell.tilt_deg));
+  x_ref_ =
+      geometry::place_shape(mesh_, shape_, geometry::tilt_in_shear_plane(scene_.cell.tilt_deg));
   // The mirror group of the unrolled start, whether or not the solve is reduced by it: its
   // departure is recorded per step (StepRecord::asymmetry), the measure of whether the symmetric
   // state is the stable one.
   start_symmetry_ = stokes::Symmetry::detect(mesh_, x_ref_, flow_gradient(scene_.flow.type));
-  if (scene_.cell.roll_deg != 0.0) x_ref_ = geometry::roll_about_flow_axis(scene_.cell.roll_deg) * x_ref_;
+  if (scene_.cell.roll_deg != 0.0)
+    x_ref_ = geometry::roll_about_flow_axis(scene_.cell.roll_deg) * x_ref_;
   x_ref_.row(0).maxCoeff(&marker_);  // the tracked material point: the node furthest along x
   const analysis::ShapeDiagnostics d0 = analysis::shape_diagnostics(quad_, x_ref_);
   area0_ = d0.area;
@@ -102,19 +110,21 @@ Simulation::Simulation(config::SceneConfig scene)
     symmetry.restrict_to(x_ref_, reduced);
     symmetry.expand(reduced, x_ref_);
   }
-  model_ = std::make_unique<CapsuleModel>(mesh_, x_ref_, model_parameters(scene_, std::move(symmetry)));
+  model_ =
+      std::make_unique<CapsuleModel>(mesh_, x_ref_, model_parameters(scene_, std::move(symmetry)));
   constraint_.area0 = model_->area(x_ref_);
   const config::PrestressConfig& pc = scene_.prestress;
   pid_ = pc.mode == config::PrestressMode::adaptive && pc.controller == config::AreaControl::pid;
-  constrained_ = pc.mode == config::PrestressMode::adaptive && pc.controller == config::AreaControl::constraint;
+  constrained_ = pc.mode == config::PrestressMode::adaptive &&
+                 pc.controller == config::AreaControl::constraint;
   reuse_last_stage_ = scene_.time.fsal && !pid_ && !scene_.numerics.smoothing;
   constraint_.relaxation_time = scene_.prestress.relaxation_time;
 }
 
 Simulation::~Simulation() = default;
 
-StepRecord Simulation::record(double t, const Eigen::Matrix3Xd& x, double alpha, const mechanics::MembraneState& m,
-                              const StepStats& stats) const {
+StepRecord Simulation::record(double t, const Eigen::Matrix3Xd& x, double alpha,
+                              const mechanics::MembraneState& m, const StepStats& stats) const {
   const analysis::ShapeDiagnostics raw = analysis::shape_diagnostics(quad_, x);
   const double f = report_factor();
   const analysis::ShapeDiagnostics d = raw.scaled(f);
@@ -151,20 +161,23 @@ StepRecord Simulation::observe(const RunState& s, const StepStats& stats) const 
   if (!s.x.allFinite())
     throw NumericalError(s.t, "positions", "not finite (NaN or Inf)",
                          "reduce [time] dt or use scheme = \"adaptive\"");
-  const mechanics::MembraneState m = mechanics::compute_membrane_state(
-      mesh_, model_->reference(), s.x, model_->parameters().law, s.prestress.alpha, model_->parameters().hinge_penalty);
+  const mechanics::MembraneState m =
+      mechanics::compute_membrane_state(mesh_, model_->reference(), s.x, model_->parameters().law,
+                                        s.prestress.alpha, model_->parameters().hinge_penalty);
   const StepRecord r = record(s.t, s.x, s.prestress.alpha, m, stats);
   if (m.stretch1.cwiseProduct(m.stretch2).minCoeff() < 1e-2)
-    throw NumericalError(s.t, "element Jacobian", "a surface element has collapsed (local area ratio < 0.01)",
+    throw NumericalError(s.t, "element Jacobian",
+                         "a surface element has collapsed (local area ratio < 0.01)",
                          "raise the resolution or reduce the time step");
   if (std::abs(r.volume_error) > scene_.numerics.volume_drift)
-    throw NumericalError(s.t, "volume", "drift " + std::to_string(r.volume_error) +
-                                            " exceeds [numerics] volume_drift",
-                         "raise the resolution ([mesh] points) or reduce the time step");
+    throw NumericalError(
+        s.t, "volume",
+        "drift " + std::to_string(r.volume_error) + " exceeds [numerics] volume_drift",
+        "raise the resolution ([mesh] points) or reduce the time step");
   if (scene_.prestress.mode == config::PrestressMode::adaptive &&
       std::abs(r.area_error) > scene_.numerics.area_drift)
-    throw NumericalError(s.t, "area", "drift " + std::to_string(r.area_error) +
-                                          " exceeds [numerics] area_drift",
+    throw NumericalError(s.t, "area",
+                         "drift " + std::to_string(r.area_error) + " exceeds [numerics] area_drift",
                          "the prestress control could not hold the area");
   return r;
 }
@@ -183,9 +196,9 @@ StepStats Simulation::advance(RunState& s, double dt_limit) {
   // Skalak C = 1, extension, Ca = 3, (6,10), t = 1.8; docs/validation.md §J).
   const stokes::NearField near = model_->near_field(s.x);
   const VelocityFn u = [&](double t, const Eigen::Matrix3Xd& x) {
-    CapsuleModel::Evaluation ev = constrained_
-                                      ? model_->evaluate_constrained(t, x, alpha, constraint_, &s.u, &s.du, &near)
-                                      : model_->evaluate(t, x, alpha, &s.u, &near);
+    CapsuleModel::Evaluation ev =
+        constrained_ ? model_->evaluate_constrained(t, x, alpha, constraint_, &s.u, &s.du, &near)
+                     : model_->evaluate(t, x, alpha, &s.u, &near);
     ++stats.evaluations;
     stats.gmres_iterations += ev.iterations;
     s.u = ev.u;
@@ -203,14 +216,16 @@ StepStats Simulation::advance(RunState& s, double dt_limit) {
     first_stage_.valid = false;
     return stats;
   }
-  if (scene_.time.scheme == config::TimeScheme::rkc) return advance_chebyshev(s, dt_limit, u, stats, stage_alpha);
+  if (scene_.time.scheme == config::TimeScheme::rkc)
+    return advance_chebyshev(s, dt_limit, u, stats, stage_alpha);
   // Adaptive: dt <= stability * Ca * dx_min (eq. 3.6), and the local error <= tolerance.
   const double ca = model_->parameters().capillary_number.at(s.t);
   double dt_stable = scene_.numerics.stability * std::max(ca, 1e-3) * min_node_spacing(mesh_, s.x);
   if (pid_)
     dt_stable = std::min(dt_stable, scene_.numerics.prestress_max_dt > 0
                                         ? scene_.numerics.prestress_max_dt
-                                        : scene_.numerics.prestress_max_dt_per_sqrt_ca * std::sqrt(std::max(ca, 1e-3)));
+                                        : scene_.numerics.prestress_max_dt_per_sqrt_ca *
+                                              std::sqrt(std::max(ca, 1e-3)));
   StepController control(scene_.time.tolerance, 1e-7, dt_stable, s.step_ratio);
   double dt = std::min({s.dt_next > 0 ? s.dt_next : scene_.time.dt, dt_stable, dt_limit});
   // First same as last: the previous step's last stage is u at this x with this α. It was
@@ -246,8 +261,8 @@ StepStats Simulation::advance(RunState& s, double dt_limit) {
                        "lower [time] tolerance or raise the resolution");
 }
 
-double Simulation::spectral_radius(const RunState& s, const VelocityFn& u, const Eigen::Matrix3Xd& f0,
-                                   StepStats& stats) {
+double Simulation::spectral_radius(const RunState& s, const VelocityFn& u,
+                                   const Eigen::Matrix3Xd& f0, StepStats& stats) {
   // The nonlinear power method on the Jacobian of u [SommeijerShampineVerwer1997, §4]:
   // J v ≈ (u(x + δ v) - u(x)) / δ, from the last estimate's vector, or else from a fixed
   // oscillating field (invariant under the solve's symmetry) that has weight on the stiff,
@@ -274,7 +289,8 @@ double Simulation::spectral_radius(const RunState& s, const VelocityFn& u, const
     ++stats.evaluations;
     const double estimate = jv.norm() / v.norm();
     if (!(estimate > 0.0) || !std::isfinite(estimate))
-      throw NumericalError(s.t, "spectral radius", "the power iteration gave " + std::to_string(estimate),
+      throw NumericalError(s.t, "spectral radius",
+                           "the power iteration gave " + std::to_string(estimate),
                            "use [time] scheme = \"adaptive\" for this scene");
     v = jv / jv.norm();  // normalised, or the iterate overflows over a long run's many estimates
     const bool settled = it > 0 && std::abs(estimate - rho) <= 0.05 * estimate;
@@ -285,15 +301,16 @@ double Simulation::spectral_radius(const RunState& s, const VelocityFn& u, const
   return rho;
 }
 
-StepStats Simulation::advance_chebyshev(RunState& s, double dt_limit, const VelocityFn& u, StepStats& stats,
-                                        const double& stage_alpha) {
+StepStats Simulation::advance_chebyshev(RunState& s, double dt_limit, const VelocityFn& u,
+                                        StepStats& stats, const double& stage_alpha) {
   // Runge-Kutta-Chebyshev: the step is set by the local error alone, and the number of stages
   // by the step times the spectral radius of the velocity's Jacobian (the membrane's
   // stiffness), estimated every kRadiusInterval steps, after a rejection and after a checkpoint.
   constexpr long kRadiusInterval = 25;
   constexpr int kMaxStages = 400;
   constexpr double kRadiusSafety = 1.3;
-  StepController control(scene_.time.tolerance, 1e-7, std::max(scene_.time.t_end, 1.0), s.step_ratio);
+  StepController control(scene_.time.tolerance, 1e-7, std::max(scene_.time.t_end, 1.0),
+                         s.step_ratio);
   double dt = std::min(s.dt_next > 0 ? s.dt_next : scene_.time.dt, dt_limit);
   Eigen::Matrix3Xd f0;
   stats.reused_first_stage = first_stage_.valid;
@@ -308,7 +325,8 @@ StepStats Simulation::advance_chebyshev(RunState& s, double dt_limit, const Velo
     radius_step_ = s.step;
   }
   for (int attempt = 0; attempt < 30; ++attempt) {
-    if (dt * spectral_radius_ > rkc_stable_interval(kMaxStages)) dt = rkc_stable_interval(kMaxStages) / spectral_radius_;
+    if (dt * spectral_radius_ > rkc_stable_interval(kMaxStages))
+      dt = rkc_stable_interval(kMaxStages) / spectral_radius_;
     const int stages = rkc_stages(dt * spectral_radius_);
     // A step whose stages outgrow the stability interval (an underestimated spectral radius)
     // blows up inside the step, and a solve of its wild stage geometry fails: that is a rejected
@@ -336,8 +354,10 @@ StepStats Simulation::advance_chebyshev(RunState& s, double dt_limit, const Velo
       return stats;
     }
     dt = failed ? 0.25 * dt : std::min(dt_next, 0.5 * dt);
-    if (failed || !step.x.allFinite()) radius_vector_.resize(3, 0);  // start the power method afresh
-    spectral_radius_ = kRadiusSafety * spectral_radius(s, u, f0, stats);  // a rejection may be instability
+    if (failed || !step.x.allFinite())
+      radius_vector_.resize(3, 0);  // start the power method afresh
+    spectral_radius_ =
+        kRadiusSafety * spectral_radius(s, u, f0, stats);  // a rejection may be instability
     radius_step_ = s.step;
   }
   throw NumericalError(s.t, "time step", "the Chebyshev step was rejected 30 times",

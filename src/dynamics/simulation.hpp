@@ -56,20 +56,24 @@ struct RunOptions {
 /// How a run ended: at its end or with its question answered; stopped by a numerical failure
 /// (the last good state kept); or interrupted by a signal (resumable).
 enum class RunStatus { complete, failed, interrupted };
-inline constexpr auto kRunStatusNames = names::table<RunStatus>(
-    {{RunStatus::complete, "complete"}, {RunStatus::failed, "failed"}, {RunStatus::interrupted, "interrupted"}});
-inline std::string to_string(RunStatus s) { return std::string(names::name_of(kRunStatusNames, s)); }
+inline constexpr auto kRunStatusNames =
+    names::table<RunStatus>({{RunStatus::complete, "complete"},
+                             {RunStatus::failed, "failed"},
+                             {RunStatus::interrupted, "interrupted"}});
+inline std::string to_string(RunStatus s) {
+  return std::string(names::name_of(kRunStatusNames, s));
+}
 
 struct RunOutcome {
-  Eigen::Matrix3Xd final_x;      // the last good shape
-  double final_alpha = 0.0;      // and its prestress
+  Eigen::Matrix3Xd final_x;  // the last good shape
+  double final_alpha = 0.0;  // and its prestress
   RunStatus status = RunStatus::complete;
-  std::string failure;      // what failed and when (status failed)
+  std::string failure;  // what failed and when (status failed)
   StepRecord initial, final;
   analysis::SteadyState steady;  // whole-period analysis of the run (shear flow)
   long steps = 0;
-  long evaluations = 0;          // velocity evaluations of this invocation
-  stokes::BieCounters solver;    // BIE solves, GMRES iterations, factorisations of this invocation
+  long evaluations = 0;        // velocity evaluations of this invocation
+  stokes::BieCounters solver;  // BIE solves, GMRES iterations, factorisations of this invocation
   double wall_seconds = 0.0;
   /// A resumed run file that had already answered its question (status complete, and t_end
   /// reached or the steady state found): nothing was computed, the file is untouched, and the
@@ -101,8 +105,8 @@ class Simulation {
   /// The mirror symmetry the BIE is reduced by ([solver] symmetry; none if off or absent).
   const stokes::Symmetry& symmetry() const { return model_->parameters().symmetry; }
   /// Diagnostics of shape x at time t (lengths in the report unit); membrane from `ev`.
-  StepRecord record(double t, const Eigen::Matrix3Xd& x, double alpha, const mechanics::MembraneState& membrane,
-                    const StepStats& stats) const;
+  StepRecord record(double t, const Eigen::Matrix3Xd& x, double alpha,
+                    const mechanics::MembraneState& membrane, const StepStats& stats) const;
 
  private:
   struct Run;  // the open results file and the loop's state (simulation_run.cpp)
@@ -124,7 +128,8 @@ class Simulation {
   StepStats advance_chebyshev(RunState& s, double dt_limit, const VelocityFn& u, StepStats& stats,
                               const double& stage_alpha);
   /// The spectral radius of the Jacobian of u at s.x (f0 = u(s.x)), by the nonlinear power method.
-  double spectral_radius(const RunState& s, const VelocityFn& u, const Eigen::Matrix3Xd& f0, StepStats& stats);
+  double spectral_radius(const RunState& s, const VelocityFn& u, const Eigen::Matrix3Xd& f0,
+                         StepStats& stats);
   analysis::SteadyState analyse(const std::vector<StepRecord>& records) const;
 
   config::SceneConfig scene_;

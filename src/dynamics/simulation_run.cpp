@@ -8,9 +8,9 @@
 
 #include <omp.h>
 
+#include "core/errors.hpp"
 #include "dynamics/run_file.hpp"
 #include "dynamics/simulation.hpp"
-#include "core/errors.hpp"
 #include "io/h5file.hpp"
 
 namespace vekta::dynamics {
@@ -21,9 +21,12 @@ using Clock = std::chrono::steady_clock;
 std::string format_duration(double seconds) {
   char buf[32];
   const long s = static_cast<long>(seconds);
-  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s / 60) % 60);
-  else if (s >= 60) std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
-  else std::snprintf(buf, sizeof buf, "%lds", s);
+  if (s >= 3600)
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s / 60) % 60);
+  else if (s >= 60)
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%lds", s);
   return buf;
 }
 
@@ -38,7 +41,8 @@ class Progress {
     const double el = std::chrono::duration<double>(now - start_).count();
     const double frac = (r.t - t0_) / std::max(t_end_ - t0_, 1e-300);
     const double eta = frac > 0 ? el * (1.0 - frac) / frac : 0.0;
-    std::fprintf(stderr, "\r  t = %.4g / %.4g (%3.0f%%)  step %ld  dt %.2e  D %.4f  GMRES %.0f  ETA %s   ",
+    std::fprintf(stderr,
+                 "\r  t = %.4g / %.4g (%3.0f%%)  step %ld  dt %.2e  D %.4f  GMRES %.0f  ETA %s   ",
                  r.t, t_end_, 100.0 * frac, step, r.dt, r.D, r.gmres_iterations,
                  format_duration(eta).c_str());
     std::fflush(stderr);
@@ -130,11 +134,12 @@ void Simulation::start(Run& run, const RunOptions& opt) {
     }
     s.u = Eigen::Matrix3Xd::Zero(3, mesh_.n_nodes());
     s.du = Eigen::Matrix3Xd::Zero(3, mesh_.n_nodes());
-    s.prestress.alpha = prestressed ? (opt.initial_x ? opt.initial_alpha : scene_.prestress.alpha) : 0.0;
+    s.prestress.alpha =
+        prestressed ? (opt.initial_x ? opt.initial_alpha : scene_.prestress.alpha) : 0.0;
     s.dt_next = scene_.time.dt;
-    const mechanics::MembraneState m0 = mechanics::compute_membrane_state(
-        mesh_, model_->reference(), s.x, model_->parameters().law, s.prestress.alpha,
-        model_->parameters().hinge_penalty);
+    const mechanics::MembraneState m0 =
+        mechanics::compute_membrane_state(mesh_, model_->reference(), s.x, model_->parameters().law,
+                                          s.prestress.alpha, model_->parameters().hinge_penalty);
     run.out.initial = record(0.0, s.x, s.prestress.alpha, m0, StepStats{});
     append_timeseries(run.h5, run.out.initial);
     append_frame(run.h5, *this, 0.0, s.prestress.alpha, s.x, m0);
@@ -166,9 +171,9 @@ void Simulation::output(Run& run, const StepRecord& r) {
   RunState& s = run.s;
   append_timeseries(run.h5, r);
   if (s.t >= s.next_frame_t - 1e-12) {
-    const mechanics::MembraneState m = mechanics::compute_membrane_state(
-        mesh_, model_->reference(), s.x, model_->parameters().law, s.prestress.alpha,
-        model_->parameters().hinge_penalty);
+    const mechanics::MembraneState m =
+        mechanics::compute_membrane_state(mesh_, model_->reference(), s.x, model_->parameters().law,
+                                          s.prestress.alpha, model_->parameters().hinge_penalty);
     append_frame(run.h5, *this, s.t, s.prestress.alpha, s.x, m);
     s.next_frame_t += scene_.output.frame_interval;
   }
@@ -196,7 +201,8 @@ RunOutcome Simulation::finish(Run& run) {
   write_checkpoint(run.h5, run.s);
   run.out.steady = analyse(run.records);  // "transient" when the run is too short to tell
   write_steady(run.h5, run.out.steady);
-  run.h5.set_attribute("/", "status", run.out.status == RunStatus::complete ? "complete" : "incomplete");
+  run.h5.set_attribute("/", "status",
+                       run.out.status == RunStatus::complete ? "complete" : "incomplete");
   run.out.steps = run.s.step;
   run.out.final_x = run.s.x;
   run.out.final_alpha = run.s.prestress.alpha;
@@ -208,7 +214,8 @@ RunOutcome Simulation::finish(Run& run) {
 std::optional<RunOutcome> Simulation::answered_before(const RunOptions& opt) const {
   if (!opt.resume) return std::nullopt;
   const io::H5File h5(opt.output_path, io::H5File::Mode::read_only);
-  if (!h5.has_attribute("/", "status") || h5.attribute("/", "status") != "complete") return std::nullopt;
+  if (!h5.has_attribute("/", "status") || h5.attribute("/", "status") != "complete")
+    return std::nullopt;
   const RunState s = read_checkpoint(h5, mesh_.n_nodes());
   const double t_end = scene_.time.t_end;
   const bool at_end = t_end - s.t <= 1e-12 * std::max(1.0, t_end);
@@ -216,7 +223,8 @@ std::optional<RunOutcome> Simulation::answered_before(const RunOptions& opt) con
   const analysis::SteadyState steady = h5.exists("/steady") ? read_steady(h5) : analyse(records);
   // Before a later t_end the run continues, unless it stopped because its steady state was found
   // (a protocol's case resumed with a larger --t-max continues while it has not converged).
-  if (!at_end && !(scene_.time.until == config::StopRule::steady && steady.converged)) return std::nullopt;
+  if (!at_end && !(scene_.time.until == config::StopRule::steady && steady.converged))
+    return std::nullopt;
   RunOutcome out;
   out.already_complete = true;
   out.status = RunStatus::complete;
@@ -245,16 +253,19 @@ RunOutcome Simulation::run(const RunOptions& opt) {
       if (opt.threads) omp_set_num_threads(std::max(1, opt.threads()));
       run.last_good = s;
       const double limit = std::min({t_end, model_->parameters().capillary_number.next_switch(s.t),
-                                     s.next_frame_t}) - s.t;
+                                     s.next_frame_t}) -
+                           s.t;
       const StepStats stats = step(s, run.last_good, limit);
       run.out.evaluations += stats.evaluations;
       const StepRecord r = observe(s, stats);
       if (scene_.time.scheme != config::TimeScheme::rk4 && run.records.size() % 10 == 0)
         if (const std::optional<StepCollapse> c = step_collapse(run.records)) {
           char detail[160];
-          std::snprintf(detail, sizeof detail, "collapsed: the last %d steps averaged %.3g against the run's median %.3g",
+          std::snprintf(detail, sizeof detail,
+                        "collapsed: the last %d steps averaged %.3g against the run's median %.3g",
                         kCollapseWindow, c->mean_dt, c->median_dt);
-          throw NumericalError(s.t, "time step", detail, "raise the resolution: the solver or the mesh is in trouble");
+          throw NumericalError(s.t, "time step", detail,
+                               "raise the resolution: the solver or the mesh is in trouble");
         }
       if (pid_) {
         run.control.update(r.area_error, r.dt);  // eq. 6.2: the next step uses the new alpha

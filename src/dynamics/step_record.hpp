@@ -15,10 +15,10 @@ struct StepRecord {
   double area_error = 0, volume_error = 0;  // relative to the initial shape
   double tau_min = 0, tau_max = 0;          // principal tensions, units of G_s
   Eigen::Vector3d tau_min_at = Eigen::Vector3d::Zero(), tau_max_at = Eigen::Vector3d::Zero();
-  double edge_curvature = 0;                // section curvature at the tip in z = 0
-  double alpha = 0;                         // prestress
-  double gmres_iterations = 0;              // summed over the step's solves
-  double evaluations = 0;                   // velocity evaluations of the step, retries included
+  double edge_curvature = 0;    // section curvature at the tip in z = 0
+  double alpha = 0;             // prestress
+  double gmres_iterations = 0;  // summed over the step's solves
+  double evaluations = 0;       // velocity evaluations of the step, retries included
   /// The largest departure of the shape from the mirror symmetry of its start, |x_g(n) - g x_n|
   /// over nodes and reflections, in the report unit (0 when the solve imposes the symmetry).
   double asymmetry = 0;
@@ -76,9 +76,9 @@ StepRecord record_from_values(const std::vector<double>& v);
 nlohmann::json summary_json(const StepRecord& r);
 
 /// A collapsed time step: over the last kCollapseWindow steps the mean step is below
-/// kCollapseRatio of the median step of the whole record (sampled, kCollapseSamples). An adaptive run whose solver is in
-/// trouble (a GMRES near its limit, a shape the mesh no longer resolves) can go on accepting
-/// ever smaller steps without failing any monitor, and crawl for hours.
+/// kCollapseRatio of the median step of the whole record (sampled, kCollapseSamples). An adaptive
+/// run whose solver is in trouble (a GMRES near its limit, a shape the mesh no longer resolves) can
+/// go on accepting ever smaller steps without failing any monitor, and crawl for hours.
 inline constexpr int kCollapseWindow = 50;
 inline constexpr double kCollapseRatio = 1e-2;
 /// The median is taken over at most this many evenly spaced steps of the record.

@@ -2,7 +2,9 @@
 
 namespace vekta::geometry {
 
-double integrate(const Eigen::VectorXd& f, const SurfaceGeometry& g) { return f.dot(g.dS); }
+double integrate(const Eigen::VectorXd& f, const SurfaceGeometry& g) {
+  return f.dot(g.dS);
+}
 
 VolumeMoments volume_moments(const Eigen::Matrix3Xd& x, const SurfaceGeometry& g) {
   VolumeMoments m;

@@ -7,13 +7,16 @@
 
 namespace vekta::geometry {
 
-
 bool is_erythrocyte(ShapeKind kind) {
   return kind == ShapeKind::biconcave || kind == ShapeKind::biconcave_swollen;
 }
 
-EvansFung EvansFung::normal() { return {3.91, 0.81, 7.83, -4.39}; }
-EvansFung EvansFung::swollen() { return {3.80, 2.10, 7.58, -5.59}; }
+EvansFung EvansFung::normal() {
+  return {3.91, 0.81, 7.83, -4.39};
+}
+EvansFung EvansFung::swollen() {
+  return {3.80, 2.10, 7.58, -5.59};
+}
 
 double EvansFung::half_thickness_um(double r_um) const {
   const double rho2 = (r_um / R0_um) * (r_um / R0_um);

@@ -11,11 +11,14 @@ namespace vekta::geometry {
 
 enum class ShapeKind { sphere, ellipsoid, biconcave, biconcave_swollen };
 
-inline constexpr auto kShapeNames = names::table<ShapeKind>({{ShapeKind::sphere, "sphere"},
-                                                             {ShapeKind::ellipsoid, "ellipsoid"},
-                                                             {ShapeKind::biconcave, "biconcave"},
-                                                             {ShapeKind::biconcave_swollen, "biconcave_swollen"}});
-inline std::string to_string(ShapeKind kind) { return std::string(names::name_of(kShapeNames, kind)); }
+inline constexpr auto kShapeNames =
+    names::table<ShapeKind>({{ShapeKind::sphere, "sphere"},
+                             {ShapeKind::ellipsoid, "ellipsoid"},
+                             {ShapeKind::biconcave, "biconcave"},
+                             {ShapeKind::biconcave_swollen, "biconcave_swollen"}});
+inline std::string to_string(ShapeKind kind) {
+  return std::string(names::name_of(kShapeNames, kind));
+}
 bool is_erythrocyte(ShapeKind kind);
 
 /// Evans & Fung 1972 half-thickness f(r) = ½ sqrt(1-(r/R0)²) (C0 + C2 (r/R0)² + C4 (r/R0)⁴).

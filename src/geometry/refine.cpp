@@ -8,16 +8,18 @@
 
 namespace vekta::geometry {
 
-Eigen::MatrixXd interpolate_to_mesh(const SurfaceMesh& from, const Eigen::Ref<const Eigen::MatrixXd>& f,
+Eigen::MatrixXd interpolate_to_mesh(const SurfaceMesh& from,
+                                    const Eigen::Ref<const Eigen::MatrixXd>& f,
                                     const SurfaceMesh& to) {
   if (from.n_elements() != to.n_elements())
-    throw std::invalid_argument("interpolate_to_mesh: " + std::to_string(from.n_elements()) + " elements into " +
-                                std::to_string(to.n_elements()));
+    throw std::invalid_argument("interpolate_to_mesh: " + std::to_string(from.n_elements()) +
+                                " elements into " + std::to_string(to.n_elements()));
   if (f.cols() != from.n_nodes())
-    throw std::invalid_argument("interpolate_to_mesh: field has " + std::to_string(f.cols()) + " columns, mesh " +
-                                std::to_string(from.n_nodes()) + " nodes");
+    throw std::invalid_argument("interpolate_to_mesh: field has " + std::to_string(f.cols()) +
+                                " columns, mesh " + std::to_string(from.n_nodes()) + " nodes");
   // P(a, i) = h_i(y_a): the coarse basis at the target's GLL nodes, in both directions.
-  const Eigen::MatrixXd P = spectral::LagrangeBasis(from.gll().nodes).interpolation_matrix(to.gll().nodes);
+  const Eigen::MatrixXd P =
+      spectral::LagrangeBasis(from.gll().nodes).interpolation_matrix(to.gll().nodes);
   Eigen::MatrixXd g(f.rows(), to.n_nodes());
   apply_tensor_product(f, P, P, from.n_elements(), g);
   to.average_coincident(g);

@@ -11,7 +11,8 @@ namespace vekta::geometry {
 /// its N_B^2 values evaluated at the GLL nodes of `to`. A polynomial of degree < from.n_b() in
 /// each parametric direction is moved exactly; the copies at shared edges stay equal (each
 /// edge's trace depends on its own nodes only) and are averaged to round-off.
-Eigen::MatrixXd interpolate_to_mesh(const SurfaceMesh& from, const Eigen::Ref<const Eigen::MatrixXd>& f,
+Eigen::MatrixXd interpolate_to_mesh(const SurfaceMesh& from,
+                                    const Eigen::Ref<const Eigen::MatrixXd>& f,
                                     const SurfaceMesh& to);
 
 }  // namespace vekta::geometry

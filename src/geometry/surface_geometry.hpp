@@ -11,15 +11,15 @@ namespace vekta::geometry {
 /// Sign convention: n is the outward normal, b_ab = x_{,ab} · n, and the mean curvature is
 /// H = -½ a^{ab} b_ab = ½ ∇s·n, so a sphere of radius R has H = 1/R and K = 1/R².
 struct SurfaceGeometry {
-  Eigen::Matrix3Xd t1, t2;        // covariant tangents t_a = dx/dθ^a, shape [3, N]
-  Eigen::Matrix3Xd n;             // outward unit normal, shape [3, N]
-  Eigen::Matrix3Xd tc1, tc2;      // contravariant base t^a, t^a · t_b = δ^a_b, shape [3, N]
-  Eigen::Matrix3Xd metric;        // rows a_11, a_12, a_22, shape [3, N]
-  Eigen::Matrix3Xd metric_inv;    // rows a^11, a^12, a^22, shape [3, N]
-  Eigen::Matrix3Xd curv;          // rows b_11, b_12, b_22, shape [3, N]
-  Eigen::VectorXd H, K;           // mean and Gaussian curvature, shape [N]
-  Eigen::VectorXd jacobian;       // sqrt(a) = |t_1 x t_2|, so dS = sqrt(a) dξ dη, shape [N]
-  Eigen::VectorXd dS;             // quadrature weight w_i w_j sqrt(a) of each node, shape [N]
+  Eigen::Matrix3Xd t1, t2;      // covariant tangents t_a = dx/dθ^a, shape [3, N]
+  Eigen::Matrix3Xd n;           // outward unit normal, shape [3, N]
+  Eigen::Matrix3Xd tc1, tc2;    // contravariant base t^a, t^a · t_b = δ^a_b, shape [3, N]
+  Eigen::Matrix3Xd metric;      // rows a_11, a_12, a_22, shape [3, N]
+  Eigen::Matrix3Xd metric_inv;  // rows a^11, a^12, a^22, shape [3, N]
+  Eigen::Matrix3Xd curv;        // rows b_11, b_12, b_22, shape [3, N]
+  Eigen::VectorXd H, K;         // mean and Gaussian curvature, shape [N]
+  Eigen::VectorXd jacobian;     // sqrt(a) = |t_1 x t_2|, so dS = sqrt(a) dξ dη, shape [N]
+  Eigen::VectorXd dS;           // quadrature weight w_i w_j sqrt(a) of each node, shape [N]
 };
 
 /// Geometry of the surface with node positions `x` (shape [3, N]) on `mesh`.

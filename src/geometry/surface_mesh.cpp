@@ -8,8 +8,7 @@
 
 namespace vekta::geometry {
 
-SurfaceMesh::SurfaceMesh(Topology topology, int n_b)
-    : topology_(std::move(topology)), n_b_(n_b) {
+SurfaceMesh::SurfaceMesh(Topology topology, int n_b) : topology_(std::move(topology)), n_b_(n_b) {
   if (n_b < 3 || n_b > 40)
     throw std::invalid_argument("SurfaceMesh: N_B must be in [3, 40], got " + std::to_string(n_b));
   gll_ = spectral::gauss_lobatto_legendre(n_b);
@@ -32,9 +31,8 @@ SurfaceMesh::SurfaceMesh(Topology topology, int n_b)
     for (int j = 0; j < n_b; ++j)
       for (int i = 0; i < n_b; ++i)
         if (i == 0 || j == 0 || i == n_b - 1 || j == n_b - 1) boundary.push_back(node(e, i, j));
-  std::sort(boundary.begin(), boundary.end(), [this](int a, int b) {
-    return sphere_nodes_(0, a) < sphere_nodes_(0, b);
-  });
+  std::sort(boundary.begin(), boundary.end(),
+            [this](int a, int b) { return sphere_nodes_(0, a) < sphere_nodes_(0, b); });
   constexpr double kSameNode = 1e-10;  // unit-sphere distance below which nodes coincide
   node_group_.assign(static_cast<size_t>(n), -1);
   for (size_t a = 0; a < boundary.size(); ++a) {

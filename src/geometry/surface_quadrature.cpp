@@ -21,7 +21,8 @@ Eigen::MatrixXd SurfaceQuadrature::values(const Eigen::Ref<const Eigen::MatrixXd
   apply(f, interp_, interp_, out);
   return out;
 }
-void SurfaceQuadrature::values(const Eigen::Ref<const Eigen::MatrixXd>& f, Eigen::Ref<Eigen::MatrixXd> out) const {
+void SurfaceQuadrature::values(const Eigen::Ref<const Eigen::MatrixXd>& f,
+                               Eigen::Ref<Eigen::MatrixXd> out) const {
   apply(f, interp_, interp_, out);
 }
 Eigen::MatrixXd SurfaceQuadrature::d_xi(const Eigen::Ref<const Eigen::MatrixXd>& f) const {

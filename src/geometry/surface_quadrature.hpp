@@ -57,7 +57,8 @@ class SurfaceQuadrature {
   Eigen::MatrixXd d_xi(const Eigen::Ref<const Eigen::MatrixXd>& field) const;
   Eigen::MatrixXd d_eta(const Eigen::Ref<const Eigen::MatrixXd>& field) const;
   /// The same into `out` (shape [k, N_E M^2], any storage order), without allocating.
-  void values(const Eigen::Ref<const Eigen::MatrixXd>& field, Eigen::Ref<Eigen::MatrixXd> out) const;
+  void values(const Eigen::Ref<const Eigen::MatrixXd>& field,
+              Eigen::Ref<Eigen::MatrixXd> out) const;
   template <class Out>
   void values_into(const Eigen::Ref<const Eigen::MatrixXd>& field, Out& out) const {
     apply(field, interp_, interp_, out);
@@ -78,8 +79,8 @@ class SurfaceQuadrature {
   /// Apply A (along xi) and B (along eta), each [M, N_B], to every element of `field`, into
   /// out [k, N_E M^2] (column e M^2 + p + M q); a per-thread scratch line avoids allocation.
   template <class Out>
-  void apply(const Eigen::Ref<const Eigen::MatrixXd>& field, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-             Out& out) const {
+  void apply(const Eigen::Ref<const Eigen::MatrixXd>& field, const Eigen::MatrixXd& A,
+             const Eigen::MatrixXd& B, Out& out) const {
     apply_tensor_product(field, A, B, n_elements_, out);
   }
   int n_b_, m_, n_elements_;

@@ -15,12 +15,12 @@ struct FaceFrame {
 
 const std::array<FaceFrame, 6>& face_frames() {
   static const std::array<FaceFrame, 6> frames = {{
-      {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}},    // +x
-      {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},   // -x
-      {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}},    // +y
-      {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},   // -y
-      {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},    // +z
-      {{0, 0, -1}, {0, 1, 0}, {1, 0, 0}},   // -z
+      {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}},   // +x
+      {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},  // -x
+      {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}},   // +y
+      {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},  // -y
+      {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},   // +z
+      {{0, 0, -1}, {0, 1, 0}, {1, 0, 0}},  // -z
   }};
   return frames;
 }
@@ -44,9 +44,14 @@ Topology Topology::cube_sphere() {
 Topology Topology::with_elements(int n_elements) {
   Topology topo = cube_sphere();
   switch (n_elements) {
-    case 6: break;
-    case 10: topo.split_around_axis(1, 2); break;
-    case 14: topo.split_around_axis(1, 3); break;
+    case 6:
+      break;
+    case 10:
+      topo.split_around_axis(1, 2);
+      break;
+    case 14:
+      topo.split_around_axis(1, 3);
+      break;
     default:
       throw std::invalid_argument("Topology: N_E must be 6, 10 or 14, got " +
                                   std::to_string(n_elements));

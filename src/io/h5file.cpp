@@ -29,9 +29,15 @@ hid_t string_type() {
 H5File::H5File(const std::string& path, Mode mode) : path_(path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported through exceptions
   switch (mode) {
-    case Mode::create: file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT); break;
-    case Mode::read_write: file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT); break;
-    case Mode::read_only: file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT); break;
+    case Mode::create:
+      file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+      break;
+    case Mode::read_write:
+      file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+      break;
+    case Mode::read_only:
+      file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+      break;
   }
   if (file_ < 0) h5_fail("cannot open file", path);
 }
@@ -92,13 +98,14 @@ std::string H5File::read_string(const std::string& dataset) const {
   return out;
 }
 
-void H5File::write_array(const std::string& dataset, hid_t file_type, hid_t memory_type, const void* data,
-                         const std::vector<hsize_t>& shape) {
+void H5File::write_array(const std::string& dataset, hid_t file_type, hid_t memory_type,
+                         const void* data, const std::vector<hsize_t>& shape) {
   const hid_t space = shape.empty()
                           ? H5Screate(H5S_SCALAR)
                           : H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr);
   const hid_t lcpl = intermediate_groups();
-  const hid_t ds = H5Dcreate2(file_, dataset.c_str(), file_type, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t ds =
+      H5Dcreate2(file_, dataset.c_str(), file_type, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
   const herr_t st = ds < 0 ? -1 : H5Dwrite(ds, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
   if (ds >= 0) H5Dclose(ds);
   H5Pclose(lcpl);
@@ -168,7 +175,9 @@ void H5File::append_row(const std::string& dataset, const double* row,
   count[0] = 1;
   herr_t st = H5Dset_extent(ds, grown.data());
   space = H5Dget_space(ds);
-  st = st < 0 ? st : H5Sselect_hyperslab(space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+  st = st < 0 ? st
+              : H5Sselect_hyperslab(space, H5S_SELECT_SET, start.data(), nullptr, count.data(),
+                                    nullptr);
   const hid_t mem = H5Screate_simple(rank, count.data(), nullptr);
   st = st < 0 ? st : H5Dwrite(ds, H5T_NATIVE_DOUBLE, mem, space, H5P_DEFAULT, row);
   H5Sclose(mem);
@@ -224,7 +233,9 @@ void H5File::replace_doubles(const std::string& dataset, const double* data,
   write_doubles(dataset, data, shape);
 }
 
-void H5File::flush() { H5Fflush(file_, H5F_SCOPE_GLOBAL); }
+void H5File::flush() {
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+}
 
 void H5File::write_ints(const std::string& dataset, const int* data,
                         const std::vector<hsize_t>& shape) {
@@ -240,11 +251,14 @@ void H5File::write_view(const std::string& dataset, const std::vector<hsize_t>& 
   H5Dclose(src);
   const hid_t space = H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr);
   const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-  herr_t st = H5Sselect_hyperslab(src_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+  herr_t st =
+      H5Sselect_hyperslab(src_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
   st = st < 0 ? st : H5Sselect_all(space);
   st = st < 0 ? st : H5Pset_virtual(dcpl, space, ".", source.c_str(), src_space);  // ".": this file
   const hid_t lcpl = intermediate_groups();
-  const hid_t ds = st < 0 ? -1 : H5Dcreate2(file_, dataset.c_str(), H5T_IEEE_F64LE, space, lcpl, dcpl, H5P_DEFAULT);
+  const hid_t ds =
+      st < 0 ? -1
+             : H5Dcreate2(file_, dataset.c_str(), H5T_IEEE_F64LE, space, lcpl, dcpl, H5P_DEFAULT);
   if (ds >= 0) H5Dclose(ds);
   H5Pclose(lcpl);
   H5Pclose(dcpl);
@@ -260,7 +274,8 @@ void H5File::write_constant(const std::string& dataset, const std::vector<hsize_
   H5Pset_fill_value(dcpl, H5T_NATIVE_DOUBLE, &value);
   H5Pset_alloc_time(dcpl, H5D_ALLOC_TIME_LATE);  // never written, so never allocated
   const hid_t lcpl = intermediate_groups();
-  const hid_t ds = H5Dcreate2(file_, dataset.c_str(), H5T_IEEE_F64LE, space, lcpl, dcpl, H5P_DEFAULT);
+  const hid_t ds =
+      H5Dcreate2(file_, dataset.c_str(), H5T_IEEE_F64LE, space, lcpl, dcpl, H5P_DEFAULT);
   if (ds >= 0) H5Dclose(ds);
   H5Pclose(lcpl);
   H5Pclose(dcpl);

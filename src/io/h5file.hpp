@@ -54,8 +54,7 @@ class H5File {
   void remove(const std::string& object);
 
   /// String attribute on an object ("/" for the file).
-  void set_attribute(const std::string& object, const std::string& name,
-                     const std::string& value);
+  void set_attribute(const std::string& object, const std::string& name, const std::string& value);
   std::string attribute(const std::string& object, const std::string& name) const;
   bool has_attribute(const std::string& object, const std::string& name) const;
 

@@ -39,7 +39,8 @@ std::vector<const toml::table*> TableReader::tables(const std::string& key) {
   const toml::node* node = find(key);
   if (!node) return out;
   const auto* arr = node->as_array();
-  if (!arr) fail(key, toml_value_text(*node), "expected an array of tables ([[" + key + "]] blocks)");
+  if (!arr)
+    fail(key, toml_value_text(*node), "expected an array of tables ([[" + key + "]] blocks)");
   for (const toml::node& e : *arr) {
     if (!e.as_table()) fail(key, toml_value_text(e), "expected a table in the array");
     out.push_back(e.as_table());

@@ -1,15 +1,15 @@
 #pragma once
 // Schema-checked reading of one TOML table: every key read is recorded, and finish() rejects
 // any key that was not, so a misspelt key is an error rather than silently ignored.
+#include <toml++/toml.h>
 #include <cstddef>
 #include <optional>
 #include <set>
 #include <string>
-#include <toml++/toml.h>
 #include <vector>
 
-#include "core/names.hpp"
 #include "core/errors.hpp"
+#include "core/names.hpp"
 
 namespace vekta::io {
 

@@ -22,10 +22,10 @@ constexpr const char* kNodeFields[] = {"tension_max", "tension_min", "area_dilat
 /// What the XDMF describes: sizes, frame times and which fields the run file holds.
 struct FrameLayout {
   int n_elements = 0, n_b = 0;
-  std::vector<double> t;             // /frames/t, units of 1/G
-  std::vector<std::string> fields;   // of kNodeFields, those with one row per frame
-  bool prestress = false;            // /frames/alpha, one value per frame
-  double solver_unit_um = 0.0;       // 0 when the file does not record it
+  std::vector<double> t;            // /frames/t, units of 1/G
+  std::vector<std::string> fields;  // of kNodeFields, those with one row per frame
+  bool prestress = false;           // /frames/alpha, one value per frame
+  double solver_unit_um = 0.0;      // 0 when the file does not record it
   int points() const { return n_elements * n_b * n_b; }
 };
 
@@ -47,11 +47,13 @@ FrameLayout read_layout(const H5File& h5) {
   l.n_elements = static_cast<int>(h5.read_doubles("/mesh/n_elements").at(0));
   l.n_b = static_cast<int>(h5.read_doubles("/mesh/n_b").at(0));
   l.t = h5.read_doubles("/frames/t");
-  const hsize_t f = l.t.size(), ne = static_cast<hsize_t>(l.n_elements), nb = static_cast<hsize_t>(l.n_b);
+  const hsize_t f = l.t.size(), ne = static_cast<hsize_t>(l.n_elements),
+                nb = static_cast<hsize_t>(l.n_b);
   std::vector<hsize_t> shape;
   h5.read_doubles("/frames/x", &shape);
   if (f == 0 || shape != std::vector<hsize_t>{f, ne, nb, nb, 3})
-    throw InputError(h5.path(), "/frames/x", "", "shape is not (F, N_E, N_B, N_B, 3) with F = len(/frames/t) > 0");
+    throw InputError(h5.path(), "/frames/x", "",
+                     "shape is not (F, N_E, N_B, N_B, 3) with F = len(/frames/t) > 0");
   for (const char* name : kNodeFields) {
     const std::string d = std::string("/frames/") + name;
     if (!h5.exists(d)) continue;
@@ -59,7 +61,8 @@ FrameLayout read_layout(const H5File& h5) {
     if (shape == std::vector<hsize_t>{f, ne, nb, nb}) l.fields.emplace_back(name);
   }
   l.prestress = h5.exists("/frames/alpha") && h5.rows("/frames/alpha") == f;
-  if (h5.exists("/units/solver_unit_um")) l.solver_unit_um = h5.read_doubles("/units/solver_unit_um").at(0);
+  if (h5.exists("/units/solver_unit_um"))
+    l.solver_unit_um = h5.read_doubles("/units/solver_unit_um").at(0);
   return l;
 }
 
@@ -77,7 +80,8 @@ void write_views(H5File& h5, const FrameLayout& l) {
   h5.write_ints("/xdmf/quads", quads.data(), {quads.size() / 4, 4});
   const hsize_t n = static_cast<hsize_t>(l.points()), ne = static_cast<hsize_t>(l.n_elements),
                 nb = static_cast<hsize_t>(l.n_b);
-  const std::vector<double> alpha = l.prestress ? h5.read_doubles("/frames/alpha") : std::vector<double>();
+  const std::vector<double> alpha =
+      l.prestress ? h5.read_doubles("/frames/alpha") : std::vector<double>();
   for (size_t k = 0; k < l.t.size(); ++k) {
     const std::string g = frame_group(k);
     h5.write_view(g + "/x", {n, 3}, "/frames/x", {k, 0, 0, 0, 0}, {1, ne, nb, nb, 3});
@@ -117,7 +121,8 @@ std::string xdmf_text(const FrameLayout& l, const std::string& h5_name) {
      << "in units of G_s, prestress alpha. Regenerate with: vekta export RUN.h5 -->\n"
      << "<Xdmf Version=\"3.0\">\n  <Domain>\n";
   if (l.solver_unit_um > 0.0)
-    os << "    <Information Name=\"solver_unit_um\" Value=\"" << number(l.solver_unit_um) << "\"/>\n";
+    os << "    <Information Name=\"solver_unit_um\" Value=\"" << number(l.solver_unit_um)
+       << "\"/>\n";
   os << "    <Grid Name=\"surface\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (size_t k = 0; k < l.t.size(); ++k) {
     const std::string g = frame_group(k);

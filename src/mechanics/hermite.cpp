@@ -29,8 +29,8 @@ HermiteLine hermite_line(const Eigen::VectorXd& gll_nodes, double jacobi_a) {
   HermiteLine h;
   h.jacobi_points = gauss_jacobi_nodes(nj, jacobi_a);
   const spectral::LagrangeBasis basis(gll_nodes);
-  const Eigen::MatrixXd D = basis.differentiation_matrix();                  // [N_B, N_B]
-  const Eigen::MatrixXd J = basis.interpolation_matrix(h.jacobi_points);     // [N_J, N_B]
+  const Eigen::MatrixXd D = basis.differentiation_matrix();               // [N_B, N_B]
+  const Eigen::MatrixXd J = basis.interpolation_matrix(h.jacobi_points);  // [N_J, N_B]
   // Conditions on the GLL values p: rows p(-1), p'(-1), p(ξ_i), p'(+1), p(+1).
   Eigen::MatrixXd C = Eigen::MatrixXd::Zero(nb, nb);
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(nb, nb + 2);  // columns: f (N_B), f'(-1), f'(+1)

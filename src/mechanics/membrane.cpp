@@ -78,8 +78,8 @@ void cross(const double* a, const double* b, double* out) {
 /// With δn = P(δt_1 × t_2 + t_1 × δt_2)/√a, P = I - n n: ∂E/∂t_1 = t_2 × q, ∂E/∂t_2 = q × t_1,
 /// q = P ∂E/∂n / √a, carried to the nodes by the adjoint of the spectral derivative.
 void add_hinge_force(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& ref,
-                     const geometry::SurfaceGeometry& g, const Eigen::Matrix3Xd& x, const HingePenalty& hinge,
-                     Eigen::MatrixXd& F) {
+                     const geometry::SurfaceGeometry& g, const Eigen::Matrix3Xd& x,
+                     const HingePenalty& hinge, Eigen::MatrixXd& F) {
   Eigen::Matrix3Xd dEdn = Eigen::Matrix3Xd::Zero(3, F.cols());
   if (hinge.from_rest) {
     const int per = mesh.nodes_per_element();
@@ -124,7 +124,8 @@ void add_hinge_force(const geometry::SurfaceMesh& mesh, const ReferenceGeometry&
 
 MembraneState compute_membrane_state(const geometry::SurfaceMesh& mesh,
                                      const ReferenceGeometry& ref, const Eigen::Matrix3Xd& x,
-                                     const MembraneLaw& law, double alpha, const HingePenalty& hinge_penalty) {
+                                     const MembraneLaw& law, double alpha,
+                                     const HingePenalty& hinge_penalty) {
   const Eigen::Index n = x.cols();
   if (n != mesh.n_nodes() || ref.T1().cols() != n)
     throw std::invalid_argument("compute_membrane_state: x, mesh and reference disagree");
@@ -138,9 +139,8 @@ MembraneState compute_membrane_state(const geometry::SurfaceMesh& mesh,
   Eigen::Matrix3Xd w1(3, n), w2(3, n);  // √a τ·t^a, shape [3, N]
   const double prestress = 1.0 + alpha;
   for (Eigen::Index k = 0; k < n; ++k) {
-    PrincipalStretches ps =
-        principal_stretches(g.t1.col(k), g.t2.col(k), ref.T1_contra().col(k),
-                            ref.T2_contra().col(k));
+    PrincipalStretches ps = principal_stretches(g.t1.col(k), g.t2.col(k), ref.T1_contra().col(k),
+                                                ref.T2_contra().col(k));
     s.area_dilation(k) = ps.l1 * ps.l2;
     ps.l1 *= prestress;
     ps.l2 *= prestress;

@@ -13,13 +13,13 @@ namespace vekta::mechanics {
 
 /// Membrane state at every node, layout of SurfaceMesh.
 struct MembraneState {
-  Eigen::Matrix3Xd load;           // Δf, traction in units of G_s/l, shape [3, N]
-  Eigen::VectorXd tension_min;     // min(tau_1, tau_2), units of G_s, shape [N]
-  Eigen::VectorXd tension_max;     // max(tau_1, tau_2), units of G_s, shape [N]
-  Eigen::VectorXd stretch1;        // larger principal stretch, after prestress, shape [N]
-  Eigen::VectorXd stretch2;        // smaller principal stretch, after prestress, shape [N]
-  Eigen::VectorXd area_dilation;   // J_s = l1 l2 against the reference, without prestress, [N]
-  Eigen::Matrix3Xd normal;         // outward unit normal of each copy (its element's), [3, N]
+  Eigen::Matrix3Xd load;          // Δf, traction in units of G_s/l, shape [3, N]
+  Eigen::VectorXd tension_min;    // min(tau_1, tau_2), units of G_s, shape [N]
+  Eigen::VectorXd tension_max;    // max(tau_1, tau_2), units of G_s, shape [N]
+  Eigen::VectorXd stretch1;       // larger principal stretch, after prestress, shape [N]
+  Eigen::VectorXd stretch2;       // smaller principal stretch, after prestress, shape [N]
+  Eigen::VectorXd area_dilation;  // J_s = l1 l2 against the reference, without prestress, [N]
+  Eigen::Matrix3Xd normal;        // outward unit normal of each copy (its element's), [3, N]
 };
 
 /// The C0 interior ("hinge") penalty on the normal jumps across element edges (units of G_s l).
@@ -50,7 +50,8 @@ struct HingePenalty {
 /// The force of `hinge` is added when its k > 0.
 MembraneState compute_membrane_state(const geometry::SurfaceMesh& mesh,
                                      const ReferenceGeometry& ref, const Eigen::Matrix3Xd& x,
-                                     const MembraneLaw& law, double alpha, const HingePenalty& hinge = {});
+                                     const MembraneLaw& law, double alpha,
+                                     const HingePenalty& hinge = {});
 
 /// The hinge penalty energy E_h of `x` and its per-copy gradient ∂E_h/∂x_c (before the
 /// coincident copies are summed; its contribution to the load, which is +∂E/∂x per lumped

@@ -35,8 +35,7 @@ PrincipalTensions mooney_rivlin_tensions(double l1, double l2, double psi) {
   return {mooney_rivlin_t1(l1, l2, psi), mooney_rivlin_t1(l2, l1, psi)};
 }
 
-MembraneLaw::MembraneLaw(LawKind kind, double parameter)
-    : kind_(kind), parameter_(parameter) {
+MembraneLaw::MembraneLaw(LawKind kind, double parameter) : kind_(kind), parameter_(parameter) {
   if (kind == LawKind::skalak && !(parameter >= 0.0))
     throw std::invalid_argument("MembraneLaw: Skalak C must be >= 0, got " +
                                 std::to_string(parameter));

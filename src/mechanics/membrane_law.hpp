@@ -10,10 +10,13 @@ namespace vekta::mechanics {
 
 /// The membrane laws of `[cell] law`.
 enum class LawKind { skalak, neo_hookean, mooney_rivlin };
-inline constexpr auto kLawNames = names::table<LawKind>({{LawKind::skalak, "skalak"},
-                                                         {LawKind::neo_hookean, "neo_hookean"},
-                                                         {LawKind::mooney_rivlin, "mooney_rivlin"}});
-inline std::string to_string(LawKind k) { return std::string(names::name_of(kLawNames, k)); }
+inline constexpr auto kLawNames =
+    names::table<LawKind>({{LawKind::skalak, "skalak"},
+                           {LawKind::neo_hookean, "neo_hookean"},
+                           {LawKind::mooney_rivlin, "mooney_rivlin"}});
+inline std::string to_string(LawKind k) {
+  return std::string(names::name_of(kLawNames, k));
+}
 
 /// Principal tensions tau_1^P, tau_2^P (units of G_s), along the principal stretch directions.
 struct PrincipalTensions {

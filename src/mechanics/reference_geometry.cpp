@@ -9,11 +9,13 @@ namespace vekta::mechanics {
 Eigen::Matrix3Xd element_centroids(const geometry::SurfaceMesh& mesh, const Eigen::Matrix3Xd& x) {
   const int per = mesh.nodes_per_element();
   Eigen::Matrix3Xd c(3, mesh.n_elements());
-  for (int e = 0; e < mesh.n_elements(); ++e) c.col(e) = x.middleCols(e * per, per).rowwise().mean();
+  for (int e = 0; e < mesh.n_elements(); ++e)
+    c.col(e) = x.middleCols(e * per, per).rowwise().mean();
   return c;
 }
 
-Fold signed_fold(const Eigen::Matrix3Xd& n, const Eigen::Matrix3Xd& centroid, int per, int a, int b) {
+Fold signed_fold(const Eigen::Matrix3Xd& n, const Eigen::Matrix3Xd& centroid, int per, int a,
+                 int b) {
   Fold f;
   f.jump = n.col(a) - n.col(b);
   const Eigen::Vector3d dc = centroid.col(a / per) - centroid.col(b / per);
@@ -54,8 +56,8 @@ ReferenceGeometry::ReferenceGeometry(const geometry::SurfaceMesh& mesh,
     for (size_t i = 0; i < group.size(); ++i)
       for (size_t j = i + 1; j < group.size(); ++j) {
         const int a = group[i], b = group[j];
-        hinge_pairs_.push_back(
-            {a, b, 0.5 * (edge_length(a) + edge_length(b)), signed_fold(g.n, centroid, per, a, b).psi});
+        hinge_pairs_.push_back({a, b, 0.5 * (edge_length(a) + edge_length(b)),
+                                signed_fold(g.n, centroid, per, a, b).psi});
       }
 }
 

@@ -23,7 +23,8 @@ struct Fold {
   Eigen::Vector3d jump, u;  // n_a - n_b and u_ab
   double separation;        // |c_a - c_b|
 };
-Fold signed_fold(const Eigen::Matrix3Xd& n, const Eigen::Matrix3Xd& centroid, int per, int a, int b);
+Fold signed_fold(const Eigen::Matrix3Xd& n, const Eigen::Matrix3Xd& centroid, int per, int a,
+                 int b);
 
 /// One pair (a, b), a < b in a coincident group, of copies of an edge node: its weight
 /// ½(ℓ_a + ℓ_b) in the discrete edge integral of the hinge penalty (membrane.hpp) and the
@@ -38,11 +39,11 @@ class ReferenceGeometry {
   /// x_ref: reference node positions, shape [3, N] in the layout of `mesh`.
   ReferenceGeometry(const geometry::SurfaceMesh& mesh, const Eigen::Matrix3Xd& x_ref);
 
-  const Eigen::Matrix3Xd& positions() const { return x_ref_; }   // shape [3, N]
-  const Eigen::Matrix3Xd& T1() const { return T1_; }             // T_1 = dX/dξ, shape [3, N]
-  const Eigen::Matrix3Xd& T2() const { return T2_; }             // T_2 = dX/dη, shape [3, N]
-  const Eigen::Matrix3Xd& T1_contra() const { return Tc1_; }     // T^1, shape [3, N]
-  const Eigen::Matrix3Xd& T2_contra() const { return Tc2_; }     // T^2, shape [3, N]
+  const Eigen::Matrix3Xd& positions() const { return x_ref_; }  // shape [3, N]
+  const Eigen::Matrix3Xd& T1() const { return T1_; }            // T_1 = dX/dξ, shape [3, N]
+  const Eigen::Matrix3Xd& T2() const { return T2_; }            // T_2 = dX/dη, shape [3, N]
+  const Eigen::Matrix3Xd& T1_contra() const { return Tc1_; }    // T^1, shape [3, N]
+  const Eigen::Matrix3Xd& T2_contra() const { return Tc2_; }    // T^2, shape [3, N]
   /// Every pair of copies of every edge node with its weight and its reference fold, in the
   /// order of the mesh's coincident groups: the hinge penalty's terms, fixed by the reference.
   /// ℓ_c is the reference length that copy c carries along its element edge (1-D GLL weight

@@ -72,7 +72,7 @@ void Smoother::eta_pass(Eigen::MatrixXd& f, const Eigen::MatrixXd& df_deta) cons
   for (int e = 0; e < mesh_.n_elements(); ++e) {
     const Eigen::Index offset = static_cast<Eigen::Index>(mesh_.node(e, 0, 0)) * k;
     Eigen::Map<Eigen::MatrixXd> fe(f.data() + offset, rows, nb);
-    Eigen::Map<const Eigen::VectorXd> d_first(df_deta.data() + offset, rows);             // j = 0
+    Eigen::Map<const Eigen::VectorXd> d_first(df_deta.data() + offset, rows);  // j = 0
     Eigen::Map<const Eigen::VectorXd> d_last(df_deta.data() + offset + rows * (nb - 1), rows);
     block.noalias() = fe * vt;
     block.noalias() += d_first * line_.d_minus.transpose();
@@ -92,9 +92,9 @@ void Smoother::smooth_geometry(const ReferenceGeometry& ref, Eigen::Matrix3Xd& x
   mesh_.average_coincident(f);                                           // eq. 3.7
   Eigen::MatrixXd A = strain_field(mesh_.d_xi(f), mesh_.d_eta(f), ref);  // eq. 3.8
   mesh_.average_coincident(A);
-  const Eigen::MatrixXd t1_new = apply_tensor(A, ref.T1(), false);       // eq. 3.9
+  const Eigen::MatrixXd t1_new = apply_tensor(A, ref.T1(), false);  // eq. 3.9
   const Eigen::MatrixXd t2_new = apply_tensor(A, ref.T2(), false);
-  hermite_passes(f, t1_new, t2_new);                                     // eqs. 3.10-3.11
+  hermite_passes(f, t1_new, t2_new);  // eqs. 3.10-3.11
   x = f;
 }
 
@@ -104,7 +104,7 @@ void Smoother::smooth_load(const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& load) co
   mesh_.average_coincident(f);
   Eigen::MatrixXd G = gradient_field(g, mesh_.d_xi(f), mesh_.d_eta(f));  // eq. 3.12
   mesh_.average_coincident(G);
-  const Eigen::MatrixXd f1_new = apply_tensor(G, g.t1, true);            // eq. 3.13
+  const Eigen::MatrixXd f1_new = apply_tensor(G, g.t1, true);  // eq. 3.13
   const Eigen::MatrixXd f2_new = apply_tensor(G, g.t2, true);
   hermite_passes(f, f1_new, f2_new);
   load = f;

@@ -121,7 +121,8 @@ DiffractionPattern diffraction_pattern(const std::vector<Mask>& masks, int paddi
     std::fill(fft.in, fft.in + static_cast<std::size_t>(N) * N, 0.0);
     for (int iy = 0; iy < n; ++iy)
       for (int ix = 0; ix < n; ++ix)
-        fft.in[static_cast<std::size_t>(iy) * N + ix] = m.coverage[static_cast<std::size_t>(iy) * n + ix];
+        fft.in[static_cast<std::size_t>(iy) * N + ix] =
+            m.coverage[static_cast<std::size_t>(iy) * n + ix];
     fftw_execute(fft.plan);
     for (std::size_t k = 0; k < sum.size(); ++k)
       sum[k] += fft.out[k][0] * fft.out[k][0] + fft.out[k][1] * fft.out[k][1];

@@ -21,8 +21,8 @@ struct Mask {
 Mask rasterise_ellipse(int n, double pixel_um, double a_um, double b_um, double angle_rad,
                        int supersample = 4);
 /// The inside (even-odd rule) of a closed polygon, vertices [x, y] in µm, same sampling.
-Mask rasterise_polygon(int n, double pixel_um, const std::vector<std::array<double, 2>>& vertices_um,
-                       int supersample = 4);
+Mask rasterise_polygon(int n, double pixel_um,
+                       const std::vector<std::array<double, 2>>& vertices_um, int supersample = 4);
 
 /// Σ_masks |FFT(mask zero-padded to N = padding n)|², the r2c half plane: shape [N, N/2 + 1],
 /// index [ky * (N/2 + 1) + kx], frequency bins of 1/(N pixel_um) cycles/µm.

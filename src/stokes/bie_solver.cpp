@@ -32,8 +32,8 @@ BieCounters BieCounters::since(const BieCounters& start) const {
   return d;
 }
 
-BoundaryIntegralSolver::BoundaryIntegralSolver(const geometry::SurfaceMesh& mesh, BieOptions options,
-                                               const Symmetry* symmetry)
+BoundaryIntegralSolver::BoundaryIntegralSolver(const geometry::SurfaceMesh& mesh,
+                                               BieOptions options, const Symmetry* symmetry)
     : mesh_(&mesh),
       tables_(mesh, options),
       symmetry_(symmetry ? *symmetry : Symmetry::none(mesh)),
@@ -49,7 +49,8 @@ NearField BoundaryIntegralSolver::near_field(const Eigen::Matrix3Xd& x) {
   return layers_.near_field();
 }
 
-void BoundaryIntegralSolver::factor(double lambda, const Eigen::Matrix3Xd& v_targets, double v_flux) {
+void BoundaryIntegralSolver::factor(double lambda, const Eigen::Matrix3Xd& v_targets,
+                                    double v_flux) {
   const Eigen::Index n = 3 * Eigen::Index{layers_.n_targets()};
   if (dense_.rows() != n) dense_.resize(n, n);
   // dense_ holds the operator's transpose: assembly writes it column by column.
@@ -69,10 +70,12 @@ void BoundaryIntegralSolver::factor(double lambda, const Eigen::Matrix3Xd& v_tar
   ++counters_.factorisations;
 }
 
-void BoundaryIntegralSolver::check(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& load, const LinearFlow& flow,
-                                   double lambda, double capillary_number, const Eigen::Matrix3Xd* guess) const {
+void BoundaryIntegralSolver::check(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& load,
+                                   const LinearFlow& flow, double lambda, double capillary_number,
+                                   const Eigen::Matrix3Xd* guess) const {
   if (!(lambda > 0)) throw std::invalid_argument("BoundaryIntegralSolver: lambda must be > 0");
-  if (!(capillary_number > 0)) throw std::invalid_argument("BoundaryIntegralSolver: Ca must be > 0");
+  if (!(capillary_number > 0))
+    throw std::invalid_argument("BoundaryIntegralSolver: Ca must be > 0");
   const Eigen::Index n = mesh_->n_nodes();
   if (x.cols() != n || load.cols() != n || (guess && guess->cols() != n))
     throw std::invalid_argument("BoundaryIntegralSolver: fields must have one column per node");
@@ -86,18 +89,22 @@ void BoundaryIntegralSolver::check(const Eigen::Matrix3Xd& x, const Eigen::Matri
     // the solve then uses its invariant part (symmetric_load).
     constexpr double kInvariantLoad = 1e-6;
     const double xs = x.cwiseAbs().maxCoeff(), fs = load.cwiseAbs().maxCoeff();
-    const double ax = symmetry_.asymmetry(x) / xs, af = symmetry_.asymmetry(load) / std::max(fs, 1.0);
+    const double ax = symmetry_.asymmetry(x) / xs,
+                 af = symmetry_.asymmetry(load) / std::max(fs, 1.0);
     if (ax > kInvariant || af > kInvariantLoad) {
       char what[160];
       std::snprintf(what, sizeof what,
-                    "BoundaryIntegralSolver: the shape or load breaks the solver's symmetry (relative asymmetry "
-                    "%.2e of the shape, %.2e of the load)", ax, af);
+                    "BoundaryIntegralSolver: the shape or load breaks the solver's symmetry "
+                    "(relative asymmetry "
+                    "%.2e of the shape, %.2e of the load)",
+                    ax, af);
       throw SymmetryBroken(what);
     }
   }
 }
 
-void BoundaryIntegralSolver::prepare(const Eigen::Matrix3Xd& x, double lambda, const NearField* near) {
+void BoundaryIntegralSolver::prepare(const Eigen::Matrix3Xd& x, double lambda,
+                                     const NearField* near) {
   layers_.reset(x, lambda != 1.0, near);
   const int nt = layers_.n_targets();
   v_targets_.resize(3, nt);
@@ -110,14 +117,16 @@ void BoundaryIntegralSolver::prepare(const Eigen::Matrix3Xd& x, double lambda, c
   }
 }
 
-void BoundaryIntegralSolver::right_hand_side(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& load,
-                                             const LinearFlow* flow, double capillary_number) {
+void BoundaryIntegralSolver::right_hand_side(const Eigen::Matrix3Xd& x,
+                                             const Eigen::Matrix3Xd& load, const LinearFlow* flow,
+                                             double capillary_number) {
   // rhs = 2 u∞ - (1/(4π Ca)) ∮ S·Δf dS at the targets
   const int nt = layers_.n_targets();
   const std::vector<int>& targets = layers_.targets();
   rhs_.resize(3, nt);
   if (flow) {
-    for (int t = 0; t < nt; ++t) rhs_.col(t) = 2.0 * (flow->grad * x.col(targets[static_cast<size_t>(t)]) + flow->U);
+    for (int t = 0; t < nt; ++t)
+      rhs_.col(t) = 2.0 * (flow->grad * x.col(targets[static_cast<size_t>(t)]) + flow->U);
   } else {
     rhs_.setZero();
   }
@@ -137,8 +146,8 @@ void BoundaryIntegralSolver::right_hand_side(const Eigen::Matrix3Xd& x, const Ei
   }
 }
 
-BieResult BoundaryIntegralSolver::solve_prepared(const Eigen::Matrix3Xd& x, const LinearFlow* flow, double lambda,
-                                                 const Eigen::Matrix3Xd* guess) {
+BieResult BoundaryIntegralSolver::solve_prepared(const Eigen::Matrix3Xd& x, const LinearFlow* flow,
+                                                 double lambda, const Eigen::Matrix3Xd* guess) {
   const Eigen::Index n = mesh_->n_nodes();
   const int nt = layers_.n_targets();
   const std::vector<int>& targets = layers_.targets();
@@ -167,7 +176,8 @@ BieResult BoundaryIntegralSolver::solve_prepared(const Eigen::Matrix3Xd& x, cons
       layers_.double_layer(u_full_, out_t_);
       Eigen::Map<Eigen::Matrix3Xd> out(y.data(), 3, nt);
       out = a * v - b * out_t_;
-      if (v_flux_ != 0.0) out += ((1.0 - lambda) * layers_.normal_flux(u_full_) / v_flux_) * v_targets_;
+      if (v_flux_ != 0.0)
+        out += ((1.0 - lambda) * layers_.normal_flux(u_full_) / v_flux_) * v_targets_;
     };
     const bool precondition = tables_.options().preconditioner == Preconditioner::lu;
     if (precondition && (!factored_ || factored_lambda_ != lambda ||
@@ -175,7 +185,9 @@ BieResult BoundaryIntegralSolver::solve_prepared(const Eigen::Matrix3Xd& x, cons
       factor(lambda, v_targets_, v_flux_);
       result.refactored = true;
     }
-    const auto apply_lu = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { z.noalias() = lu_.solve(r); };
+    const auto apply_lu = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) {
+      z.noalias() = lu_.solve(r);
+    };
     const VectorMap lu_map(apply_lu);
     // With the LU preconditioner GMRES starts from zero: its first iterate is already the
     // preconditioned solution, and a warm start's residual would cost one more application
@@ -185,22 +197,25 @@ BieResult BoundaryIntegralSolver::solve_prepared(const Eigen::Matrix3Xd& x, cons
     } else if (guess) {
       symmetry_.restrict_to(*guess, sol_);
     } else if (flow) {
-      for (int t = 0; t < nt; ++t) sol_.col(t) = flow->grad * x.col(targets[static_cast<size_t>(t)]) + flow->U;
+      for (int t = 0; t < nt; ++t)
+        sol_.col(t) = flow->grad * x.col(targets[static_cast<size_t>(t)]) + flow->U;
     } else {
       sol_ = rhs_ / a;
     }
     gmres_x_ = Eigen::Map<const Eigen::VectorXd>(sol_.data(), 3 * nt);
     rhs_vector_ = Eigen::Map<const Eigen::VectorXd>(rhs_.data(), 3 * nt);
-    const GmresReport rep = gmres(op, precondition ? &lu_map : nullptr, rhs_vector_, gmres_x_,
-                                  tables_.options().gmres_tolerance, tables_.options().gmres_restart,
-                                  tables_.options().gmres_max_iterations, gmres_);
+    const GmresReport rep =
+        gmres(op, precondition ? &lu_map : nullptr, rhs_vector_, gmres_x_,
+              tables_.options().gmres_tolerance, tables_.options().gmres_restart,
+              tables_.options().gmres_max_iterations, gmres_);
     Eigen::Map<Eigen::VectorXd>(sol_.data(), 3 * nt) = gmres_x_;
     result.iterations = rep.iterations;
     result.applications = rep.applications;
     result.residual = rep.residual;
     result.converged = rep.converged;
     last_iterations_ = rep.iterations;
-    ++counters_.histogram[static_cast<size_t>(std::min<int>(rep.iterations, static_cast<int>(counters_.histogram.size()) - 1))];
+    ++counters_.histogram[static_cast<size_t>(
+        std::min<int>(rep.iterations, static_cast<int>(counters_.histogram.size()) - 1))];
   }
   result.u.resize(3, n);
   if (symmetry_.trivial()) {
@@ -216,19 +231,19 @@ BieResult BoundaryIntegralSolver::solve_prepared(const Eigen::Matrix3Xd& x, cons
 }
 
 BieResult BoundaryIntegralSolver::solve(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& load,
-                                        const LinearFlow& flow, double lambda, double capillary_number,
-                                        const Eigen::Matrix3Xd* guess, const NearField* near) {
+                                        const LinearFlow& flow, double lambda,
+                                        double capillary_number, const Eigen::Matrix3Xd* guess,
+                                        const NearField* near) {
   check(x, load, flow, lambda, capillary_number, guess);
   prepare(x, lambda, near);
   right_hand_side(x, load, &flow, capillary_number);
   return solve_prepared(x, &flow, lambda, guess);
 }
 
-BiePair BoundaryIntegralSolver::solve_with_response(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& load,
-                                                    const Eigen::Matrix3Xd& dload, const LinearFlow& flow,
-                                                    double lambda, double capillary_number,
-                                                    const Eigen::Matrix3Xd* guess, const Eigen::Matrix3Xd* dguess,
-                                                    const NearField* near) {
+BiePair BoundaryIntegralSolver::solve_with_response(
+    const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& load, const Eigen::Matrix3Xd& dload,
+    const LinearFlow& flow, double lambda, double capillary_number, const Eigen::Matrix3Xd* guess,
+    const Eigen::Matrix3Xd* dguess, const NearField* near) {
   check(x, load, flow, lambda, capillary_number, guess);
   check(x, dload, flow, lambda, capillary_number, dguess);
   prepare(x, lambda, near);

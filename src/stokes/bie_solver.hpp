@@ -90,10 +90,10 @@ class BoundaryIntegralSolver {
   /// The solution for `load` and the response du to `dload` alone (no flow), on the same
   /// geometry, operator and near field: by linearity the solution for load + s dload is
   /// u + s du. dguess warm-starts du. Used for the area constraint (dynamics/capsule_model.hpp).
-  BiePair solve_with_response(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& load, const Eigen::Matrix3Xd& dload,
-                              const LinearFlow& flow, double lambda, double capillary_number,
-                              const Eigen::Matrix3Xd* guess, const Eigen::Matrix3Xd* dguess,
-                              const NearField* near = nullptr);
+  BiePair solve_with_response(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& load,
+                              const Eigen::Matrix3Xd& dload, const LinearFlow& flow, double lambda,
+                              double capillary_number, const Eigen::Matrix3Xd* guess,
+                              const Eigen::Matrix3Xd* dguess, const NearField* near = nullptr);
 
   /// The near-field classification of geometry x [3, N] at the solver's targets.
   NearField near_field(const Eigen::Matrix3Xd& x);
@@ -107,13 +107,13 @@ class BoundaryIntegralSolver {
  private:
   /// Assemble (1+λ) I - b D + the deflation term at the current geometry and factor it.
   void factor(double lambda, const Eigen::Matrix3Xd& v_targets, double v_flux);
-  void check(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& load, const LinearFlow& flow, double lambda,
-             double capillary_number, const Eigen::Matrix3Xd* guess) const;
+  void check(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& load, const LinearFlow& flow,
+             double lambda, double capillary_number, const Eigen::Matrix3Xd* guess) const;
   /// Geometry of a solve: layer potentials at x and the deflation vector.
   void prepare(const Eigen::Matrix3Xd& x, double lambda, const NearField* near);
   /// rhs_ = 2 u∞ (if flow) - S[load] / (4π Ca) at the targets.
-  void right_hand_side(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& load, const LinearFlow* flow,
-                       double capillary_number);
+  void right_hand_side(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& load,
+                       const LinearFlow* flow, double capillary_number);
   /// Solve for rhs_ on the prepared geometry; the start is guess, or u∞ (flow), or rhs/(1+λ).
   BieResult solve_prepared(const Eigen::Matrix3Xd& x, const LinearFlow* flow, double lambda,
                            const Eigen::Matrix3Xd* guess);
@@ -127,7 +127,7 @@ class BoundaryIntegralSolver {
   Eigen::Matrix3Xd rhs_, sol_, v_targets_, flux_w_, u_full_, out_t_, load_t_, load_full_;
   Eigen::VectorXd gmres_x_, rhs_vector_;  // the GMRES unknown and right-hand side, [3T]
   double v_flux_ = 0.0;                   // ⟨n, v⟩ of the deflation vector (0: no deflation)
-  Eigen::MatrixXd dense_;  // the assembled operator before factoring, [3T, 3T]
+  Eigen::MatrixXd dense_;                 // the assembled operator before factoring, [3T, 3T]
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   bool factored_ = false;
   double factored_lambda_ = 0.0;

@@ -11,7 +11,8 @@ namespace vekta::stokes {
 
 namespace {
 
-constexpr double kAngularPerDegree = 0.8;  // sized rule: points per piece = ceil(0.8 (N_B-1) μ_max) + 3
+constexpr double kAngularPerDegree =
+    0.8;  // sized rule: points per piece = ceil(0.8 (N_B-1) μ_max) + 3
 constexpr int kAngularBase = 3;
 
 /// Points t in [0,1] along side AB and weights dt, clustered about the foot of the
@@ -44,7 +45,8 @@ void side_points(const Eigen::Vector2d& c, const Eigen::Vector2d& a, const Eigen
 /// whose side has height h from c and whose longest ray has length `ray`, and n_piece points
 /// per piece of each side (side_points).
 template <class RadialCount, class PieceCount>
-Rule2D build(double xi_c, double eta_c, double grading, RadialCount&& n_radial, PieceCount&& n_piece) {
+Rule2D build(double xi_c, double eta_c, double grading, RadialCount&& n_radial,
+             PieceCount&& n_piece) {
   const Eigen::Vector2d c(xi_c, eta_c);
   const Eigen::Vector2d corner[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
   std::vector<double> xi, eta, w;
@@ -56,8 +58,8 @@ Rule2D build(double xi_c, double eta_c, double grading, RadialCount&& n_radial, 
     if (area < 1e-12) continue;  // c lies on this side: degenerate triangle
     std::vector<double> ts, wts;
     side_points(c, a, b, n_piece, ts, wts);
-    const spectral::Rule1D gs =
-        spectral::gauss_legendre(n_radial(2.0 * area / ab.norm(), std::max(ca.norm(), (b - c).norm())));
+    const spectral::Rule1D gs = spectral::gauss_legendre(
+        n_radial(2.0 * area / ab.norm(), std::max(ca.norm(), (b - c).norm())));
     // Radial ring outer, so that each ring is one line of fixed eta (k = 0, 2) or xi (k = 1, 3).
     for (Eigen::Index is = 0; is < gs.nodes.size(); ++is) {
       const double s = 0.5 * (gs.nodes(is) + 1.0);
@@ -99,7 +101,8 @@ Rule2D sized_duffy_rule(double xi_c, double eta_c, int n_b) {
   return build(
       xi_c, eta_c, boundary ? 2.0 : 1.0, [&](double, double) { return n_radial; },
       [&](double, double, double mu_max) {
-        return std::clamp(static_cast<int>(std::ceil(kAngularPerDegree * degree * mu_max)) + kAngularBase, 2, 64);
+        return std::clamp(
+            static_cast<int>(std::ceil(kAngularPerDegree * degree * mu_max)) + kAngularBase, 2, 64);
       });
 }
 

@@ -18,8 +18,8 @@ namespace {
 
 /// One GMRES cycle of at most m steps from x with residual ws.r (norm beta); updates x and
 /// returns the steps taken; residual_norm gets the Givens estimate.
-int gmres_cycle(const VectorMap& A, const VectorMap* M, double beta, double target, int m, Eigen::VectorXd& x,
-                double& residual_norm, GmresWorkspace& ws) {
+int gmres_cycle(const VectorMap& A, const VectorMap* M, double beta, double target, int m,
+                Eigen::VectorXd& x, double& residual_norm, GmresWorkspace& ws) {
   Eigen::MatrixXd& V = ws.V;
   Eigen::MatrixXd& H = ws.H;
   H.setZero();
@@ -79,8 +79,8 @@ int gmres_cycle(const VectorMap& A, const VectorMap* M, double beta, double targ
 
 }  // namespace
 
-GmresReport gmres(VectorMap A, const VectorMap* M, const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
-                  int restart, int max_iterations, GmresWorkspace& ws) {
+GmresReport gmres(VectorMap A, const VectorMap* M, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                  double tolerance, int restart, int max_iterations, GmresWorkspace& ws) {
   GmresReport rep;
   const double bnorm = b.norm();
   if (bnorm == 0.0) {

@@ -40,7 +40,7 @@ struct GmresWorkspace {
 
 /// Solve A x = b to relative residual `tolerance`, starting from the x passed in; M (may be
 /// null) applies the right preconditioner z = M⁻¹ v.
-GmresReport gmres(VectorMap A, const VectorMap* M, const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
-                  int restart, int max_iterations, GmresWorkspace& ws);
+GmresReport gmres(VectorMap A, const VectorMap* M, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                  double tolerance, int restart, int max_iterations, GmresWorkspace& ws);
 
 }  // namespace vekta::stokes

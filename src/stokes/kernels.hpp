@@ -52,19 +52,23 @@ inline __mmask8 tail_mask(Eigen::Index n, Eigen::Index q) {
 inline Eigen::Vector3d stokeslet_sum(Soa3 x, Soa3 g, Eigen::Index n, const Eigen::Vector3d& x0) {
 #if defined(__AVX512F__)
   __m512d ax = _mm512_setzero_pd(), ay = ax, az = ax;
-  const __m512d x0x = _mm512_set1_pd(x0(0)), x0y = _mm512_set1_pd(x0(1)), x0z = _mm512_set1_pd(x0(2));
+  const __m512d x0x = _mm512_set1_pd(x0(0)), x0y = _mm512_set1_pd(x0(1)),
+                x0z = _mm512_set1_pd(x0(2));
   const __m512d one = _mm512_set1_pd(1.0);
   for (Eigen::Index q = 0; q < n; q += 8) {
     const __mmask8 m = tail_mask(n, q);
     const __m512d rx = _mm512_sub_pd(_mm512_maskz_loadu_pd(m, x.c[0] + q), x0x);
     const __m512d ry = _mm512_sub_pd(_mm512_maskz_loadu_pd(m, x.c[1] + q), x0y);
     const __m512d rz = _mm512_sub_pd(_mm512_maskz_loadu_pd(m, x.c[2] + q), x0z);
-    const __m512d gx = _mm512_maskz_loadu_pd(m, g.c[0] + q), gy = _mm512_maskz_loadu_pd(m, g.c[1] + q),
+    const __m512d gx = _mm512_maskz_loadu_pd(m, g.c[0] + q),
+                  gy = _mm512_maskz_loadu_pd(m, g.c[1] + q),
                   gz = _mm512_maskz_loadu_pd(m, g.c[2] + q);
-    const __m512d r2 = _mm512_mask_blend_pd(m, one, _mm512_fmadd_pd(rz, rz, _mm512_fmadd_pd(ry, ry, _mm512_mul_pd(rx, rx))));
+    const __m512d r2 = _mm512_mask_blend_pd(
+        m, one, _mm512_fmadd_pd(rz, rz, _mm512_fmadd_pd(ry, ry, _mm512_mul_pd(rx, rx))));
     const __m512d ir = rsqrt_newton(r2);
     const __m512d ir3 = _mm512_mul_pd(ir, _mm512_mul_pd(ir, ir));
-    const __m512d rg = _mm512_mul_pd(_mm512_fmadd_pd(rz, gz, _mm512_fmadd_pd(ry, gy, _mm512_mul_pd(rx, gx))), ir3);
+    const __m512d rg =
+        _mm512_mul_pd(_mm512_fmadd_pd(rz, gz, _mm512_fmadd_pd(ry, gy, _mm512_mul_pd(rx, gx))), ir3);
     ax = _mm512_fmadd_pd(rx, rg, _mm512_fmadd_pd(gx, ir, ax));
     ay = _mm512_fmadd_pd(ry, rg, _mm512_fmadd_pd(gy, ir, ay));
     az = _mm512_fmadd_pd(rz, rg, _mm512_fmadd_pd(gz, ir, az));
@@ -93,25 +97,30 @@ inline Eigen::Vector3d stresslet_sum(Soa3 x, Soa3 m, Soa3 u, Eigen::Index n,
                                      const Eigen::Vector3d& x0, const Eigen::Vector3d& u0) {
 #if defined(__AVX512F__)
   __m512d ax = _mm512_setzero_pd(), ay = ax, az = ax;
-  const __m512d x0x = _mm512_set1_pd(x0(0)), x0y = _mm512_set1_pd(x0(1)), x0z = _mm512_set1_pd(x0(2));
-  const __m512d u0x = _mm512_set1_pd(u0(0)), u0y = _mm512_set1_pd(u0(1)), u0z = _mm512_set1_pd(u0(2));
+  const __m512d x0x = _mm512_set1_pd(x0(0)), x0y = _mm512_set1_pd(x0(1)),
+                x0z = _mm512_set1_pd(x0(2));
+  const __m512d u0x = _mm512_set1_pd(u0(0)), u0y = _mm512_set1_pd(u0(1)),
+                u0z = _mm512_set1_pd(u0(2));
   const __m512d one = _mm512_set1_pd(1.0), m6 = _mm512_set1_pd(-6.0);
   for (Eigen::Index q = 0; q < n; q += 8) {
     const __mmask8 k = tail_mask(n, q);
     const __m512d rx = _mm512_sub_pd(_mm512_maskz_loadu_pd(k, x.c[0] + q), x0x);
     const __m512d ry = _mm512_sub_pd(_mm512_maskz_loadu_pd(k, x.c[1] + q), x0y);
     const __m512d rz = _mm512_sub_pd(_mm512_maskz_loadu_pd(k, x.c[2] + q), x0z);
-    const __m512d r2 = _mm512_mask_blend_pd(k, one, _mm512_fmadd_pd(rz, rz, _mm512_fmadd_pd(ry, ry, _mm512_mul_pd(rx, rx))));
+    const __m512d r2 = _mm512_mask_blend_pd(
+        k, one, _mm512_fmadd_pd(rz, rz, _mm512_fmadd_pd(ry, ry, _mm512_mul_pd(rx, rx))));
     const __m512d ir = rsqrt_newton(r2);
     const __m512d ir2 = _mm512_mul_pd(ir, ir);
     const __m512d dux = _mm512_sub_pd(_mm512_maskz_loadu_pd(k, u.c[0] + q), u0x);
     const __m512d duy = _mm512_sub_pd(_mm512_maskz_loadu_pd(k, u.c[1] + q), u0y);
     const __m512d duz = _mm512_sub_pd(_mm512_maskz_loadu_pd(k, u.c[2] + q), u0z);
     const __m512d ru = _mm512_fmadd_pd(rz, duz, _mm512_fmadd_pd(ry, duy, _mm512_mul_pd(rx, dux)));
-    const __m512d rm = _mm512_fmadd_pd(rz, _mm512_maskz_loadu_pd(k, m.c[2] + q),
-                                       _mm512_fmadd_pd(ry, _mm512_maskz_loadu_pd(k, m.c[1] + q),
-                                                       _mm512_mul_pd(rx, _mm512_maskz_loadu_pd(k, m.c[0] + q))));
-    const __m512d s = _mm512_mul_pd(_mm512_mul_pd(m6, _mm512_mul_pd(ru, rm)), _mm512_mul_pd(ir, _mm512_mul_pd(ir2, ir2)));
+    const __m512d rm =
+        _mm512_fmadd_pd(rz, _mm512_maskz_loadu_pd(k, m.c[2] + q),
+                        _mm512_fmadd_pd(ry, _mm512_maskz_loadu_pd(k, m.c[1] + q),
+                                        _mm512_mul_pd(rx, _mm512_maskz_loadu_pd(k, m.c[0] + q))));
+    const __m512d s = _mm512_mul_pd(_mm512_mul_pd(m6, _mm512_mul_pd(ru, rm)),
+                                    _mm512_mul_pd(ir, _mm512_mul_pd(ir2, ir2)));
     ax = _mm512_fmadd_pd(s, rx, ax);
     ay = _mm512_fmadd_pd(s, ry, ay);
     az = _mm512_fmadd_pd(s, rz, az);

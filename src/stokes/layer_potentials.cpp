@@ -1,12 +1,12 @@
 #include "stokes/layer_potentials.hpp"
 
+#include <omp.h>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
-#include <algorithm>
-#include <omp.h>
 
 #include "spectral/lagrange.hpp"
 #include "stokes/duffy_rule.hpp"
@@ -38,8 +38,8 @@ void line_contract(const double* hf, const double* fe, int nb, int k, double* g)
 
 /// out[c * stride + p] = Σ_m ht[m * rows + p] g(c, m) for the points p in [0, len) of a line;
 /// ht points at the line's first column of a row-major [N_B, rows] table.
-void line_points(const double* ht, Eigen::Index rows, Eigen::Index len, const double* g, int nb, int k,
-                 double* out, Eigen::Index stride) {
+void line_points(const double* ht, Eigen::Index rows, Eigen::Index len, const double* g, int nb,
+                 int k, double* out, Eigen::Index stride) {
 #if defined(__AVX512F__)
   for (Eigen::Index p = 0; p < len; p += 8) {  // 8 points x K components in registers
     const __mmask8 mask = tail_mask(len, p);
@@ -77,7 +77,8 @@ Eigen::MatrixXd transpose_nodes(const Eigen::MatrixXd& field, int n_b) {
   return out;
 }
 
-void transpose_nodes(const Eigen::Ref<const Eigen::MatrixXd>& field, int n_b, Eigen::Ref<Eigen::MatrixXd> out) {
+void transpose_nodes(const Eigen::Ref<const Eigen::MatrixXd>& field, int n_b,
+                     Eigen::Ref<Eigen::MatrixXd> out) {
   const Eigen::Index nn = Eigen::Index{n_b} * n_b;
   for (Eigen::Index e = 0; e < field.cols() / nn; ++e)
     for (int j = 0; j < n_b; ++j)
@@ -120,7 +121,8 @@ QuadratureTables::QuadratureTables(const geometry::SurfaceMesh& mesh, const BieO
     for (const RuleLine& l : r.lines) {
       const Eigen::Index ln = static_cast<Eigen::Index>(lines_.size());
       fixed(ln) = l.eta_fixed ? r.eta(l.begin) : r.xi(l.begin);  // shared by the whole line
-      for (Eigen::Index p = l.begin; p < l.end; ++p) varying(r0 + p) = l.eta_fixed ? r.xi(p) : r.eta(p);
+      for (Eigen::Index p = l.begin; p < l.end; ++p)
+        varying(r0 + p) = l.eta_fixed ? r.xi(p) : r.eta(p);
       lines_.push_back({l.eta_fixed, r0 + l.begin, r0 + l.end});
     }
   }
@@ -138,19 +140,23 @@ void QuadratureTables::interpolate(int c, const double* fe, const double* fe_t, 
   const int nb = mesh_->n_b();
   const Eigen::Index rows = duffy_rows(), r0 = duffy_offset(c);
   double g[kMaxNb * 3];
-  for (size_t l = line_offset_[static_cast<size_t>(c)]; l < line_offset_[static_cast<size_t>(c) + 1]; ++l) {
+  for (size_t l = line_offset_[static_cast<size_t>(c)];
+       l < line_offset_[static_cast<size_t>(c) + 1]; ++l) {
     const RuleLine& line = lines_[l];
-    line_contract(line_h_.row(static_cast<Eigen::Index>(l)).data(), line.eta_fixed ? fe : fe_t, nb, k, g);
-    line_points(point_h_.data() + line.begin, rows, line.end - line.begin, g, nb, k, out + (line.begin - r0), stride);
+    line_contract(line_h_.row(static_cast<Eigen::Index>(l)).data(), line.eta_fixed ? fe : fe_t, nb,
+                  k, g);
+    line_points(point_h_.data() + line.begin, rows, line.end - line.begin, g, nb, k,
+                out + (line.begin - r0), stride);
   }
 }
 
-void QuadratureTables::interpolate_geometry(int c, const double* xe, const double* xe_t, double* out,
-                                            Eigen::Index stride) const {
+void QuadratureTables::interpolate_geometry(int c, const double* xe, const double* xe_t,
+                                            double* out, Eigen::Index stride) const {
   const int nb = mesh_->n_b();
   const Eigen::Index rows = duffy_rows(), r0 = duffy_offset(c);
   double g[kMaxNb * 3], dg[kMaxNb * 3];
-  for (size_t l = line_offset_[static_cast<size_t>(c)]; l < line_offset_[static_cast<size_t>(c) + 1]; ++l) {
+  for (size_t l = line_offset_[static_cast<size_t>(c)];
+       l < line_offset_[static_cast<size_t>(c) + 1]; ++l) {
     const RuleLine& line = lines_[l];
     const Eigen::Index li = static_cast<Eigen::Index>(l), len = line.end - line.begin;
     line_contract(line_h_.row(li).data(), line.eta_fixed ? xe : xe_t, nb, 3, g);
@@ -165,11 +171,11 @@ void QuadratureTables::interpolate_geometry(int c, const double* xe, const doubl
   }
 }
 
-
 void QuadratureTables::contract(int c, const double* s, Eigen::Index stride, double* out) const {
   const int nb = mesh_->n_b(), nn = nb * nb;
   const Eigen::Index r0 = duffy_offset(c);
-  for (size_t l = line_offset_[static_cast<size_t>(c)]; l < line_offset_[static_cast<size_t>(c) + 1]; ++l) {
+  for (size_t l = line_offset_[static_cast<size_t>(c)];
+       l < line_offset_[static_cast<size_t>(c) + 1]; ++l) {
     const RuleLine& line = lines_[l];
     // G(k, m) = Σ_p s_k(p) h_m(varying_p) over the line's points
     double g[6][kMaxNb] = {};
@@ -225,13 +231,16 @@ LayerPotentials::LayerPotentials(const QuadratureTables& tables, const Eigen::Ma
 
 RowMatrix& LayerPotentials::thread_buffer(int rows) const {
   RowMatrix& b = thread_buf_[static_cast<size_t>(omp_get_thread_num())];
-  if (b.rows() < rows || b.cols() < tables_->max_duffy_size()) b.resize(rows, tables_->max_duffy_size());
+  if (b.rows() < rows || b.cols() < tables_->max_duffy_size())
+    b.resize(rows, tables_->max_duffy_size());
   return b;
 }
 
-void LayerPotentials::reset(const Eigen::Matrix3Xd& x, bool store_duffy_geometry, const NearField* near) {
+void LayerPotentials::reset(const Eigen::Matrix3Xd& x, bool store_duffy_geometry,
+                            const NearField* near) {
   const geometry::SurfaceMesh& mesh = tables_->mesh();
-  if (x.cols() != mesh.n_nodes()) throw std::invalid_argument("LayerPotentials: x must have one column per node");
+  if (x.cols() != mesh.n_nodes())
+    throw std::invalid_argument("LayerPotentials: x must have one column per node");
   x_ = &x;
   const geometry::SurfaceQuadrature& reg = tables_->regular();
   const Eigen::Index nq = reg.n_points();
@@ -264,7 +273,8 @@ void LayerPotentials::reset(const Eigen::Matrix3Xd& x, bool store_duffy_geometry
     if (near->pair_begin.size() != targets_.size() + 1 ||
         near->pair_begin.back() != static_cast<int>(near->pairs.size()) ||
         std::any_of(near->pairs.begin(), near->pairs.end(), foreign))
-      throw std::invalid_argument("LayerPotentials: the near field is of another mesh or target set");
+      throw std::invalid_argument(
+          "LayerPotentials: the near field is of another mesh or target set");
     near_ = *near;
   } else {
     classify_targets();
@@ -298,8 +308,8 @@ void LayerPotentials::reset(const Eigen::Matrix3Xd& x, bool store_duffy_geometry
 
 void LayerPotentials::duffy_geometry(int c, int e, double* buf, Eigen::Index stride) const {
   const int nn = tables_->mesh().nodes_per_element();
-  tables_->interpolate_geometry(c, x_->col(Eigen::Index{e} * nn).data(), x_t_.col(Eigen::Index{e} * nn).data(), buf,
-                                stride);
+  tables_->interpolate_geometry(c, x_->col(Eigen::Index{e} * nn).data(),
+                                x_t_.col(Eigen::Index{e} * nn).data(), buf, stride);
   const Eigen::Index n = tables_->duffy_size(c);
   const double* w = tables_->duffy_weights().data() + tables_->duffy_offset(c);
   double* b = buf;
@@ -323,8 +333,10 @@ void LayerPotentials::index_instances() {
   inst_store_.assign(static_cast<size_t>(ni), -1);
   pair_target_.resize(near_.pairs.size());
   for (size_t t = 0; t + 1 < near_.pair_begin.size(); ++t)
-    for (int k = near_.pair_begin[t]; k < near_.pair_begin[t + 1]; ++k) pair_target_[static_cast<size_t>(k)] = static_cast<int>(t);
-  for (const NearPair& p : near_.pairs) ++inst_begin_[static_cast<size_t>(p.centre * n_elements_ + p.element) + 1];
+    for (int k = near_.pair_begin[t]; k < near_.pair_begin[t + 1]; ++k)
+      pair_target_[static_cast<size_t>(k)] = static_cast<int>(t);
+  for (const NearPair& p : near_.pairs)
+    ++inst_begin_[static_cast<size_t>(p.centre * n_elements_ + p.element) + 1];
   used_instances_.clear();
   for (int i = 0; i < ni; ++i) {
     if (inst_begin_[static_cast<size_t>(i) + 1] > 0) used_instances_.push_back(i);
@@ -334,7 +346,9 @@ void LayerPotentials::index_instances() {
   inst_pairs_.resize(near_.pairs.size());
   for (size_t k = 0; k < near_.pairs.size(); ++k) {
     const NearPair& p = near_.pairs[k];
-    inst_pairs_[static_cast<size_t>(inst_fill_[static_cast<size_t>(p.centre * n_elements_ + p.element)]++)] = static_cast<int>(k);
+    inst_pairs_[static_cast<size_t>(
+        inst_fill_[static_cast<size_t>(p.centre * n_elements_ + p.element)]++)] =
+        static_cast<int>(k);
   }
 }
 
@@ -342,7 +356,7 @@ void LayerPotentials::classify_targets() {
   const geometry::SurfaceMesh& mesh = tables_->mesh();
   const Eigen::Matrix3Xd& x = *x_;
   const int nn = mesh.nodes_per_element(), n = n_targets();
-  Eigen::Matrix3Xd centroid(3, n_elements_);  // element centroids
+  Eigen::Matrix3Xd centroid(3, n_elements_);               // element centroids
   Eigen::VectorXd radius(n_elements_), size(n_elements_);  // max node distance from it; sqrt(area)
   for (int e = 0; e < n_elements_; ++e) {
     centroid.col(e) = x.middleCols(e * nn, nn).rowwise().mean();
@@ -360,7 +374,8 @@ void LayerPotentials::classify_targets() {
       const double reach = near * size(e);
       if ((x0 - centroid.col(e)).norm() - radius(e) > reach) continue;
       Eigen::Index c = 0;
-      const double d = (x.middleCols(e * nn, nn).colwise() - x0).colwise().squaredNorm().minCoeff(&c);
+      const double d =
+          (x.middleCols(e * nn, nn).colwise() - x0).colwise().squaredNorm().minCoeff(&c);
       if (std::sqrt(d) < reach) pairs.push_back({e, static_cast<int>(c)});
     }
   }
@@ -400,14 +415,16 @@ Eigen::Vector3d LayerPotentials::far_stokeslet(int t, const RowMatrix& g) const 
   });
 }
 
-Eigen::Vector3d LayerPotentials::far_stresslet(int t, const RowMatrix& u, const Eigen::Vector3d& u0) const {
+Eigen::Vector3d LayerPotentials::far_stresslet(int t, const RowMatrix& u,
+                                               const Eigen::Vector3d& u0) const {
   const Eigen::Vector3d x0 = x_->col(targets_[static_cast<size_t>(t)]);
   return sum_far_elements(t, [&](Eigen::Index q0) {
     return stresslet_sum(soa(xq_, q0), soa(mq_, q0), soa(u, q0), per_element_, x0, u0);
   });
 }
 
-void LayerPotentials::single_layer(const Eigen::Matrix3Xd& f, Eigen::Ref<Eigen::Matrix3Xd> out) const {
+void LayerPotentials::single_layer(const Eigen::Matrix3Xd& f,
+                                   Eigen::Ref<Eigen::Matrix3Xd> out) const {
   const Eigen::Index nq = tables_->regular().n_points();
   if (field_q_.cols() != nq) field_q_.resize(3, nq);
   tables_->regular().values_into(f, field_q_);
@@ -439,24 +456,29 @@ void LayerPotentials::single_layer(const Eigen::Matrix3Xd& f, Eigen::Ref<Eigen::
         xs = soa(buf, 0);
         ds = buf.row(6).data();
       }
-      tables_->interpolate(c, f.col(Eigen::Index{e} * nn).data(), field_t_.col(Eigen::Index{e} * nn).data(), 3,
-                           buf.row(9).data(), len);
+      tables_->interpolate(c, f.col(Eigen::Index{e} * nn).data(),
+                           field_t_.col(Eigen::Index{e} * nn).data(), 3, buf.row(9).data(), len);
       for (int r = 9; r < 12; ++r) {
         double* g = buf.row(r).data();
 #pragma omp simd
         for (Eigen::Index q = 0; q < m; ++q) g[q] *= ds[q];
       }
       const Soa3 gs{{buf.row(9).data(), buf.row(10).data(), buf.row(11).data()}};
-      for (int j = inst_begin_[static_cast<size_t>(task)]; j < inst_begin_[static_cast<size_t>(task) + 1]; ++j) {
+      for (int j = inst_begin_[static_cast<size_t>(task)];
+           j < inst_begin_[static_cast<size_t>(task) + 1]; ++j) {
         const int pk = inst_pairs_[static_cast<size_t>(j)];
-        near_sum_.col(pk) = stokeslet_sum(xs, gs, m, x_->col(targets_[static_cast<size_t>(pair_target_[static_cast<size_t>(pk)])]));
+        near_sum_.col(pk) = stokeslet_sum(
+            xs, gs, m,
+            x_->col(targets_[static_cast<size_t>(pair_target_[static_cast<size_t>(pk)])]));
       }
     }
   }
 #pragma omp parallel for schedule(static)
   for (int t = 0; t < n; ++t) {
     Eigen::Vector3d acc = far_stokeslet(t, field_q_);
-    for (int k = near_.pair_begin[static_cast<size_t>(t)]; k < near_.pair_begin[static_cast<size_t>(t) + 1]; ++k) acc += near_sum_.col(k);
+    for (int k = near_.pair_begin[static_cast<size_t>(t)];
+         k < near_.pair_begin[static_cast<size_t>(t) + 1]; ++k)
+      acc += near_sum_.col(k);
     out.col(t) = acc;
   }
 }
@@ -467,7 +489,8 @@ Eigen::Matrix3Xd LayerPotentials::single_layer(const Eigen::Matrix3Xd& f) const 
   return out;
 }
 
-void LayerPotentials::double_layer(const Eigen::Matrix3Xd& u, Eigen::Ref<Eigen::Matrix3Xd> out) const {
+void LayerPotentials::double_layer(const Eigen::Matrix3Xd& u,
+                                   Eigen::Ref<Eigen::Matrix3Xd> out) const {
   if (!stored_) throw std::logic_error("LayerPotentials::double_layer needs stored Duffy geometry");
   const Eigen::Index nq = tables_->regular().n_points();
   if (field_q_.cols() != nq) field_q_.resize(3, nq);
@@ -488,12 +511,14 @@ void LayerPotentials::double_layer(const Eigen::Matrix3Xd& u, Eigen::Ref<Eigen::
       const int task = used_instances_[static_cast<size_t>(k)];
       const int c = task / n_elements_, e = task % n_elements_;
       const Eigen::Index m = tables_->duffy_size(c);
-      tables_->interpolate(c, u.col(Eigen::Index{e} * nn).data(), field_t_.col(Eigen::Index{e} * nn).data(), 3,
-                           buf.data(), len);
+      tables_->interpolate(c, u.col(Eigen::Index{e} * nn).data(),
+                           field_t_.col(Eigen::Index{e} * nn).data(), 3, buf.data(), len);
       const double* xd = xd_.data() + inst_store_[static_cast<size_t>(task)];
-      const Soa3 xs{{xd, xd + stride, xd + 2 * stride}}, ms{{xd + 3 * stride, xd + 4 * stride, xd + 5 * stride}};
+      const Soa3 xs{{xd, xd + stride, xd + 2 * stride}},
+          ms{{xd + 3 * stride, xd + 4 * stride, xd + 5 * stride}};
       const Soa3 us{{buf.row(0).data(), buf.row(1).data(), buf.row(2).data()}};
-      for (int j = inst_begin_[static_cast<size_t>(task)]; j < inst_begin_[static_cast<size_t>(task) + 1]; ++j) {
+      for (int j = inst_begin_[static_cast<size_t>(task)];
+           j < inst_begin_[static_cast<size_t>(task) + 1]; ++j) {
         const int pk = inst_pairs_[static_cast<size_t>(j)];
         const int node = targets_[static_cast<size_t>(pair_target_[static_cast<size_t>(pk)])];
         near_sum_.col(pk) = stresslet_sum(xs, ms, us, m, x_->col(node), u.col(node));
@@ -504,8 +529,11 @@ void LayerPotentials::double_layer(const Eigen::Matrix3Xd& u, Eigen::Ref<Eigen::
   for (int t = 0; t < n; ++t) {
     const Eigen::Vector3d u0 = u.col(targets_[static_cast<size_t>(t)]);
     Eigen::Vector3d acc = far_stresslet(t, field_q_, u0);
-    for (int k = near_.pair_begin[static_cast<size_t>(t)]; k < near_.pair_begin[static_cast<size_t>(t) + 1]; ++k) acc += near_sum_.col(k);
-    // PV∮ u·T·n dS = ∮ (u - u0)·T·n dS + u0 · PV∮ T·n dS, PV∮ T·n dS = -4π I [Pozrikidis1992 eq. 2.3.19]
+    for (int k = near_.pair_begin[static_cast<size_t>(t)];
+         k < near_.pair_begin[static_cast<size_t>(t) + 1]; ++k)
+      acc += near_sum_.col(k);
+    // PV∮ u·T·n dS = ∮ (u - u0)·T·n dS + u0 · PV∮ T·n dS, PV∮ T·n dS = -4π I [Pozrikidis1992
+    // eq. 2.3.19]
     out.col(t) = acc - 4.0 * std::numbers::pi * u0;
   }
 }
@@ -521,14 +549,16 @@ namespace {
 /// s r r^T as 6 components (xx xy xz yy yz zz, component a at k6[a * stride + p]) of the double
 /// layer's kernel at points p in [0, n): u·T·m = Σ_j s r_i r_j u_j with s = -6 (r·m)/|r|^5
 /// (kernels.hpp, stresslet_sum); x, m point fields with component rows `xs` apart.
-inline void stresslet_kernels(const double* __restrict x, const double* __restrict m, Eigen::Index xs, Eigen::Index n,
-                              const Eigen::Vector3d& x0, double* __restrict k6, Eigen::Index stride) {
+inline void stresslet_kernels(const double* __restrict x, const double* __restrict m,
+                              Eigen::Index xs, Eigen::Index n, const Eigen::Vector3d& x0,
+                              double* __restrict k6, Eigen::Index stride) {
   const double x0x = x0(0), x0y = x0(1), x0z = x0(2);
 #pragma omp simd
   for (Eigen::Index p = 0; p < n; ++p) {
     const double rx = x[p] - x0x, ry = x[xs + p] - x0y, rz = x[2 * xs + p] - x0z;
     const double r2 = rx * rx + ry * ry + rz * rz;
-    const double sc = -6.0 * (rx * m[p] + ry * m[xs + p] + rz * m[2 * xs + p]) / (r2 * r2 * std::sqrt(r2));
+    const double sc =
+        -6.0 * (rx * m[p] + ry * m[xs + p] + rz * m[2 * xs + p]) / (r2 * r2 * std::sqrt(r2));
     k6[p] = sc * rx * rx;
     k6[stride + p] = sc * rx * ry;
     k6[2 * stride + p] = sc * rx * rz;
@@ -543,10 +573,13 @@ constexpr int kSym[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};  // (a, b) -> symm
 }  // namespace
 
 void LayerPotentials::assemble_double_layer_transposed(Eigen::Ref<Eigen::MatrixXd> Dt) const {
-  if (!stored_) throw std::logic_error("LayerPotentials::assemble_double_layer needs stored Duffy geometry");
+  if (!stored_)
+    throw std::logic_error("LayerPotentials::assemble_double_layer needs stored Duffy geometry");
   const geometry::SurfaceMesh& mesh = tables_->mesh();
-  const int nb = mesh.n_b(), nn = nb * nb, n = n_targets(), mq = tables_->regular().points_per_direction();
-  if (Dt.rows() != 3 * n || Dt.cols() != 3 * n) throw std::invalid_argument("assemble_double_layer: D must be [3T, 3T]");
+  const int nb = mesh.n_b(), nn = nb * nb, n = n_targets(),
+            mq = tables_->regular().points_per_direction();
+  if (Dt.rows() != 3 * n || Dt.cols() != 3 * n)
+    throw std::invalid_argument("assemble_double_layer: D must be [3T, 3T]");
   const RowMatrix& H = tables_->regular_interpolation();  // [M, N_B]
   const Eigen::Index stride = xd_.cols(), nq = xq_.cols();
   const std::vector<int>* rep_of = symmetry_ ? &symmetry_->representative_of() : nullptr;
@@ -580,9 +613,11 @@ void LayerPotentials::assemble_double_layer_transposed(Eigen::Ref<Eigen::MatrixX
           tables_->contract(c, buf.data(), len, C.data());
         } else {
           const Eigen::Index q0 = Eigen::Index{e} * per_element_;
-          stresslet_kernels(xq_.data() + q0, mq_.data() + q0, nq, per_element_, x0, K.data(), per_element_);
+          stresslet_kernels(xq_.data() + q0, mq_.data() + q0, nq, per_element_, x0, K.data(),
+                            per_element_);
           for (int a = 0; a < 6; ++a)
-            for (int q = 0; q < per_element_; ++q) bsum[a] += K[static_cast<size_t>(a * per_element_ + q)];
+            for (int q = 0; q < per_element_; ++q)
+              bsum[a] += K[static_cast<size_t>(a * per_element_ + q)];
           // C(a, i + N_B j) = Σ_{p, q} K(a, p + M q) H(p, i) H(q, j): along xi, then along eta.
           std::fill(G.begin(), G.end(), 0.0);
           for (int a = 0; a < 6; ++a)
@@ -613,7 +648,8 @@ void LayerPotentials::assemble_double_layer_transposed(Eigen::Ref<Eigen::MatrixX
           const int r = rep_of ? (*rep_of)[static_cast<size_t>(p)] : p;
           for (int a = 0; a < 3; ++a)
             for (int b = 0; b < 3; ++b)
-              strip(3 * r + b, a) += C[static_cast<size_t>(kSym[a][b] * nn + local)] * (factor ? (*factor)(b, p) : 1.0);
+              strip(3 * r + b, a) += C[static_cast<size_t>(kSym[a][b] * nn + local)] *
+                                     (factor ? (*factor)(b, p) : 1.0);
         }
       }
       // -(Σ kernel) u0 - 4π u0, u0 = c_t ∘ v_t (target t is its own representative)
@@ -641,7 +677,8 @@ void LayerPotentials::flux_weights(Eigen::Ref<Eigen::Matrix3Xd> w) const {
       const int i = local % nb, j = local / nb, p = e * nn + local;
       Eigen::Vector3d acc = Eigen::Vector3d::Zero();
       for (int q = 0; q < mq; ++q)
-        for (int a = 0; a < mq; ++a) acc += (H(a, i) * H(q, j)) * mq_.col(Eigen::Index{e} * per_element_ + a + mq * q);
+        for (int a = 0; a < mq; ++a)
+          acc += (H(a, i) * H(q, j)) * mq_.col(Eigen::Index{e} * per_element_ + a + mq * q);
       const int r = symmetry_ ? symmetry_->representative_of()[static_cast<size_t>(p)] : p;
       w.col(r) += symmetry_ ? Eigen::Vector3d(symmetry_->factors().col(p).cwiseProduct(acc)) : acc;
     }

@@ -36,7 +36,9 @@ class QuadratureTables {
   const geometry::SurfaceMesh& mesh() const { return *mesh_; }
   const BieOptions& options() const { return options_; }
   const geometry::SurfaceQuadrature& regular() const { return regular_; }
-  int regular_per_element() const { return regular_.points_per_direction() * regular_.points_per_direction(); }
+  int regular_per_element() const {
+    return regular_.points_per_direction() * regular_.points_per_direction();
+  }
 
   /// Rows [duffy_offset(c), duffy_offset(c+1)) of the Duffy tables belong to the rule about
   /// node c = i + N_B j of an element.
@@ -52,11 +54,13 @@ class QuadratureTables {
   /// fe: column-major [K, N_B^2] (the element's columns of a [K, N] field), fe_t: the same
   /// columns of transpose_nodes(field) (used by the lines of fixed xi);
   /// out: component k of rule point p at out[k * stride + p].
-  void interpolate(int c, const double* fe, const double* fe_t, int k, double* out, Eigen::Index stride) const;
+  void interpolate(int c, const double* fe, const double* fe_t, int k, double* out,
+                   Eigen::Index stride) const;
   /// x, x_xi, x_eta of one element at the points of the rule about centre c:
-  /// xe, xe_t column-major [3, N_B^2] (as fe, fe_t); component k of quantity d (0 x, 1 x_xi, 2 x_eta) at
-  /// out[(3 d + k) * stride + p].
-  void interpolate_geometry(int c, const double* xe, const double* xe_t, double* out, Eigen::Index stride) const;
+  /// xe, xe_t column-major [3, N_B^2] (as fe, fe_t); component k of quantity d (0 x, 1 x_xi, 2
+  /// x_eta) at out[(3 d + k) * stride + p].
+  void interpolate_geometry(int c, const double* xe, const double* xe_t, double* out,
+                            Eigen::Index stride) const;
   /// The adjoint of interpolate() for a symmetric 3x3 kernel: given s_p (6 components, xx xy xz
   /// yy yz zz, component k at s[k * stride + p]) at the points of the rule about c, adds
   /// Σ_p s_p h_i(xi_p) h_j(eta_p) to out[k N_B^2 + i + N_B j] (the element's nodes).
@@ -79,7 +83,8 @@ class QuadratureTables {
 
 /// The node-transposed copy of a field [K, N]: element column i + N_B j moved to j + N_B i.
 Eigen::MatrixXd transpose_nodes(const Eigen::MatrixXd& field, int n_b);
-void transpose_nodes(const Eigen::Ref<const Eigen::MatrixXd>& field, int n_b, Eigen::Ref<Eigen::MatrixXd> out);
+void transpose_nodes(const Eigen::Ref<const Eigen::MatrixXd>& field, int n_b,
+                     Eigen::Ref<Eigen::MatrixXd> out);
 
 /// One Duffy-integrated (element, centre node) pair of a target.
 struct NearPair {
@@ -95,7 +100,8 @@ struct NearPair {
 /// evaluates all its stages with the near field of its start geometry sees a smooth velocity,
 /// and its embedded error estimate keeps its order (dynamics/simulation.cpp).
 struct NearField {
-  std::vector<int> pair_begin;  // [T + 1]: the pairs of target t are pairs[pair_begin[t], pair_begin[t+1])
+  std::vector<int>
+      pair_begin;  // [T + 1]: the pairs of target t are pairs[pair_begin[t], pair_begin[t+1])
   std::vector<NearPair> pairs;  // sorted by element within a target
   bool operator==(const NearField&) const = default;
 };
@@ -107,11 +113,12 @@ struct NearField {
 /// not allocate. Not for concurrent use (its evaluations parallelise internally).
 class LayerPotentials {
  public:
-  /// Targets: every node (symmetry null) or symmetry->representatives(); `symmetry` must outlive it.
+  /// Targets: every node (symmetry null) or symmetry->representatives(); `symmetry` must outlive
+  /// it.
   explicit LayerPotentials(const QuadratureTables& tables, const Symmetry* symmetry = nullptr);
   /// All nodes as targets, reset to x at once.
-  LayerPotentials(const QuadratureTables& tables, const Eigen::Matrix3Xd& x, bool store_duffy_geometry = true,
-                  const NearField* near = nullptr);
+  LayerPotentials(const QuadratureTables& tables, const Eigen::Matrix3Xd& x,
+                  bool store_duffy_geometry = true, const NearField* near = nullptr);
 
   /// Geometry x [3, N] (kept by reference until the next reset). store_duffy_geometry: keep x
   /// and n dS at the Duffy points of every instance in use for repeated double-layer
@@ -171,8 +178,8 @@ class LayerPotentials {
   const Eigen::Matrix3Xd* x_ = nullptr;
   Eigen::MatrixXd x_t_;  // transpose_nodes(x), [3, N]
   int n_elements_, per_element_;
-  RowMatrix xq_, mq_;   // regular points: position and n dS, [3, N_E M^2]
-  Eigen::VectorXd wq_;  // regular dS, [N_E M^2]
+  RowMatrix xq_, mq_;        // regular points: position and n dS, [3, N_E M^2]
+  Eigen::VectorXd wq_;       // regular dS, [N_E M^2]
   Eigen::MatrixXd t1_, t2_;  // regular-point tangents (scratch of reset), [3, N_E M^2]
   // Stored Duffy geometry of the instances in use: x (rows 0-2), n dS (3-5), dS (6); instance
   // task = c N_E + e starts at column inst_store_[task] (-1: not in use). Grow-only capacity.

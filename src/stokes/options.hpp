@@ -21,9 +21,11 @@ struct BieOptions {
   /// Duffy rule about the self / nearest node (duffy_rule.hpp). 0, 0: the default rule, sized
   /// per triangle for the mesh's N_B (sized_duffy_rule). Both > 0: the fixed rule of
   /// singular_radial GL points along the ray and singular_angular per piece of each triangle
-  /// side, graded by singular_grading (10 x 6, g = 2 reproduces the runs of docs/ made before the sized rule).
+  /// side, graded by singular_grading (10 x 6, g = 2 reproduces the runs of docs/ made before the
+  /// sized rule).
   int singular_radial = 0, singular_angular = 0;
-  /// Radial grading exponent g of the fixed Duffy rule (σ = s^g): 2 resolves neighbours across an edge.
+  /// Radial grading exponent g of the fixed Duffy rule (σ = s^g): 2 resolves neighbours across an
+  /// edge.
   double singular_grading = 2.0;
   /// An element whose nearest node lies within near_distance * sqrt(element area) of the target
   /// is integrated with the Duffy rule about that node instead of the regular rule.

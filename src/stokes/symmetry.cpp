@@ -19,7 +19,8 @@ std::vector<int> mesh_images(const geometry::SurfaceMesh& mesh, const Eigen::Vec
     const Eigen::Vector3d centre = s.cwiseProduct(mesh.topology().unit_sphere_point(e, 0.0, 0.0));
     int target = -1;
     for (int f = 0; f < ne && target < 0; ++f)
-      if ((mesh.topology().unit_sphere_point(f, 0.0, 0.0) - centre).norm() < kSameSpherePoint) target = f;
+      if ((mesh.topology().unit_sphere_point(f, 0.0, 0.0) - centre).norm() < kSameSpherePoint)
+        target = f;
     if (target < 0) return {};
     for (int a = 0; a < nn; ++a) {
       const Eigen::Vector3d p = s.cwiseProduct(sphere.col(e * nn + a));
@@ -47,7 +48,8 @@ std::string element_name(const Eigen::Vector3d& s) {
 
 }  // namespace
 
-Symmetry Symmetry::build(int n, std::vector<Eigen::Vector3d> signs, std::vector<std::vector<int>> images) {
+Symmetry Symmetry::build(int n, std::vector<Eigen::Vector3d> signs,
+                         std::vector<std::vector<int>> images) {
   Symmetry s;
   s.elements_ = std::move(signs);
   s.images_ = std::move(images);
@@ -84,7 +86,8 @@ Symmetry Symmetry::none(const geometry::SurfaceMesh& mesh) {
 
 Symmetry Symmetry::detect(const geometry::SurfaceMesh& mesh, const Eigen::Matrix3Xd& x,
                           const Eigen::Matrix3d& grad, double tolerance) {
-  if (x.cols() != mesh.n_nodes()) throw std::invalid_argument("Symmetry::detect: x must have one column per node");
+  if (x.cols() != mesh.n_nodes())
+    throw std::invalid_argument("Symmetry::detect: x must have one column per node");
   const double scale = x.colwise().norm().maxCoeff();
   std::vector<Eigen::Vector3d> signs;
   std::vector<std::vector<int>> images;
@@ -99,7 +102,8 @@ Symmetry Symmetry::detect(const geometry::SurfaceMesh& mesh, const Eigen::Matrix
     if (image.empty()) continue;
     bool shape_ok = true;
     for (int k = 0; k < mesh.n_nodes() && shape_ok; ++k)
-      shape_ok = (x.col(image[static_cast<size_t>(k)]) - s.cwiseProduct(x.col(k))).norm() <= tolerance * scale;
+      shape_ok = (x.col(image[static_cast<size_t>(k)]) - s.cwiseProduct(x.col(k))).norm() <=
+                 tolerance * scale;
     if (!shape_ok) continue;
     signs.push_back(s);
     images.push_back(std::move(image));
@@ -111,9 +115,9 @@ Symmetry Symmetry::restricted(const Symmetry& full, const std::vector<Eigen::Vec
   std::vector<Eigen::Vector3d> signs;
   std::vector<std::vector<int>> images;
   for (size_t g = 0; g < full.elements_.size(); ++g) {
-    const bool keep = g == 0 || std::any_of(allowed.begin(), allowed.end(), [&](const Eigen::Vector3d& a) {
-                        return a == full.elements_[g];
-                      });
+    const bool keep =
+        g == 0 || std::any_of(allowed.begin(), allowed.end(),
+                              [&](const Eigen::Vector3d& a) { return a == full.elements_[g]; });
     if (!keep) continue;
     signs.push_back(full.elements_[g]);
     images.push_back(full.images_[g]);
@@ -121,24 +125,29 @@ Symmetry Symmetry::restricted(const Symmetry& full, const std::vector<Eigen::Vec
   // The subset must be closed under composition (products of sign vectors).
   for (const auto& a : signs)
     for (const auto& b : signs)
-      if (std::none_of(signs.begin(), signs.end(), [&](const Eigen::Vector3d& c) { return c == a.cwiseProduct(b); }))
-        throw std::invalid_argument("Symmetry::restricted: the allowed reflections do not form a group");
+      if (std::none_of(signs.begin(), signs.end(),
+                       [&](const Eigen::Vector3d& c) { return c == a.cwiseProduct(b); }))
+        throw std::invalid_argument(
+            "Symmetry::restricted: the allowed reflections do not form a group");
   return build(static_cast<int>(full.rep_of_.size()), std::move(signs), std::move(images));
 }
 
 std::string Symmetry::name() const {
   if (trivial()) return "none";
   std::string out;
-  for (size_t g = 1; g < elements_.size(); ++g) out += (g > 1 ? ", " : "") + element_name(elements_[g]);
+  for (size_t g = 1; g < elements_.size(); ++g)
+    out += (g > 1 ? ", " : "") + element_name(elements_[g]);
   return out;
 }
 
-void Symmetry::expand(const Eigen::Ref<const Eigen::Matrix3Xd>& reduced, Eigen::Ref<Eigen::Matrix3Xd> full) const {
+void Symmetry::expand(const Eigen::Ref<const Eigen::Matrix3Xd>& reduced,
+                      Eigen::Ref<Eigen::Matrix3Xd> full) const {
   for (Eigen::Index n = 0; n < full.cols(); ++n)
     full.col(n) = factor_.col(n).cwiseProduct(reduced.col(rep_of_[static_cast<size_t>(n)]));
 }
 
-void Symmetry::restrict_to(const Eigen::Ref<const Eigen::Matrix3Xd>& full, Eigen::Ref<Eigen::Matrix3Xd> reduced) const {
+void Symmetry::restrict_to(const Eigen::Ref<const Eigen::Matrix3Xd>& full,
+                           Eigen::Ref<Eigen::Matrix3Xd> reduced) const {
   for (size_t r = 0; r < reps_.size(); ++r) {
     const int node = reps_[r];
     reduced.col(static_cast<Eigen::Index>(r)) = factor_.col(node).cwiseProduct(full.col(node));
@@ -150,7 +159,8 @@ double Symmetry::asymmetry(const Eigen::Ref<const Eigen::Matrix3Xd>& full) const
   for (Eigen::Index n = 0; n < full.cols(); ++n) {
     const int rep = reps_[static_cast<size_t>(rep_of_[static_cast<size_t>(n)])];
     // c_rep = P (a 0/1 projection for sign groups), so c_n ∘ full_rep is the invariant image.
-    worst = std::max(worst, (full.col(n) - factor_.col(n).cwiseProduct(full.col(rep))).cwiseAbs().maxCoeff());
+    worst = std::max(
+        worst, (full.col(n) - factor_.col(n).cwiseProduct(full.col(rep))).cwiseAbs().maxCoeff());
   }
   return worst;
 }

@@ -54,9 +54,11 @@ class Symmetry {
   int image(int g, int n) const { return images_[static_cast<size_t>(g)][static_cast<size_t>(n)]; }
 
   /// full [3, N] from reduced [3, R]: full_n = c_n ∘ reduced_{r(n)}.
-  void expand(const Eigen::Ref<const Eigen::Matrix3Xd>& reduced, Eigen::Ref<Eigen::Matrix3Xd> full) const;
+  void expand(const Eigen::Ref<const Eigen::Matrix3Xd>& reduced,
+              Eigen::Ref<Eigen::Matrix3Xd> full) const;
   /// reduced [3, R]: the values at the representatives, projected onto their stabilisers.
-  void restrict_to(const Eigen::Ref<const Eigen::Matrix3Xd>& full, Eigen::Ref<Eigen::Matrix3Xd> reduced) const;
+  void restrict_to(const Eigen::Ref<const Eigen::Matrix3Xd>& full,
+                   Eigen::Ref<Eigen::Matrix3Xd> reduced) const;
   /// The largest |full_n - c_n ∘ full_{rep(n)}| over all nodes: 0 for an invariant field.
   double asymmetry(const Eigen::Ref<const Eigen::Matrix3Xd>& full) const;
   /// Whether the linear flow U + grad·x is invariant (U_i = 0 where s_i = -1, grad_ij = 0 where
@@ -66,7 +68,8 @@ class Symmetry {
  private:
   /// Orbits, representatives and factors of the group `signs` acting on n nodes through
   /// `images` ([g][n]: the node g(n)); signs[0] is the identity.
-  static Symmetry build(int n, std::vector<Eigen::Vector3d> signs, std::vector<std::vector<int>> images);
+  static Symmetry build(int n, std::vector<Eigen::Vector3d> signs,
+                        std::vector<std::vector<int>> images);
 
   std::vector<Eigen::Vector3d> elements_;
   std::vector<std::vector<int>> images_;  // [g][n]: the node g(n)

@@ -6,8 +6,8 @@
 #include "analysis/oscillation.hpp"
 #include "tolerances.hpp"
 
-using vekta::analysis::ShapeSeries;
 using vekta::analysis::analyse_steady_state;
+using vekta::analysis::ShapeSeries;
 
 namespace {
 constexpr double kPi = std::numbers::pi;
@@ -132,7 +132,8 @@ namespace {
 ShapeSeries turning_then_swinging(double t_end) {
   ShapeSeries s;
   for (double t = 0.0; t <= t_end; t += 0.01) {
-    double phi = t < 20.0 ? 45.0 - 180.0 * t / 6.0 : 45.0 - 600.0 + 8.0 * std::sin(2.0 * kPi * (t - 20.0) / 4.0);
+    double phi = t < 20.0 ? 45.0 - 180.0 * t / 6.0
+                          : 45.0 - 600.0 + 8.0 * std::sin(2.0 * kPi * (t - 20.0) / 4.0);
     phi = phi - 180.0 * std::floor((phi + 90.0) / 180.0);
     s.t.push_back(t);
     s.phi_deg.push_back(phi);
@@ -256,7 +257,8 @@ TEST(SteadyState, PeriodThatIsNotHalfAMembraneTurnIsNotConverged) {
 
 namespace {
 /// The first sample time at which the test declares the synthetic signal converged, or -1.
-double first_converged(const ShapeSeries& full, double tolerance, vekta::analysis::SteadyTest test) {
+double first_converged(const ShapeSeries& full, double tolerance,
+                       vekta::analysis::SteadyTest test) {
   ShapeSeries s;
   for (size_t k = 0; k < full.t.size(); ++k) {
     s.t.push_back(full.t[k]);
@@ -267,7 +269,8 @@ double first_converged(const ShapeSeries& full, double tolerance, vekta::analysi
     s.D_xy.push_back(full.D_xy[k]);
     s.phi_deg.push_back(full.phi_deg[k]);
     s.marker_angle.push_back(full.marker_angle[k]);
-    if (k % 20 == 0 && s.t.size() > 5 && analyse_steady_state(s, tolerance, test).converged) return s.t.back();
+    if (k % 20 == 0 && s.t.size() > 5 && analyse_steady_state(s, tolerance, test).converged)
+      return s.t.back();
   }
   return -1.0;
 }
@@ -291,7 +294,8 @@ TEST(SteadyState, SectionTestWaitsForASlowTransient) {
   // A transient ten times slower than the period's decay (e^{-t/10}): its section change per
   // period, 0.1 e^{-t/10} (1 - e^{-P/10}), stays above 1e-3 until t ≈ 30.
   ShapeSeries s = synthetic(8.3, 0.2, 60.0, 0.01, kPi / 8.3);
-  for (size_t k = 0; k < s.t.size(); ++k) s.D_xy[k] += 0.1 * std::exp(-s.t[k] / 10.0) - 0.1 * std::exp(-s.t[k]);
+  for (size_t k = 0; k < s.t.size(); ++k)
+    s.D_xy[k] += 0.1 * std::exp(-s.t[k] / 10.0) - 0.1 * std::exp(-s.t[k]);
   const double t = first_converged(s, 1e-3, vekta::analysis::SteadyTest::section);
   EXPECT_GT(t, 30.0);
 }

@@ -1,5 +1,6 @@
-// Throughput of the Stokes BIE solver (docs/performance.md). Run:
-//   build/tests/benchmarks/bench_stokes --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Throughput of the Stokes BIE solver (docs/performance.md). Run
+// build/tests/benchmarks/bench_stokes with --benchmark_repetitions=5
+// --benchmark_report_aggregates_only=true.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -22,15 +23,19 @@ struct Cloud {
     for (Eigen::Index q = 0; q < n; ++q)
       for (int c = 0; c < 3; ++c) x(c, q) = d(rng), g(c, q) = d(rng), u(c, q) = d(rng);
   }
-  stokes::Soa3 soa(const stokes::RowMatrix& m) const { return {{m.row(0).data(), m.row(1).data(), m.row(2).data()}}; }
+  stokes::Soa3 soa(const stokes::RowMatrix& m) const {
+    return {{m.row(0).data(), m.row(1).data(), m.row(2).data()}};
+  }
 };
 
 // One thread: interactions (target, source) per second of the branch-free far-field kernels.
 void BM_FarStokeslet(benchmark::State& state) {
   const Cloud c(1440);
   const Eigen::Vector3d x0(2.0, 0.1, 0.3);
-  for (auto _ : state) benchmark::DoNotOptimize(stokes::stokeslet_sum(c.soa(c.x), c.soa(c.g), 1440, x0));
-  state.counters["interactions/s"] = benchmark::Counter(1440.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(stokes::stokeslet_sum(c.soa(c.x), c.soa(c.g), 1440, x0));
+  state.counters["interactions/s"] = benchmark::Counter(
+      1440.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_FarStokeslet);
 
@@ -38,8 +43,10 @@ void BM_FarStresslet(benchmark::State& state) {
   const Cloud c(1440);
   const Eigen::Vector3d x0(2.0, 0.1, 0.3), u0(0.1, 0.2, 0.3);
   for (auto _ : state)
-    benchmark::DoNotOptimize(stokes::stresslet_sum(c.soa(c.x), c.soa(c.g), c.soa(c.u), 1440, x0, u0));
-  state.counters["interactions/s"] = benchmark::Counter(1440.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+    benchmark::DoNotOptimize(
+        stokes::stresslet_sum(c.soa(c.x), c.soa(c.g), c.soa(c.u), 1440, x0, u0));
+  state.counters["interactions/s"] = benchmark::Counter(
+      1440.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_FarStresslet);
 
@@ -55,7 +62,8 @@ struct Scene {
         symmetry(stokes::Symmetry::none(mesh)) {
     load = 0.3 * geometry::compute_first_order_geometry(mesh, x).n;
     flow.grad(0, 2) = 1.0;
-    // The geometry of the previous time step (dt = 0.02): where a run's preconditioner was factored.
+    // The geometry of the previous time step (dt = 0.02): where a run's preconditioner was
+    // factored.
     x_prev = x - 0.02 * flow.at(x);
     symmetry = stokes::Symmetry::detect(mesh, x, flow.grad);
   }
@@ -93,7 +101,8 @@ void BM_Solve(benchmark::State& state) {
     benchmark::DoNotOptimize(r.u.data());
   }
   state.counters["gmres_iterations"] = iterations;
-  state.counters["refactorisations"] = static_cast<double>(solver.counters().factorisations - factorisations);
+  state.counters["refactorisations"] =
+      static_cast<double>(solver.counters().factorisations - factorisations);
   state.counters["targets"] = s.symmetry.n_representatives() * (state.range(3) != 0) +
                               s.mesh.n_nodes() * (state.range(3) == 0);
 }
@@ -128,11 +137,21 @@ void BM_Part(benchmark::State& state) {
   Eigen::PartialPivLU<Eigen::MatrixXd> lu(D.rows());
   for (auto _ : state) {
     switch (state.range(0)) {
-      case 0: lp.reset(s.x, true); break;
-      case 1: lp.single_layer(s.load, out); break;
-      case 2: lp.double_layer(s.load, out); break;
-      case 3: lp.assemble_double_layer(D); break;
-      default: lu.compute(D); break;
+      case 0:
+        lp.reset(s.x, true);
+        break;
+      case 1:
+        lp.single_layer(s.load, out);
+        break;
+      case 2:
+        lp.double_layer(s.load, out);
+        break;
+      case 3:
+        lp.assemble_double_layer(D);
+        break;
+      default:
+        lu.compute(D);
+        break;
     }
     benchmark::DoNotOptimize(out.data());
     benchmark::DoNotOptimize(D.data());
@@ -146,15 +165,18 @@ BENCHMARK(BM_Part)
 
 // Scaling with N = N_E N_B^2, lambda = 1 evaluation, 2 threads.
 void BM_Scaling(benchmark::State& state) {
-  const geometry::SurfaceMesh mesh(geometry::Topology::with_elements(10), static_cast<int>(state.range(0)));
-  const Eigen::Matrix3Xd x = geometry::place_shape(mesh, geometry::ReferenceShape::ellipsoid(1.2, 1.0, 0.8),
-                                                   geometry::tilt_in_shear_plane(20.0));
+  const geometry::SurfaceMesh mesh(geometry::Topology::with_elements(10),
+                                   static_cast<int>(state.range(0)));
+  const Eigen::Matrix3Xd x =
+      geometry::place_shape(mesh, geometry::ReferenceShape::ellipsoid(1.2, 1.0, 0.8),
+                            geometry::tilt_in_shear_plane(20.0));
   const Eigen::Matrix3Xd load = 0.3 * geometry::compute_first_order_geometry(mesh, x).n;
   stokes::LinearFlow flow;
   flow.grad(0, 2) = 1.0;
   stokes::BoundaryIntegralSolver solver(mesh);
   omp_set_num_threads(2);
-  for (auto _ : state) benchmark::DoNotOptimize(solver.solve(x, load, flow, 1.0, 1.0, nullptr).u.data());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(solver.solve(x, load, flow, 1.0, 1.0, nullptr).u.data());
   state.counters["N"] = mesh.n_nodes();
 }
 BENCHMARK(BM_Scaling)->DenseRange(6, 16, 2)->Unit(benchmark::kMillisecond);
@@ -163,9 +185,11 @@ BENCHMARK(BM_Scaling)->DenseRange(6, 16, 2)->Unit(benchmark::kMillisecond);
 // 2 threads, no symmetry. args: N_B, rule (0 the default sized rule, 1 the fixed 10 x 6 of
 // before, 2 the fixed 20 x 12). Counter duffy_points: mean Duffy points per centre node.
 void BM_SingularRule(benchmark::State& state) {
-  const geometry::SurfaceMesh mesh(geometry::Topology::with_elements(10), static_cast<int>(state.range(0)));
-  const Eigen::Matrix3Xd x = geometry::place_shape(mesh, geometry::ReferenceShape::ellipsoid(1.2, 1.0, 0.8),
-                                                   geometry::tilt_in_shear_plane(20.0));
+  const geometry::SurfaceMesh mesh(geometry::Topology::with_elements(10),
+                                   static_cast<int>(state.range(0)));
+  const Eigen::Matrix3Xd x =
+      geometry::place_shape(mesh, geometry::ReferenceShape::ellipsoid(1.2, 1.0, 0.8),
+                            geometry::tilt_in_shear_plane(20.0));
   const Eigen::Matrix3Xd load = 0.3 * geometry::compute_first_order_geometry(mesh, x).n;
   stokes::LinearFlow flow;
   flow.grad(0, 2) = 1.0;
@@ -176,9 +200,11 @@ void BM_SingularRule(benchmark::State& state) {
   }
   stokes::BoundaryIntegralSolver solver(mesh, o);
   omp_set_num_threads(2);
-  for (auto _ : state) benchmark::DoNotOptimize(solver.solve(x, load, flow, 1.0, 1.0, nullptr).u.data());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(solver.solve(x, load, flow, 1.0, 1.0, nullptr).u.data());
   const stokes::QuadratureTables tables(mesh, o);
-  state.counters["duffy_points"] = static_cast<double>(tables.duffy_rows()) / mesh.nodes_per_element();
+  state.counters["duffy_points"] =
+      static_cast<double>(tables.duffy_rows()) / mesh.nodes_per_element();
 }
 BENCHMARK(BM_SingularRule)
     ->ArgNames({"NB", "rule"})

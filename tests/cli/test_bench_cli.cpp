@@ -24,14 +24,16 @@ class BenchCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   void write_bench(const std::string& setting) {
-    std::ofstream(dir_ / "bench.toml") << "[bench]\nscene = \"scene.toml\"\n"
-                                          "[reference]\nelements = 6\npoints = 6\nscheme = \"rk4\"\ndt = 1e-3\n"
-                                          "[[setting]]\n" << setting;
+    std::ofstream(dir_ / "bench.toml")
+        << "[bench]\nscene = \"scene.toml\"\n"
+           "[reference]\nelements = 6\npoints = 6\nscheme = \"rk4\"\ndt = 1e-3\n"
+           "[[setting]]\n"
+        << setting;
   }
   vekta::testing::RunResult bench(const std::string& options = "") {
-    return vekta::testing::run_vekta(
-        "bench " + (dir_ / "bench.toml").string() + " -o " + (dir_ / "bench.csv").string() + " --quiet" + options,
-        dir_);
+    return vekta::testing::run_vekta("bench " + (dir_ / "bench.toml").string() + " -o " +
+                                         (dir_ / "bench.csv").string() + " --quiet" + options,
+                                     dir_);
   }
   fs::path dir_;
 };
@@ -47,7 +49,9 @@ TEST_F(BenchCli, ADuffyRuleNeedsBothItsKeys) {
 }
 
 TEST_F(BenchCli, ASettingWithItsOwnDuffyRuleRunsAndIsLabelledWithIt) {
-  write_bench("elements = 6\npoints = 4\nscheme = \"rk4\"\ndt = 1e-2\nsingular_radial = 12\nsingular_angular = 8\n");
+  write_bench(
+      "elements = 6\npoints = 4\nscheme = \"rk4\"\ndt = 1e-2\nsingular_radial = "
+      "12\nsingular_angular = 8\n");
   const vekta::testing::RunResult r = bench();
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream in(dir_ / "bench.csv");
@@ -66,8 +70,9 @@ TEST_F(BenchCli, PointsAboveTheSolversLimitAreAnInputError) {
 // The figure's data holds every measured setting, under its literal name, and its script fixes
 // no range: both log axes autoscale over all the points.
 TEST_F(BenchCli, FigureDrawsEverySettingOnAutoscaledAxes) {
-  write_bench("elements = 6\npoints = 4\nscheme = \"rk4\"\ndt = 1e-2\n"
-              "[[setting]]\nelements = 6\npoints = 5\nscheme = \"rk4\"\ndt = 1e-2\n");
+  write_bench(
+      "elements = 6\npoints = 4\nscheme = \"rk4\"\ndt = 1e-2\n"
+      "[[setting]]\nelements = 6\npoints = 5\nscheme = \"rk4\"\ndt = 1e-2\n");
   const vekta::testing::RunResult r = bench(" --png " + (dir_ / "fig.png").string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_GT(fs::file_size(dir_ / "fig.png"), 1000u);

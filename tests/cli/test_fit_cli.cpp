@@ -15,7 +15,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double model_D(double ca) { return 0.7 * ca / (ca + 2.0); }
+double model_D(double ca) {
+  return 0.7 * ca / (ca + 2.0);
+}
 
 using Result = vekta::testing::RunResult;
 Result run(const std::string& args, const fs::path& dir, const std::string& launcher = "") {
@@ -28,7 +30,8 @@ class FitCli : public ::testing::Test {
     dir_ = fs::temp_directory_path() / ("vekta_fit_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
     vekta::io::H5File h5((dir_ / "model.h5").string(), vekta::io::H5File::Mode::create);
-    h5.write_string("/protocol/text", "[protocol]\nname = \"synthetic\"\n");  // defaults: a_eq, normal
+    h5.write_string("/protocol/text",
+                    "[protocol]\nname = \"synthetic\"\n");  // defaults: a_eq, normal
     std::vector<double> ca, d, one, zero;
     for (int k = 0; k <= 30; ++k) {
       ca.push_back(std::pow(10.0, -1.0 + 3.0 * k / 30.0));
@@ -56,7 +59,8 @@ TEST_F(FitCli, RecoversKnownShearModulusFromNoiseFreeData) {
     csv << s << "," << model_D(a_eq * s / G_s) << ",0.005\n";
   csv.close();
   const Result r = run("fit " + (dir_ / "data.csv").string() + " --model " +
-                           (dir_ / "model.h5").string() + " --per-point --json", dir_);
+                           (dir_ / "model.h5").string() + " --per-point --json",
+                       dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_NEAR(j["G_s_uN_per_m"].get<double>(), G_s, vekta::tol::kFitCliGs * G_s);
@@ -78,7 +82,8 @@ TEST_F(FitCli, StressRangeFitsOnlyTheWindowAndListsTheRest) {
     csv << s << "," << model_D(a_eq * s / G_s) + (inside ? 0.0 : 0.1) << ",0.005\n";
   }
   csv.close();
-  const std::string base = "fit " + (dir_ / "data.csv").string() + " --model " + (dir_ / "model.h5").string();
+  const std::string base =
+      "fit " + (dir_ / "data.csv").string() + " --model " + (dir_ / "model.h5").string();
   const Result r = run(base + " --stress-range 0.9 6 --json", dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -87,7 +92,8 @@ TEST_F(FitCli, StressRangeFitsOnlyTheWindowAndListsTheRest) {
   EXPECT_EQ(j["excluded"].size(), 5u);
   const Result all = run(base + " --json", dir_);  // the whole curve is pulled off G_s
   ASSERT_EQ(all.code, 0) << all.err;
-  EXPECT_GT(std::abs(nlohmann::json::parse(all.out)["G_s_uN_per_m"].get<double>() - G_s), 0.05 * G_s);
+  EXPECT_GT(std::abs(nlohmann::json::parse(all.out)["G_s_uN_per_m"].get<double>() - G_s),
+            0.05 * G_s);
   const Result empty = run(base + " --stress-range 40 50", dir_);
   EXPECT_EQ(empty.code, 2);
   EXPECT_NE(empty.err.find("--stress-range"), std::string::npos) << empty.err;
@@ -98,7 +104,8 @@ TEST_F(FitCli, StressRangeFitsOnlyTheWindowAndListsTheRest) {
 
 TEST_F(FitCli, CsvWithoutEiColumnExitsWithCodeTwoNamingTheLine) {
   std::ofstream(dir_ / "bad.csv") << "shear_stress_Pa,EL\n1.0,0.2\n";
-  const Result r = run("fit " + (dir_ / "bad.csv").string() + " --model " + (dir_ / "model.h5").string(), dir_);
+  const Result r =
+      run("fit " + (dir_ / "bad.csv").string() + " --model " + (dir_ / "model.h5").string(), dir_);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("bad.csv"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("line 1"), std::string::npos) << r.err;
@@ -122,13 +129,16 @@ TEST_F(FitCli, PlotWritesAPngWithMeasuredPointsAndFit) {
     h5.write_doubles("/curve/D_xy_p95", hi.data(), n);
     h5.write_doubles("/curve/EI_diffraction", ei.data(), n);
   }
-  const Result r = run("plot " + (dir_ / "model.h5").string() + " --data " + std::string(VEKTA_SOURCE_DIR) +
-                           "/data/published/lorrca_healthy_blank_2024.csv -o " + (dir_ / "c.png").string(), dir_);
+  const Result r =
+      run("plot " + (dir_ / "model.h5").string() + " --data " + std::string(VEKTA_SOURCE_DIR) +
+              "/data/published/lorrca_healthy_blank_2024.csv -o " + (dir_ / "c.png").string(),
+          dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(vekta::testing::is_png_picture(dir_ / "c.png"));
   // A fitting window: all points drawn, two or more fitted; fewer than two is a clear error.
-  const std::string base = "plot " + (dir_ / "model.h5").string() + " --data " + std::string(VEKTA_SOURCE_DIR) +
-                           "/data/published/lorrca_healthy_blank_2024.csv -o " + (dir_ / "w.png").string();
+  const std::string base =
+      "plot " + (dir_ / "model.h5").string() + " --data " + std::string(VEKTA_SOURCE_DIR) +
+      "/data/published/lorrca_healthy_blank_2024.csv -o " + (dir_ / "w.png").string();
   const Result windowed = run(base + " --stress-range 0.9 3.1", dir_);
   ASSERT_EQ(windowed.code, 0) << windowed.err;
   EXPECT_GT(fs::file_size(dir_ / "w.png"), 10000u);
@@ -138,19 +148,23 @@ TEST_F(FitCli, PlotWritesAPngWithMeasuredPointsAndFit) {
 }
 
 TEST_F(FitCli, LbGivesEImaxAndSSHalfOfTheLorrcaCurveInBothFormsWithoutAModel) {
-  const std::string csv = std::string(VEKTA_SOURCE_DIR) + "/data/published/lorrca_healthy_blank_2024.csv";
-  // (The G_s fit needs a window inside the master curve's Ca span; the LB parameters take every point.)
+  const std::string csv =
+      std::string(VEKTA_SOURCE_DIR) + "/data/published/lorrca_healthy_blank_2024.csv";
+  // (The G_s fit needs a window inside the master curve's Ca span; the LB parameters take every
+  // point.)
   const Result r = run("fit " + csv + " --lb --stress-range 0.3 9.5 --json", dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["model_kind"], "master curve");  // no --model: the shipped curve
-  EXPECT_FALSE(j["lorca_parameters"].contains("model"));  // a master curve has no simulated LORCA curve
+  EXPECT_FALSE(
+      j["lorca_parameters"].contains("model"));  // a master curve has no simulated LORCA curve
   const nlohmann::json& data = j["lorca_parameters"]["data"];
   for (const char* form : {"linear", "nonlinear"}) {
     const nlohmann::json& f = data[form];
     EXPECT_EQ(f["points"], 9) << form;
-    for (const auto& [value, ci] : {std::pair{"EI_max", "EI_max_ci95"}, std::pair{"SS_half_Pa", "SS_half_ci95_Pa"},
-                                    std::pair{"SS_half_over_EI_max_Pa", "SS_half_over_EI_max_ci95_Pa"}}) {
+    for (const auto& [value, ci] :
+         {std::pair{"EI_max", "EI_max_ci95"}, std::pair{"SS_half_Pa", "SS_half_ci95_Pa"},
+          std::pair{"SS_half_over_EI_max_Pa", "SS_half_over_EI_max_ci95_Pa"}}) {
       ASSERT_TRUE(f[ci][0].is_number() && f[ci][1].is_number()) << form << " " << ci;
       EXPECT_LT(f[ci][0].get<double>(), f[value].get<double>()) << form << " " << value;
       EXPECT_GT(f[ci][1].get<double>(), f[value].get<double>()) << form << " " << value;
@@ -170,33 +184,43 @@ TEST_F(FitCli, LbGivesEImaxAndSSHalfOfTheLorrcaCurveInBothFormsWithoutAModel) {
 // (data/model/, data/SOURCES.md) and runs no simulation; a pair with no shipped curve, or an
 // empty data folder, ends with exit 2 naming the option and listing what is shipped.
 TEST_F(FitCli, WithoutAModelFitsTheShippedMasterCurveAndSaysSo) {
-  const std::string csv = std::string(VEKTA_SOURCE_DIR) + "/data/published/lorrca_healthy_blank_2024.csv";
-  // 0.3-9.49 Pa: the stresses span a factor 32, inside the curve's Ca span (0.45-50, 111x) with room.
+  const std::string csv =
+      std::string(VEKTA_SOURCE_DIR) + "/data/published/lorrca_healthy_blank_2024.csv";
+  // 0.3-9.49 Pa: the stresses span a factor 32, inside the curve's Ca span (0.45-50, 111x) with
+  // room.
   const Result r = run("fit " + csv + " --stress-range 0.3 9.5 --json", dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["model_kind"], "master curve");
-  EXPECT_NE(j["model"].get<std::string>().find("data/model/normal_lambda0.1.curve.h5"), std::string::npos) << j["model"];
+  EXPECT_NE(j["model"].get<std::string>().find("data/model/normal_lambda0.1.curve.h5"),
+            std::string::npos)
+      << j["model"];
   const double G_s = j["G_s_uN_per_m"].get<double>();
   EXPECT_GT(G_s, j["ci95_uN_per_m"][0].get<double>());
   EXPECT_LT(G_s, j["ci95_uN_per_m"][1].get<double>());
-  EXPECT_EQ(j["residuals"].size(), 7u);  // 0.3 ... 9.49 Pa
+  EXPECT_EQ(j["residuals"].size(), 7u);                        // 0.3 ... 9.49 Pa
   EXPECT_FALSE(fs::exists(dir_ / "lorca_standard.curve.h5"));  // no sweep was run
   const Result text = run("fit " + csv + " --stress-range 0.3 9.5", dir_);
   ASSERT_EQ(text.code, 0) << text.err;
-  EXPECT_NE(text.err.find("shipped master curve of the normal cell at lambda = 0.1"), std::string::npos) << text.err;
+  EXPECT_NE(text.err.find("shipped master curve of the normal cell at lambda = 0.1"),
+            std::string::npos)
+      << text.err;
 
-  const Result swollen = run("fit " + csv + " --stress-range 0.3 3.1 --geometry swollen --json", dir_);
+  const Result swollen =
+      run("fit " + csv + " --stress-range 0.3 3.1 --geometry swollen --json", dir_);
   ASSERT_EQ(swollen.code, 0) << swollen.err;
-  EXPECT_NE(nlohmann::json::parse(swollen.out)["model"].get<std::string>().find("swollen_lambda0.1.curve.h5"),
+  EXPECT_NE(nlohmann::json::parse(swollen.out)["model"].get<std::string>().find(
+                "swollen_lambda0.1.curve.h5"),
             std::string::npos);
 
   const Result other = run("fit " + csv + " --stress-range 0.3 9.5 --viscosity-ratio 0.37", dir_);
   EXPECT_EQ(other.code, 2);
   EXPECT_NE(other.err.find("--viscosity-ratio"), std::string::npos) << other.err;
   EXPECT_NE(other.err.find("lambda = 0.37"), std::string::npos) << other.err;
-  EXPECT_NE(other.err.find("normal_lambda0.1.curve.h5"), std::string::npos) << other.err;  // what is shipped
-  const Result none = run("fit " + csv + " --stress-range 0.3 9.5", dir_, "VEKTA_DATA_DIR=" + dir_.string() + " ");
+  EXPECT_NE(other.err.find("normal_lambda0.1.curve.h5"), std::string::npos)
+      << other.err;  // what is shipped
+  const Result none =
+      run("fit " + csv + " --stress-range 0.3 9.5", dir_, "VEKTA_DATA_DIR=" + dir_.string() + " ");
   EXPECT_EQ(none.code, 2);
   EXPECT_NE(none.err.find("shipped: none"), std::string::npos) << none.err;
   const Result bad = run("fit " + csv + " --geometry flat", dir_);
@@ -223,7 +247,9 @@ TEST_F(FitCli, JsonGivesTheLbParametersOfTheModelsSimulatedCurves) {
     h5.write_doubles("/curve/EI_diffraction", ei.data(), n);
   }
   std::ofstream(dir_ / "data.csv") << "shear_stress_Pa,EI\n0.95,0.26\n1.69,0.35\n3.0,0.42\n";
-  const Result r = run("fit " + (dir_ / "data.csv").string() + " --model " + (dir_ / "model.h5").string() + " --json", dir_);
+  const Result r = run("fit " + (dir_ / "data.csv").string() + " --model " +
+                           (dir_ / "model.h5").string() + " --json",
+                       dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_TRUE(j.contains("G_s_uN_per_m"));
@@ -255,12 +281,14 @@ TEST_F(FitCli, IntervalBoundedByTheModelsRangeIsNamed) {
   for (const double ca : {0.101, 0.3, 1.0, 3.0, 10.0, 30.0, 99.0})
     csv << ca * 3.0 / a_eq << "," << model_D(ca) + (ca < 1 ? 0.02 : -0.02) << "\n";
   csv.close();
-  const Result r = run("fit " + (dir_ / "wide.csv").string() + " --model " + (dir_ / "model.h5").string(), dir_);
+  const Result r =
+      run("fit " + (dir_ / "wide.csv").string() + " --model " + (dir_ / "model.h5").string(), dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("bounded by the model curve"), std::string::npos) << r.out << r.err;
-  const Result narrow = run("fit " + (dir_ / "wide.csv").string() + " --model " + (dir_ / "model.h5").string() +
-                                " --stress-range 0.3 3.5",
+  const Result narrow = run("fit " + (dir_ / "wide.csv").string() + " --model " +
+                                (dir_ / "model.h5").string() + " --stress-range 0.3 3.5",
                             dir_);
   ASSERT_EQ(narrow.code, 0) << narrow.err;
-  EXPECT_EQ(narrow.err.find("bounded by the model curve"), std::string::npos) << narrow.out << narrow.err;
+  EXPECT_EQ(narrow.err.find("bounded by the model curve"), std::string::npos)
+      << narrow.out << narrow.err;
 }

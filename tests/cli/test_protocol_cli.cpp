@@ -20,7 +20,9 @@ namespace fs = std::filesystem;
 namespace {
 
 using Result = vekta::testing::RunResult;
-Result run(const std::string& args, const fs::path& dir) { return vekta::testing::run_vekta(args, dir); }
+Result run(const std::string& args, const fs::path& dir) {
+  return vekta::testing::run_vekta(args, dir);
+}
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
@@ -39,8 +41,8 @@ fs::path temp_dir() {
 
 TEST(ProtocolCli, DemoSweepWritesCurveAndReusesFinishedCases) {
   const fs::path dir = temp_dir(), curve = dir / "demo.h5";
-  const std::string args = "protocol " + std::string(VEKTA_SOURCE_DIR) + "/protocols/demo.toml -o " +
-                           curve.string() + " --t-max 0.002 --json";
+  const std::string args = "protocol " + std::string(VEKTA_SOURCE_DIR) +
+                           "/protocols/demo.toml -o " + curve.string() + " --t-max 0.002 --json";
   const Result first = run(args, dir);
   ASSERT_EQ(first.code, 0) << first.err;
   const nlohmann::json j = nlohmann::json::parse(first.out);
@@ -71,7 +73,8 @@ TEST(ProtocolCli, ImagesPerCaseWhenAsked) {
   const fs::path dir = temp_dir(), p = dir / "img.toml";
   std::ofstream(p) << "[sweep]\nshear_stress_Pa = [1.69]\n[accuracy]\nD_xy_abs_tol = 0.05\n"
                       "[output]\nimages = true\n";
-  const Result r = run("protocol " + p.string() + " -o " + (dir / "c.h5").string() + " --t-max 0.002 --json", dir);
+  const Result r = run(
+      "protocol " + p.string() + " -o " + (dir / "c.h5").string() + " --t-max 0.002 --json", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   // At 0.05 a case without pictures runs on (10,4); one that is drawn on (10,8), whose element
   // edges show least (instrument/protocol_run.cpp, resolution_for).
@@ -94,12 +97,14 @@ TEST(ProtocolCli, RheoscopePopulationGivesADistributionPerStress) {
   // Two lognormal G_s nodes x two geometries at one stress: four cases (capped at a few
   // steps, so each is seen in its last frame), 50 cells drawn from them.
   const fs::path dir = temp_dir(), p = dir / "rheo.toml";
-  std::ofstream(p) << "[protocol]\ninstrument = \"rheoscope\"\n"
-                      "[cell]\ngeometry = [\"normal\", \"swollen\"]\nG_s_uN_per_m = 2.43\n"
-                      "[sweep]\nshear_stress_Pa = [3.0]\n[accuracy]\nD_xy_abs_tol = 0.05\n"
-                      "[rheoscope]\ncells = 50\nG_s_cv = 0.3\nG_s_nodes = 2\nswollen_fraction = 0.5\n";
+  std::ofstream(p)
+      << "[protocol]\ninstrument = \"rheoscope\"\n"
+         "[cell]\ngeometry = [\"normal\", \"swollen\"]\nG_s_uN_per_m = 2.43\n"
+         "[sweep]\nshear_stress_Pa = [3.0]\n[accuracy]\nD_xy_abs_tol = 0.05\n"
+         "[rheoscope]\ncells = 50\nG_s_cv = 0.3\nG_s_nodes = 2\nswollen_fraction = 0.5\n";
   const fs::path curve = dir / "rheo.h5";
-  const Result r = run("protocol " + p.string() + " -o " + curve.string() + " --t-max 0.002 --json", dir);
+  const Result r =
+      run("protocol " + p.string() + " -o " + curve.string() + " --t-max 0.002 --json", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["cases"].size(), 4u);
@@ -121,15 +126,20 @@ TEST(ProtocolCli, RheoscopePopulationGivesADistributionPerStress) {
   EXPECT_FALSE(d["converged"].get<bool>());
   EXPECT_EQ(h5.read_doubles("/rheoscope/converged")[0], 0.0);
   // vekta plot draws rheoscope files side by side, and refuses to mix them with a curve's data.
-  const Result plot = run("plot " + curve.string() + " " + curve.string() + " -o " + (dir / "h.png").string(), dir);
+  const Result plot =
+      run("plot " + curve.string() + " " + curve.string() + " -o " + (dir / "h.png").string(), dir);
   ASSERT_EQ(plot.code, 0) << plot.err;
   EXPECT_TRUE(vekta::testing::is_png_picture(dir / "h.png"));
-  const std::string csv = std::string(VEKTA_SOURCE_DIR) + "/data/published/lorrca_healthy_blank_2024.csv";
-  const Result with_data = run("plot " + curve.string() + " --data " + csv + " -o " + (dir / "d.png").string(), dir);
+  const std::string csv =
+      std::string(VEKTA_SOURCE_DIR) + "/data/published/lorrca_healthy_blank_2024.csv";
+  const Result with_data =
+      run("plot " + curve.string() + " --data " + csv + " -o " + (dir / "d.png").string(), dir);
   EXPECT_EQ(with_data.code, 2);
   EXPECT_NE(with_data.err.find("--data"), std::string::npos) << with_data.err;
-  const std::string master = std::string(VEKTA_SOURCE_DIR) + "/data/model/normal_lambda0.1.curve.h5";
-  const Result mixed = run("plot " + curve.string() + " " + master + " -o " + (dir / "m.png").string(), dir);
+  const std::string master =
+      std::string(VEKTA_SOURCE_DIR) + "/data/model/normal_lambda0.1.curve.h5";
+  const Result mixed =
+      run("plot " + curve.string() + " " + master + " -o " + (dir / "m.png").string(), dir);
   EXPECT_EQ(mixed.code, 2);
   EXPECT_NE(mixed.err.find("cannot share a plot"), std::string::npos) << mixed.err;
   const Result two = run("plot " + master + " " + master + " -o " + (dir / "t.png").string(), dir);
@@ -138,7 +148,8 @@ TEST(ProtocolCli, RheoscopePopulationGivesADistributionPerStress) {
   const Result not_hdf5 = run("plot " + p.string() + " -o " + (dir / "n.png").string(), dir);
   EXPECT_EQ(not_hdf5.code, 2);
   EXPECT_NE(not_hdf5.err.find("not an HDF5 file"), std::string::npos) << not_hdf5.err;
-  for (const char* name : {"d.png", "m.png", "t.png", "n.png"}) EXPECT_FALSE(fs::exists(dir / name)) << name;
+  for (const char* name : {"d.png", "m.png", "t.png", "n.png"})
+    EXPECT_FALSE(fs::exists(dir / name)) << name;
   fs::remove_all(dir);
 }
 
@@ -150,11 +161,13 @@ TEST(ProtocolCli, SweepStoppedAfterItsFirstCaseResumesToTheSameCurve) {
   const fs::path dir = temp_dir(), p = dir / "ramp.toml";
   std::ofstream(p) << "[sweep]\nshear_stress_Pa = [1.0, 2.0]\n[accuracy]\nD_xy_abs_tol = 0.05\n";
   const std::string tail = " --t-max 0.004 --json --threads 1";
-  const Result full = run("protocol " + p.string() + " -o " + (dir / "full.h5").string() + tail, dir);
+  const Result full =
+      run("protocol " + p.string() + " -o " + (dir / "full.h5").string() + tail, dir);
   ASSERT_EQ(full.code, 0) << full.err;
   fs::create_directories(dir / "killed.h5.cases");
   fs::copy_file(dir / "full.h5.cases" / "case_000.h5", dir / "killed.h5.cases" / "case_000.h5");
-  const Result resumed = run("protocol " + p.string() + " -o " + (dir / "killed.h5").string() + tail, dir);
+  const Result resumed =
+      run("protocol " + p.string() + " -o " + (dir / "killed.h5").string() + tail, dir);
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   const nlohmann::json a = nlohmann::json::parse(full.out), b = nlohmann::json::parse(resumed.out);
   EXPECT_EQ(b["cases"][0]["status"], "reused");
@@ -169,9 +182,12 @@ TEST(ProtocolCli, SweepStoppedAfterItsFirstCaseResumesToTheSameCurve) {
       EXPECT_NEAR(x[k], y[k], vekta::tol::kProtocolResume) << column << " case " << k;
   }
   // The second case really continued the ramp: it starts from the first case's last shape.
-  vekta::io::H5File c1((dir / "killed.h5.cases" / "case_001.h5").string(), vekta::io::H5File::Mode::read_only);
-  vekta::io::H5File c0((dir / "full.h5.cases" / "case_000.h5").string(), vekta::io::H5File::Mode::read_only);
-  const std::vector<double> d0 = c0.read_doubles("/timeseries/D_xy"), d1 = c1.read_doubles("/timeseries/D_xy");
+  vekta::io::H5File c1((dir / "killed.h5.cases" / "case_001.h5").string(),
+                       vekta::io::H5File::Mode::read_only);
+  vekta::io::H5File c0((dir / "full.h5.cases" / "case_000.h5").string(),
+                       vekta::io::H5File::Mode::read_only);
+  const std::vector<double> d0 = c0.read_doubles("/timeseries/D_xy"),
+                            d1 = c1.read_doubles("/timeseries/D_xy");
   EXPECT_NEAR(d1.front(), d0.back(), vekta::tol::kContinuedShape);
   EXPECT_GT(std::abs(d1.front() - d0.front()), 1e-4);  // not the rest shape
   fs::remove_all(dir);
@@ -183,15 +199,18 @@ TEST(ProtocolCli, SweepStoppedAfterItsFirstCaseResumesToTheSameCurve) {
 TEST(ProtocolCli, InterruptedSweepStartsNoFurtherCaseAndTheRerunKeepsTheRamp) {
   const fs::path dir = temp_dir(), p = dir / "ramp.toml", curve = dir / "c.h5";
   std::ofstream(p) << "[sweep]\nshear_stress_Pa = [2.0, 2.5]\n[accuracy]\nD_xy_abs_tol = 0.015\n";
-  const std::string args = "protocol " + p.string() + " -o " + curve.string() + " --t-max 2.5 --threads 1";
+  const std::string args =
+      "protocol " + p.string() + " -o " + curve.string() + " --t-max 2.5 --threads 1";
   const fs::path pid = dir / "pid", rc = dir / "rc";
   // In the background: its pid, then (once it ends) its exit code, each written whole.
   const std::string background = "(" + std::string(VEKTA_BINARY) + " " + args +
-                                 " >/dev/null 2>/dev/null </dev/null & echo $! >" + pid.string() + ".tmp; mv " +
-                                 pid.string() + ".tmp " + pid.string() + "; wait $!; echo $? >" + rc.string() +
-                                 ".tmp; mv " + rc.string() + ".tmp " + rc.string() + ") &";
+                                 " >/dev/null 2>/dev/null </dev/null & echo $! >" + pid.string() +
+                                 ".tmp; mv " + pid.string() + ".tmp " + pid.string() +
+                                 "; wait $!; echo $? >" + rc.string() + ".tmp; mv " + rc.string() +
+                                 ".tmp " + rc.string() + ") &";
   ASSERT_EQ(std::system(background.c_str()), 0);
-  const fs::path first = dir / "c.h5.cases" / "case_000.h5", second = dir / "c.h5.cases" / "case_001.h5";
+  const fs::path first = dir / "c.h5.cases" / "case_000.h5",
+                 second = dir / "c.h5.cases" / "case_001.h5";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (!(fs::exists(pid) && fs::exists(first)) && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -234,26 +253,30 @@ TEST(ProtocolCli, ConvergedCaseIsReusedWithItsReadingsAndSeedsAnotherChain) {
   const fs::path dir = temp_dir(), p = dir / "seed.toml", q = dir / "new.toml";
   std::ofstream(p) << "[sweep]\nshear_stress_Pa = [3.0]\n[accuracy]\nD_xy_abs_tol = 0.05\n";
   std::ofstream(q) << "[sweep]\nshear_stress_Pa = [2.5]\n[accuracy]\nD_xy_abs_tol = 0.05\n";
-  const std::string args = "protocol " + p.string() + " -o " + (dir / "seed.h5").string() + " --t-max 60 --json --quiet";
+  const std::string args =
+      "protocol " + p.string() + " -o " + (dir / "seed.h5").string() + " --t-max 60 --json --quiet";
   const Result seed = run(args, dir);
   ASSERT_EQ(seed.code, 0) << seed.err;
   const Result again = run(args, dir);
   ASSERT_EQ(again.code, 0) << again.err;
-  const nlohmann::json a = nlohmann::json::parse(seed.out)["cases"][0], b = nlohmann::json::parse(again.out)["cases"][0];
+  const nlohmann::json a = nlohmann::json::parse(seed.out)["cases"][0],
+                       b = nlohmann::json::parse(again.out)["cases"][0];
   ASSERT_TRUE(a["converged"].get<bool>());
   EXPECT_EQ(b["status"], "reused");
-  for (const char* key : {"D_xy_mean", "D_xy_range", "EI_diffraction", "D_xy_p05", "D_xy_p95", "period_s",
-                          "tank_treading_Hz", "wall_seconds"})
+  for (const char* key : {"D_xy_mean", "D_xy_range", "EI_diffraction", "D_xy_p05", "D_xy_p95",
+                          "period_s", "tank_treading_Hz", "wall_seconds"})
     EXPECT_EQ(a[key].get<double>(), b[key].get<double>()) << key;
   EXPECT_EQ(a["start"], b["start"]);
-  const Result r = run("protocol " + q.string() + " -o " + (dir / "new.h5").string() + " --t-max 0.004 --json --quiet --seed " +
-                           (dir / "seed.h5").string(),
+  const Result r = run("protocol " + q.string() + " -o " + (dir / "new.h5").string() +
+                           " --t-max 0.004 --json --quiet --seed " + (dir / "seed.h5").string(),
                        dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json c = nlohmann::json::parse(r.out)["cases"][0];
   EXPECT_NE(c["start"].get<std::string>().find("seed"), std::string::npos) << c["start"];
-  vekta::io::H5File s0((dir / "seed.h5.cases" / "case_000.h5").string(), vekta::io::H5File::Mode::read_only);
-  vekta::io::H5File n0((dir / "new.h5.cases" / "case_000.h5").string(), vekta::io::H5File::Mode::read_only);
+  vekta::io::H5File s0((dir / "seed.h5.cases" / "case_000.h5").string(),
+                       vekta::io::H5File::Mode::read_only);
+  vekta::io::H5File n0((dir / "new.h5.cases" / "case_000.h5").string(),
+                       vekta::io::H5File::Mode::read_only);
   EXPECT_NEAR(n0.read_doubles("/timeseries/D_xy").front(),
               s0.read_doubles("/timeseries/D_xy").back(), vekta::tol::kContinuedShape);
   fs::remove_all(dir);
@@ -267,7 +290,8 @@ TEST(ProtocolCli, UnconvergedCaseContinuesToALargerTimeCap) {
   const std::string out = " -o " + (dir / "cap.h5").string() + " --quiet";
   ASSERT_EQ(run("protocol " + p.string() + out + " --t-max 0.004", dir).code, 0);
   ASSERT_EQ(run("protocol " + p.string() + out + " --t-max 0.008", dir).code, 0);
-  vekta::io::H5File f((dir / "cap.h5.cases" / "case_000.h5").string(), vekta::io::H5File::Mode::read_only);
+  vekta::io::H5File f((dir / "cap.h5.cases" / "case_000.h5").string(),
+                      vekta::io::H5File::Mode::read_only);
   EXPECT_NEAR(f.read_doubles("/timeseries/t").back(), 0.008, vekta::tol::kTimeCap);
   fs::remove_all(dir);
 }

@@ -38,7 +38,8 @@ std::string mpirun(int ranks = 2) {
 std::string mpirun_missing() {
   const std::string path = VEKTA_MPIEXEC;
   if (!path.empty() && ::access(path.c_str(), X_OK) == 0) return "";
-  return "no mpirun: CMake's MPIEXEC_EXECUTABLE is '" + path + "' (install openmpi-bin, scripts/setup.sh)";
+  return "no mpirun: CMake's MPIEXEC_EXECUTABLE is '" + path +
+         "' (install openmpi-bin, scripts/setup.sh)";
 }
 
 Result run(const std::string& args, const fs::path& dir, const std::string& launcher = "") {
@@ -46,7 +47,8 @@ Result run(const std::string& args, const fs::path& dir, const std::string& laun
 }
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("vekta_mpi_" + name + "_" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("vekta_mpi_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -66,9 +68,10 @@ void expect_same_curve(const fs::path& a, const fs::path& b) {
   vekta::io::H5File fb(b.string(), vekta::io::H5File::Mode::read_only);
   EXPECT_EQ(fa.attribute("/", "status"), "complete");
   EXPECT_EQ(fb.attribute("/", "status"), "complete");
-  for (const char* column : {"shear_stress_Pa", "G_s_uN_per_m", "capillary_number", "viscosity_ratio", "swollen",
-                             "D_xy_mean", "D_xy_range", "EI_diffraction", "D_xy_p05", "D_xy_p95", "period_s",
-                             "tank_treading_Hz", "converged", "mesh_points"}) {
+  for (const char* column :
+       {"shear_stress_Pa", "G_s_uN_per_m", "capillary_number", "viscosity_ratio", "swollen",
+        "D_xy_mean", "D_xy_range", "EI_diffraction", "D_xy_p05", "D_xy_p95", "period_s",
+        "tank_treading_Hz", "converged", "mesh_points"}) {
     const std::vector<double> x = fa.read_doubles(std::string("/curve/") + column);
     const std::vector<double> y = fb.read_doubles(std::string("/curve/") + column);
     ASSERT_EQ(x.size(), y.size()) << column;
@@ -85,7 +88,8 @@ void expect_same_curve(const fs::path& a, const fs::path& b) {
 TEST(ProtocolMpi, TwoRanksGiveTheSerialCurveBitwise) {
   if (const std::string why = mpirun_missing(); !why.empty()) GTEST_SKIP() << why;
   const fs::path dir = temp_dir("two"), p = dir / "two.toml";
-  std::ofstream(p) << "[sweep]\nshear_stress_Pa = [1.0, 1.5, 2.0, 3.0]\nchains = 2\n[accuracy]\nD_xy_abs_tol = 0.05\n";
+  std::ofstream(p) << "[sweep]\nshear_stress_Pa = [1.0, 1.5, 2.0, 3.0]\nchains = "
+                      "2\n[accuracy]\nD_xy_abs_tol = 0.05\n";
   const std::string args = "protocol " + p.string() + " --t-max 0.004 --json -o ";
   const Result serial = run(args + (dir / "serial.h5").string() + " --threads 1", dir);
   ASSERT_EQ(serial.code, 0) << serial.err;
@@ -103,8 +107,7 @@ TEST(ProtocolMpi, TwoRanksGiveTheSerialCurveBitwise) {
   EXPECT_EQ(b["cases"][1]["start"], "ramp from case 0");
   EXPECT_EQ(b["cases"][2]["start"], "rest");  // the second chain's first case
   expect_same_curve(dir / "serial.h5", dir / "mpi.h5");
-  const Result again = run(args + (dir / "mpi.h5").string() + " --threads 1", dir,
-                           mpirun(3));
+  const Result again = run(args + (dir / "mpi.h5").string() + " --threads 1", dir, mpirun(3));
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_NE(again.err.find("on 3 ranks of 1 threads"), std::string::npos) << again.err;
   const nlohmann::json reused = nlohmann::json::parse(again.out);  // must outlive the loop
@@ -122,9 +125,11 @@ TEST(ProtocolMpi, MoreRanksThanChainsCutTheRampAsMoreChainsWould) {
   std::ofstream(p) << sweep << "[accuracy]\nD_xy_abs_tol = 0.05\n";
   std::ofstream(q) << sweep << "chains = 2\n[accuracy]\nD_xy_abs_tol = 0.05\n";
   const std::string tail = " --t-max 0.004 --json --threads 1";
-  const Result serial = run("protocol " + q.string() + " -o " + (dir / "serial.h5").string() + tail, dir);
+  const Result serial =
+      run("protocol " + q.string() + " -o " + (dir / "serial.h5").string() + tail, dir);
   ASSERT_EQ(serial.code, 0) << serial.err;
-  const Result ranks = run("protocol " + p.string() + " -o " + (dir / "mpi.h5").string() + tail, dir, mpirun());
+  const Result ranks =
+      run("protocol " + p.string() + " -o " + (dir / "mpi.h5").string() + tail, dir, mpirun());
   ASSERT_EQ(ranks.code, 0) << ranks.err;
   EXPECT_NE(ranks.err.find("as [sweep] chains = 2 would"), std::string::npos) << ranks.err;
   const nlohmann::json b = nlohmann::json::parse(ranks.out);
@@ -139,20 +144,24 @@ TEST(ProtocolMpi, MoreRanksThanChainsCutTheRampAsMoreChainsWould) {
 TEST(ProtocolMpi, RheoscopeSamplesTheSerialPopulation) {
   if (const std::string why = mpirun_missing(); !why.empty()) GTEST_SKIP() << why;
   const fs::path dir = temp_dir("rheo"), p = dir / "rheo.toml";
-  std::ofstream(p) << "[protocol]\ninstrument = \"rheoscope\"\n"
-                      "[cell]\ngeometry = [\"normal\", \"swollen\"]\nG_s_uN_per_m = 2.43\n"
-                      "[sweep]\nshear_stress_Pa = [3.0]\n[accuracy]\nD_xy_abs_tol = 0.05\n"
-                      "[rheoscope]\ncells = 50\nG_s_cv = 0.3\nG_s_nodes = 2\nswollen_fraction = 0.5\n";
+  std::ofstream(p)
+      << "[protocol]\ninstrument = \"rheoscope\"\n"
+         "[cell]\ngeometry = [\"normal\", \"swollen\"]\nG_s_uN_per_m = 2.43\n"
+         "[sweep]\nshear_stress_Pa = [3.0]\n[accuracy]\nD_xy_abs_tol = 0.05\n"
+         "[rheoscope]\ncells = 50\nG_s_cv = 0.3\nG_s_nodes = 2\nswollen_fraction = 0.5\n";
   const std::string tail = " --t-max 0.004 --json --threads 1";
-  const Result serial = run("protocol " + p.string() + " -o " + (dir / "serial.h5").string() + tail, dir);
+  const Result serial =
+      run("protocol " + p.string() + " -o " + (dir / "serial.h5").string() + tail, dir);
   ASSERT_EQ(serial.code, 0) << serial.err;
-  const Result ranks = run("protocol " + p.string() + " -o " + (dir / "mpi.h5").string() + tail, dir, mpirun());
+  const Result ranks =
+      run("protocol " + p.string() + " -o " + (dir / "mpi.h5").string() + tail, dir, mpirun());
   ASSERT_EQ(ranks.code, 0) << ranks.err;
   EXPECT_NE(ranks.err.find("rank 1: case "), std::string::npos) << ranks.err;
   expect_same_curve(dir / "serial.h5", dir / "mpi.h5");
   vekta::io::H5File fa((dir / "serial.h5").string(), vekta::io::H5File::Mode::read_only);
   vekta::io::H5File fb((dir / "mpi.h5").string(), vekta::io::H5File::Mode::read_only);
-  for (const char* dataset : {"/rheoscope/D_xy_mean", "/rheoscope/D_xy_sd", "/rheoscope/stress_000/samples"}) {
+  for (const char* dataset :
+       {"/rheoscope/D_xy_mean", "/rheoscope/D_xy_sd", "/rheoscope/stress_000/samples"}) {
     const std::vector<double> x = fa.read_doubles(dataset), y = fb.read_doubles(dataset);
     ASSERT_EQ(x.size(), y.size()) << dataset;
     ASSERT_FALSE(x.empty()) << dataset;
@@ -165,9 +174,12 @@ TEST(ProtocolMpi, RheoscopeSamplesTheSerialPopulation) {
 TEST(ProtocolMpi, CaseFileOfAnotherProtocolExitsTwoOnEveryRank) {
   if (const std::string why = mpirun_missing(); !why.empty()) GTEST_SKIP() << why;
   const fs::path dir = temp_dir("stale"), p = dir / "a.toml", q = dir / "b.toml";
-  std::ofstream(p) << "[sweep]\nshear_stress_Pa = [1.0, 2.0]\nchains = 2\n[accuracy]\nD_xy_abs_tol = 0.05\n";
-  std::ofstream(q) << "[sweep]\nshear_stress_Pa = [1.0, 3.0]\nchains = 2\n[accuracy]\nD_xy_abs_tol = 0.05\n";
-  const std::string out = " -o " + (dir / "stale.h5").string() + " --t-max 0.004 --quiet --threads 1";
+  std::ofstream(p)
+      << "[sweep]\nshear_stress_Pa = [1.0, 2.0]\nchains = 2\n[accuracy]\nD_xy_abs_tol = 0.05\n";
+  std::ofstream(q)
+      << "[sweep]\nshear_stress_Pa = [1.0, 3.0]\nchains = 2\n[accuracy]\nD_xy_abs_tol = 0.05\n";
+  const std::string out =
+      " -o " + (dir / "stale.h5").string() + " --t-max 0.004 --quiet --threads 1";
   ASSERT_EQ(run("protocol " + p.string() + out, dir).code, 0);
   const Result r = run("protocol " + q.string() + out, dir, mpirun());
   EXPECT_EQ(r.code, 2) << r.err;
@@ -186,9 +198,12 @@ pid_t rank_pid(int rank, const std::string& marker) {
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
     std::string cmdline = slurp(e.path() / "cmdline"), environ = slurp(e.path() / "environ");
     std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
-    if (cmdline.find(VEKTA_BINARY) == std::string::npos || cmdline.find(marker) == std::string::npos) continue;
+    if (cmdline.find(VEKTA_BINARY) == std::string::npos ||
+        cmdline.find(marker) == std::string::npos)
+      continue;
     for (size_t at = 0; at < environ.size(); at = environ.find('\0', at) + 1) {
-      if (environ.compare(at, want.size() + 1, want + '\0') == 0) return static_cast<pid_t>(std::stoi(name));
+      if (environ.compare(at, want.size() + 1, want + '\0') == 0)
+        return static_cast<pid_t>(std::stoi(name));
       if (environ.find('\0', at) == std::string::npos) break;
     }
   }
@@ -220,19 +235,23 @@ TEST(ProtocolMpi, RankKilledMidCaseThenRerunGivesTheSameTable) {
   if (const std::string why = mpirun_missing(); !why.empty()) GTEST_SKIP() << why;
   ::setenv("HDF5_USE_FILE_LOCKING", "FALSE", 1);  // this test peeks at a case file being written
   const fs::path dir = temp_dir("kill"), p = dir / "kill.toml";
-  std::ofstream(p) << "[sweep]\nshear_stress_Pa = [2.0, 2.5, 3.0]\nchains = 2\n[accuracy]\nD_xy_abs_tol = 0.015\n";
+  std::ofstream(p) << "[sweep]\nshear_stress_Pa = [2.0, 2.5, 3.0]\nchains = "
+                      "2\n[accuracy]\nD_xy_abs_tol = 0.015\n";
   // Results do not depend on the threads: the serial runs use both chains' worth.
-  const std::string tail = " --t-max 3.5 --json --threads 1", serial = " --t-max 3.5 --json --threads 2";
-  const Result full = run("protocol " + p.string() + " -o " + (dir / "full.h5").string() + serial, dir);
+  const std::string tail = " --t-max 3.5 --json --threads 1",
+                    serial = " --t-max 3.5 --json --threads 2";
+  const Result full =
+      run("protocol " + p.string() + " -o " + (dir / "full.h5").string() + serial, dir);
   ASSERT_EQ(full.code, 0) << full.err;
   const nlohmann::json a = nlohmann::json::parse(full.out);
   for (const auto& c : a["cases"]) ASSERT_EQ(c["status"], "complete") << c["failure"];
 
   const fs::path killed = dir / "killed.h5", err = dir / "mpi_err.txt", rc = dir / "mpi_rc.txt";
   const fs::path victim_file = dir / "killed.h5.cases" / "case_001.h5";
-  ASSERT_EQ(std::system(("(" + mpirun() + VEKTA_BINARY + " protocol " + p.string() + " -o " + killed.string() + tail +
-                         " >/dev/null 2>" + err.string() + " </dev/null; echo $? >" + rc.string() + ".tmp; mv " +
-                         rc.string() + ".tmp " + rc.string() + ") &")
+  ASSERT_EQ(std::system(("(" + mpirun() + VEKTA_BINARY + " protocol " + p.string() + " -o " +
+                         killed.string() + tail + " >/dev/null 2>" + err.string() +
+                         " </dev/null; echo $? >" + rc.string() + ".tmp; mv " + rc.string() +
+                         ".tmp " + rc.string() + ") &")
                             .c_str()),
             0);
   // A cap for a hang only: on the loaded 2-core machine the whole test once took 6 min.
@@ -242,7 +261,8 @@ TEST(ProtocolMpi, RankKilledMidCaseThenRerunGivesTheSameTable) {
   while (!fs::exists(rc) && std::chrono::steady_clock::now() < deadline) {
     const std::string log = slurp(err);
     for (int rank : {0, 1})
-      if (log.find("rank " + std::to_string(rank) + ": case 1/3 ") != std::string::npos) victim = rank;
+      if (log.find("rank " + std::to_string(rank) + ": case 1/3 ") != std::string::npos)
+        victim = rank;
     const bool other_waits = log.find(": case 3/3 ") != std::string::npos;
     if (!sent && victim >= 0 && other_waits && flushed_checkpoint_time(victim_file) >= 2.0) {
       const pid_t pid = rank_pid(victim, killed.string());

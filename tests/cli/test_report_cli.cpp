@@ -17,9 +17,12 @@ namespace fs = std::filesystem;
 namespace {
 
 using Result = vekta::testing::RunResult;
-Result run(const std::string& args, const fs::path& dir) { return vekta::testing::run_vekta(args, dir); }
+Result run(const std::string& args, const fs::path& dir) {
+  return vekta::testing::run_vekta(args, dir);
+}
 
-const std::string kLorrca = std::string(VEKTA_SOURCE_DIR) + "/data/published/lorrca_healthy_blank_2024.csv";
+const std::string kLorrca =
+    std::string(VEKTA_SOURCE_DIR) + "/data/published/lorrca_healthy_blank_2024.csv";
 
 class ReportCli : public ::testing::Test {
  protected:
@@ -33,7 +36,8 @@ class ReportCli : public ::testing::Test {
                                       "shear_stress_Pa = [0.53, 5.33]\nchains = 2\n"
                                       "[accuracy]\nD_xy_abs_tol = 0.05\n";
     const Result r = run("protocol " + (dir_ / "p.toml").string() + " -o " + curve().string() +
-                             " --t-max 0.3 --threads 1 --quiet", dir_);
+                             " --t-max 0.3 --threads 1 --quiet",
+                         dir_);
     ASSERT_EQ(r.code, 0) << r.err;
     vekta::io::H5File h5(curve().string(), vekta::io::H5File::Mode::read_write);
     const std::vector<double> ca = h5.read_doubles("/curve/capillary_number");
@@ -45,8 +49,9 @@ class ReportCli : public ::testing::Test {
       ei.push_back(0.95 * d.back());
       ok.push_back(1.0);
     }
-    for (const auto& [name, v] : {std::pair{"D_xy_mean", &d}, std::pair{"D_xy_p05", &lo}, std::pair{"D_xy_p95", &hi},
-                                  std::pair{"EI_diffraction", &ei}, std::pair{"converged", &ok}})
+    for (const auto& [name, v] :
+         {std::pair{"D_xy_mean", &d}, std::pair{"D_xy_p05", &lo}, std::pair{"D_xy_p95", &hi},
+          std::pair{"EI_diffraction", &ei}, std::pair{"converged", &ok}})
       h5.replace_doubles(std::string("/curve/") + name, v->data(), {v->size()});
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -59,15 +64,18 @@ class ReportCli : public ::testing::Test {
 TEST_F(ReportCli, OneSelfContainedPageWithEveryImageAndEveryNumber) {
   const std::string window = " --stress-range 0.9 3.1";
   const Result r = run("report " + curve().string() + " --data " + kLorrca + window + " -o " +
-                           (dir_ / "report.html").string(), dir_);
+                           (dir_ / "report.html").string(),
+                       dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out, (dir_ / "report.html").string() + "\n");  // its path is what it prints
-  const Result fit = run("fit " + kLorrca + " --model " + curve().string() + window + " --per-point --json", dir_);
+  const Result fit =
+      run("fit " + kLorrca + " --model " + curve().string() + window + " --per-point --json", dir_);
   ASSERT_EQ(fit.code, 0) << fit.err;
   std::ofstream(dir_ / "fit.json") << fit.out;
-  const std::string cmd = std::string(VEKTA_PYTHON) + " " + VEKTA_SOURCE_DIR + "/tests/cli/check_report.py " +
-                          (dir_ / "report.html").string() + " " + (dir_ / "fit.json").string() + " " +
-                          curve().string() + " >" + (dir_ / "check.json").string() + " 2>" + (dir_ / "check.err").string();
+  const std::string cmd = std::string(VEKTA_PYTHON) + " " + VEKTA_SOURCE_DIR +
+                          "/tests/cli/check_report.py " + (dir_ / "report.html").string() + " " +
+                          (dir_ / "fit.json").string() + " " + curve().string() + " >" +
+                          (dir_ / "check.json").string() + " 2>" + (dir_ / "check.err").string();
   ASSERT_EQ(std::system(cmd.c_str()), 0) << std::ifstream(dir_ / "check.err").rdbuf();
   const nlohmann::json c = nlohmann::json::parse(std::ifstream(dir_ / "check.json"));
   EXPECT_TRUE(c["well_formed"].get<bool>());
@@ -80,39 +88,46 @@ TEST_F(ReportCli, OneSelfContainedPageWithEveryImageAndEveryNumber) {
   // The assumptions are stated.
   std::ifstream in(dir_ / "report.html");
   const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  for (const char* phrase : {"no membrane viscosity", "no bending stiffness", "viscosity ratio λ = 0.1",
-                             "Ca = l σ / G_s with l = a_eq = 2.822 µm",
-                             // the settings the cases ran with: the section test, the area constraint
-                             "at successive maxima of L repeats within", "area control constraint"})
+  for (const char* phrase :
+       {"no membrane viscosity", "no bending stiffness", "viscosity ratio λ = 0.1",
+        "Ca = l σ / G_s with l = a_eq = 2.822 µm",
+        // the settings the cases ran with: the section test, the area constraint
+        "at successive maxima of L repeats within", "area control constraint"})
     EXPECT_NE(page.find(phrase), std::string::npos) << phrase;
 }
 
 TEST_F(ReportCli, WithoutDataAndOnBadInput) {
-  const Result r = run("report " + curve().string() + " -o " + (dir_ / "model.html").string(), dir_);
+  const Result r =
+      run("report " + curve().string() + " -o " + (dir_ / "model.html").string(), dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream in(dir_ / "model.html");
   const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(page.find("no fit"), std::string::npos);
   EXPECT_NE(page.find("D_xy mean"), std::string::npos);  // the model's own EI_max and SS½
-  const Result not_curve = run("report " + (dir_ / "c.h5.cases" / "case_000.h5").string() + " -o x.html", dir_);
+  const Result not_curve =
+      run("report " + (dir_ / "c.h5.cases" / "case_000.h5").string() + " -o x.html", dir_);
   EXPECT_EQ(not_curve.code, 2);
   EXPECT_NE(not_curve.err.find("case_000.h5"), std::string::npos) << not_curve.err;
-  const Result window = run("report " + curve().string() + " --data " + kLorrca + " --stress-range 40 50 -o " +
-                                (dir_ / "w.html").string(), dir_);
+  const Result window = run("report " + curve().string() + " --data " + kLorrca +
+                                " --stress-range 40 50 -o " + (dir_ / "w.html").string(),
+                            dir_);
   EXPECT_EQ(window.code, 2);
   EXPECT_NE(window.err.find("--stress-range"), std::string::npos) << window.err;
 }
 
 TEST(ReportCliRheoscope, DrawsThePopulationBesideTheCurve) {
-  const fs::path dir = fs::temp_directory_path() / ("vekta_report_rheo_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("vekta_report_rheo_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   ::setenv("OMP_NUM_THREADS", "1", 1);
-  std::ofstream(dir / "r.toml") << "[protocol]\nname = \"rheo_report\"\ninstrument = \"rheoscope\"\n"
-                                   "[sweep]\nshear_stress_Pa = [3.0]\n[accuracy]\nD_xy_abs_tol = 0.05\n"
-                                   "[rheoscope]\ncells = 40\n";
+  std::ofstream(dir / "r.toml")
+      << "[protocol]\nname = \"rheo_report\"\ninstrument = \"rheoscope\"\n"
+         "[sweep]\nshear_stress_Pa = [3.0]\n[accuracy]\nD_xy_abs_tol = 0.05\n"
+         "[rheoscope]\ncells = 40\n";
   const fs::path curve = dir / "r.h5";
   const Result r = run("protocol " + (dir / "r.toml").string() + " -o " + curve.string() +
-                           " --t-max 0.3 --threads 1 --quiet", dir);
+                           " --t-max 0.3 --threads 1 --quiet",
+                       dir);
   ASSERT_EQ(r.code, 0) << r.err;
   {  // as if converged, so that the curve section draws (the reading itself stays flagged)
     vekta::io::H5File h5(curve.string(), vekta::io::H5File::Mode::read_write);
@@ -125,16 +140,19 @@ TEST(ReportCliRheoscope, DrawsThePopulationBesideTheCurve) {
   const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(page.find("alt=\"rheoscope D_xy distribution\""), std::string::npos);
   size_t images = 0;
-  for (size_t at = page.find("data:image/png"); at != std::string::npos; at = page.find("data:image/png", at + 1))
+  for (size_t at = page.find("data:image/png"); at != std::string::npos;
+       at = page.find("data:image/png", at + 1))
     ++images;
   EXPECT_EQ(images, 1u + 1u + 2u);  // the curve, the distribution, and xy and 3-D of the one case
   // The curve figure is the EI curve, not a second copy of the distribution.
   const auto image_of = [&](const std::string& alt) {
     const size_t end = page.find("\" alt=\"" + alt + "\"");
     const size_t begin = page.rfind("data:image/png;base64,", end);
-    return end == std::string::npos || begin == std::string::npos ? std::string() : page.substr(begin, end - begin);
+    return end == std::string::npos || begin == std::string::npos ? std::string()
+                                                                  : page.substr(begin, end - begin);
   };
-  const std::string curve_png = image_of("EI against shear stress"), rheo_png = image_of("rheoscope D_xy distribution");
+  const std::string curve_png = image_of("EI against shear stress"),
+                    rheo_png = image_of("rheoscope D_xy distribution");
   ASSERT_FALSE(curve_png.empty());
   ASSERT_FALSE(rheo_png.empty());
   EXPECT_NE(curve_png, rheo_png);

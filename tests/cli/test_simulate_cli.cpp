@@ -1,12 +1,12 @@
 // Runs the real `vekta` binary on scene files, as a user would.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <sys/wait.h>
 
 #include "io/h5file.hpp"
 #include "tolerances.hpp"
@@ -45,8 +45,8 @@ class SimulateCli : public ::testing::Test {
 
   RunResult run(const std::string& args) {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = std::string(VEKTA_BINARY) + " " + args + " >" + out.string() +
-                            " 2>" + err.string() + " </dev/null";
+    const std::string cmd = std::string(VEKTA_BINARY) + " " + args + " >" + out.string() + " 2>" +
+                            err.string() + " </dev/null";
     const int status = std::system(cmd.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
   }
@@ -72,7 +72,8 @@ t_end = 0.0
 
 /// kScene as a short dynamic run on (10,4), RK4 steps of 0.01 to t_end, with one more line
 /// `from` replaced by `to`.
-std::string dynamic_scene(const std::string& t_end, const std::string& from = "", const std::string& to = "") {
+std::string dynamic_scene(const std::string& t_end, const std::string& from = "",
+                          const std::string& to = "") {
   std::string text = kScene;
   text.replace(text.find("points = 12"), 11, "points = 4");
   text.replace(text.find("t_end = 0.0"), 11, "t_end = " + t_end + "\ndt = 0.01\nscheme = \"rk4\"");
@@ -124,11 +125,13 @@ TEST_F(SimulateCli, BadScenesExitWithCodeTwoNamingTheKey) {
       {"viscosity_ratio = 0.1", "viscosity_ratio = -2.0", "[flow] viscosity_ratio"},
       {"\"biconcave\"", "\"cube\"", "[cell] shape"},
       {"elements = 10", "elements = 7", "[mesh] elements"},
-      {"points = 12", "points = 17", "[mesh] points"},  // above stokes::kMaxPoints: not an internal error
+      {"points = 12", "points = 17",
+       "[mesh] points"},  // above stokes::kMaxPoints: not an internal error
       {"law = \"skalak\"", "law = \"mooney_rivlin\"", "[cell] C = 1.0"},  // Mooney-Rivlin takes psi
       {"[mesh]", "[solver]\nsingular_radial = 10\n[mesh]",  // an expert key in its old table
        "[solver] singular_radial = 10: moved to [numerics] singular_radial"},
-      {"t_end = 0.0", "t_end = 0.0\nstability = 0.25", "[time] stability = 0.25: moved to [numerics] stability"},
+      {"t_end = 0.0", "t_end = 0.0\nstability = 0.25",
+       "[time] stability = 0.25: moved to [numerics] stability"},
   };
   for (const Bad& b : cases) {
     std::string text = kScene;
@@ -151,7 +154,8 @@ TEST_F(SimulateCli, MissingFileExitsWithCodeTwo) {
 // the file alone; --t-end continues it to a later time.
 TEST_F(SimulateCli, ResumingACompleteRunReportsItsFinalStateOrContinuesToANewEnd) {
   const fs::path scene = write("rbc.toml", dynamic_scene("0.02")), h5 = dir_ / "rbc.h5";
-  const RunResult first = run("simulate " + scene.string() + " -o " + h5.string() + " --json --quiet");
+  const RunResult first =
+      run("simulate " + scene.string() + " -o " + h5.string() + " --json --quiet");
   ASSERT_EQ(first.exit_code, 0) << first.err;
   const nlohmann::json a = nlohmann::json::parse(first.out);
   const RunResult again = run("simulate --resume " + h5.string() + " --json");
@@ -184,10 +188,11 @@ TEST_F(SimulateCli, ResumingACompleteRunReportsItsFinalStateOrContinuesToANewEnd
 // the one the inversion alone reduces, and the recorded asymmetry is the roll's (0 without it).
 TEST_F(SimulateCli, RollOutOfTheShearPlaneBreaksTheMirrorAndIsRecordedAsAsymmetry) {
   for (const double roll : {0.0, 5.0}) {
-    const std::string text =
-        dynamic_scene("0.01", "tilt_deg = 20.0", "tilt_deg = 20.0\nroll_deg = " + std::to_string(roll));
+    const std::string text = dynamic_scene("0.01", "tilt_deg = 20.0",
+                                           "tilt_deg = 20.0\nroll_deg = " + std::to_string(roll));
     const fs::path scene = write("roll.toml", text), h5 = dir_ / "roll.h5";
-    const RunResult r = run("simulate " + scene.string() + " -o " + h5.string() + " --json --quiet");
+    const RunResult r =
+        run("simulate " + scene.string() + " -o " + h5.string() + " --json --quiet");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string symmetry = nlohmann::json::parse(r.out)["solver"]["symmetry"];
     vekta::io::H5File f(h5.string(), vekta::io::H5File::Mode::read_only);
@@ -197,7 +202,8 @@ TEST_F(SimulateCli, RollOutOfTheShearPlaneBreaksTheMirrorAndIsRecordedAsAsymmetr
       EXPECT_LT(a0, 1e-12);
     } else {
       EXPECT_EQ(symmetry, "inversion");
-      // The rim (radius ~1.1 R0 about the axis) turned by 5 deg about x moves y by ~0.1 R0 each way.
+      // The rim (radius ~1.1 R0 about the axis) turned by 5 deg about x moves y by ~0.1 R0 each
+      // way.
       EXPECT_GT(a0, 0.1);
       EXPECT_LT(a0, 0.25);
     }
@@ -209,10 +215,13 @@ TEST_F(SimulateCli, RollOutOfTheShearPlaneBreaksTheMirrorAndIsRecordedAsAsymmetr
 TEST_F(SimulateCli, AutomaticSymmetryStaysOffWhereTheSymmetricStateIsUnstable) {
   for (const double lambda : {2.0, 5.0}) {
     const fs::path scene =
-        write("lambda.toml", dynamic_scene("0.01", "viscosity_ratio = 0.1", "viscosity_ratio = " + std::to_string(lambda)));
-    const RunResult r = run("simulate " + scene.string() + " -o " + (dir_ / "l.h5").string() + " --json --quiet");
+        write("lambda.toml", dynamic_scene("0.01", "viscosity_ratio = 0.1",
+                                           "viscosity_ratio = " + std::to_string(lambda)));
+    const RunResult r =
+        run("simulate " + scene.string() + " -o " + (dir_ / "l.h5").string() + " --json --quiet");
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_EQ(nlohmann::json::parse(r.out)["solver"]["symmetry"], lambda <= 2.0 ? "m_y, C2y, inversion" : "none")
+    EXPECT_EQ(nlohmann::json::parse(r.out)["solver"]["symmetry"],
+              lambda <= 2.0 ? "m_y, C2y, inversion" : "none")
         << lambda;
   }
 }

@@ -19,16 +19,18 @@ namespace fs = std::filesystem;
 TEST(LowCa, NormalCellAtTheLorcaScansLowestStressConvergesFromRest) {
   const fs::path dir = fs::temp_directory_path() / ("vekta_low_ca_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  std::ofstream(dir / "ca0.35.toml") << "[cell]\nshape = \"biconcave\"\nlaw = \"skalak\"\nC = 1.0\ntilt_deg = 20.0\n"
-                                        "length_unit = \"a_eq\"\n"
-                                        "[flow]\ntype = \"shear\"\ncapillary_number = 0.34833857541359015\n"
-                                        "viscosity_ratio = 0.1\n[mesh]\nelements = 10\npoints = 6\n"
-                                        "[time]\nt_end = 200\nscheme = \"rkc\"\ntolerance = 0.0001\n"
-                                        "until = \"steady\"\nsteady_tolerance = 0.001\n"
-                                        "[output]\nframe_interval = 0.25\ncheckpoint_interval = 2.0\n";
-  const vekta::testing::RunResult r = vekta::testing::run_vekta(
-      "simulate " + (dir / "ca0.35.toml").string() + " -o " + (dir / "run.h5").string() + " --json --quiet",
-      dir, "OMP_NUM_THREADS=2 ");
+  std::ofstream(dir / "ca0.35.toml")
+      << "[cell]\nshape = \"biconcave\"\nlaw = \"skalak\"\nC = 1.0\ntilt_deg = 20.0\n"
+         "length_unit = \"a_eq\"\n"
+         "[flow]\ntype = \"shear\"\ncapillary_number = 0.34833857541359015\n"
+         "viscosity_ratio = 0.1\n[mesh]\nelements = 10\npoints = 6\n"
+         "[time]\nt_end = 200\nscheme = \"rkc\"\ntolerance = 0.0001\n"
+         "until = \"steady\"\nsteady_tolerance = 0.001\n"
+         "[output]\nframe_interval = 0.25\ncheckpoint_interval = 2.0\n";
+  const vekta::testing::RunResult r =
+      vekta::testing::run_vekta("simulate " + (dir / "ca0.35.toml").string() + " -o " +
+                                    (dir / "run.h5").string() + " --json --quiet",
+                                dir, "OMP_NUM_THREADS=2 ");
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_TRUE(j["steady"]["converged"].get<bool>());

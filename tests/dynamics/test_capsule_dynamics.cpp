@@ -21,7 +21,8 @@ namespace {
 std::string scene_text(const std::string& flow, double lambda, double ca, double t_end, double dt,
                        int ne = 6, int nb = 8) {
   return "[cell]\nshape = \"sphere\"\nlaw = \"neo_hookean\"\ntilt_deg = 0.0\n"
-         "[flow]\ntype = \"" + flow + "\"\ncapillary_number = " + std::to_string(ca) +
+         "[flow]\ntype = \"" +
+         flow + "\"\ncapillary_number = " + std::to_string(ca) +
          "\nviscosity_ratio = " + std::to_string(lambda) +
          "\n[mesh]\nelements = " + std::to_string(ne) + "\npoints = " + std::to_string(nb) +
          "\n[time]\nt_end = " + std::to_string(t_end) + "\ndt = " + std::to_string(dt) +
@@ -54,7 +55,8 @@ dynamics::RunOutcome run_discarding(const std::string& text, const std::string& 
 
 // A sphere at rest in its reference shape carries no load: it must stay put to round-off.
 TEST(QuiescentCapsule, UnloadedSphereStaysPutToRoundOff) {
-  const dynamics::RunOutcome r = run_discarding(scene_text("quiescent", 1.0, 1.0, 0.02, 1e-3, 6, 6), "quiescent0");
+  const dynamics::RunOutcome r =
+      run_discarding(scene_text("quiescent", 1.0, 1.0, 0.02, 1e-3, 6, 6), "quiescent0");
   ASSERT_EQ(r.status, dynamics::RunStatus::complete) << r.failure;
   EXPECT_EQ(r.steps, 20);
   EXPECT_LT(std::abs(r.final.L - r.initial.L), tol::kUnloadedSphere);
@@ -80,7 +82,8 @@ TEST(QuiescentCapsule, PrestressedSphereStaysPut) {
 TEST(InitialDeformationRate, MatchesEshelbyForThreeViscosityRatios) {
   for (double lambda : {0.1, 1.0, 5.0}) {
     const double t = 0.01;
-    const dynamics::RunOutcome r = run_discarding(scene_text("shear", lambda, 1.0, t, 2e-3, 6, 6), "rate");
+    const dynamics::RunOutcome r =
+        run_discarding(scene_text("shear", lambda, 1.0, t, 2e-3, 6, 6), "rate");
     ASSERT_EQ(r.status, dynamics::RunStatus::complete) << r.failure;
     const double expected = 5.0 / (2.0 * (2.0 * lambda + 3.0));
     // D(t) = rate t + O(t^2/Ca): at t = 0.01, Ca = 1 the relative deviation is ~1e-2.
@@ -92,7 +95,8 @@ TEST(InitialDeformationRate, MatchesEshelbyForThreeViscosityRatios) {
 TEST(CapsuleRun, CheckpointResumeMatchesUninterruptedRun) {
   const std::string text = scene_text("extensional", 1.0, 0.2, 0.02, 2e-3, 6, 6);
   std::string with_ckpt = text;
-  with_ckpt.replace(with_ckpt.find("checkpoint_interval = 100.0"), 27, "checkpoint_interval = 0.01");
+  with_ckpt.replace(with_ckpt.find("checkpoint_interval = 100.0"), 27,
+                    "checkpoint_interval = 0.01");
   const fs::path a = temp_file("full"), b = temp_file("part");
   const dynamics::RunOutcome full = run(with_ckpt, a);
   ASSERT_EQ(full.status, dynamics::RunStatus::complete);
@@ -116,7 +120,8 @@ TEST(CapsuleRun, CheckpointResumeMatchesUninterruptedRun) {
   EXPECT_DOUBLE_EQ(resumed.final.t, full.final.t);
   EXPECT_NEAR(resumed.final.D, full.final.D, tol::kCheckpointResume);
   EXPECT_NEAR(resumed.final.L, full.final.L, tol::kCheckpointResume);
-  io::H5File ha(a.string(), io::H5File::Mode::read_only), hb(b.string(), io::H5File::Mode::read_only);
+  io::H5File ha(a.string(), io::H5File::Mode::read_only),
+      hb(b.string(), io::H5File::Mode::read_only);
   EXPECT_EQ(ha.rows("/timeseries/t"), hb.rows("/timeseries/t"));
   fs::remove(a);
   fs::remove(b);
@@ -141,9 +146,10 @@ TEST(CapsuleRun, RepeatedRunIsBitwiseIdentical) {
 // threads to the running ones. An erythrocyte (symmetric solve, LU preconditioner, the area
 // constraint) and a sphere in shear at λ = 0.5, each with 1 and 2 threads, bit for bit.
 TEST(CapsuleRun, ResultsDoNotDependOnTheThreadCount) {
-  const std::string rbc = "[cell]\nshape = \"biconcave\"\n[flow]\ncapillary_number = 1.5\n[mesh]\nelements = 10\n"
-                          "points = 5\n[time]\nt_end = 0.05\nscheme = \"adaptive\"\ntolerance = 1e-5\n"
-                          "[output]\nframe_interval = 100.0\ncheckpoint_interval = 100.0\n";
+  const std::string rbc =
+      "[cell]\nshape = \"biconcave\"\n[flow]\ncapillary_number = 1.5\n[mesh]\nelements = 10\n"
+      "points = 5\n[time]\nt_end = 0.05\nscheme = \"adaptive\"\ntolerance = 1e-5\n"
+      "[output]\nframe_interval = 100.0\ncheckpoint_interval = 100.0\n";
   for (const std::string& text : {rbc, scene_text("shear", 0.5, 0.3, 0.006, 2e-3, 6, 6)}) {
     const int threads = omp_get_max_threads();
     omp_set_num_threads(1);
@@ -175,7 +181,8 @@ TEST(RunFile, SteadyStateRoundTripsEveryField) {
   }
   const io::H5File h5(path.string(), io::H5File::Mode::read_only);
   const analysis::SteadyState back = dynamics::read_steady(h5);
-  for (const analysis::SteadyField& f : analysis::kSteadyFields) EXPECT_EQ(back.*f.member, st.*f.member) << f.name;
+  for (const analysis::SteadyField& f : analysis::kSteadyFields)
+    EXPECT_EQ(back.*f.member, st.*f.member) << f.name;
   EXPECT_EQ(back.periods, 3);
   EXPECT_TRUE(back.converged);
   EXPECT_EQ(back.regime, analysis::Regime::tank_treading);
@@ -187,9 +194,11 @@ TEST(RunFile, SteadyStateRoundTripsEveryField) {
 // an ellipsoidal capsule in shear at λ = 0.1 on a coarse mesh ((6,6)), 0.2 time units of RK4.
 TEST(VolumeCorrection, HoldsTheVolumeThatTheDiscreteFluxWouldDrift) {
   std::string text = scene_text("shear", 0.1, 0.5, 0.2, 2e-3, 6, 6);
-  text.replace(text.find("shape = \"sphere\""), 16, "shape = \"ellipsoid\"\naxes = [1.3, 1.0, 0.7]");
+  text.replace(text.find("shape = \"sphere\""), 16,
+               "shape = \"ellipsoid\"\naxes = [1.3, 1.0, 0.7]");
   const dynamics::RunOutcome off = run_discarding(text, "volume");
-  const dynamics::RunOutcome on = run_discarding(text + "[numerics]\nvolume_correction = true\n", "volume");
+  const dynamics::RunOutcome on =
+      run_discarding(text + "[numerics]\nvolume_correction = true\n", "volume");
   ASSERT_EQ(off.status, dynamics::RunStatus::complete) << off.failure;
   ASSERT_EQ(on.status, dynamics::RunStatus::complete) << on.failure;
   EXPECT_GT(std::abs(off.final.volume_error), 1e-6);  // the discretisation's own flux error
@@ -206,11 +215,14 @@ TEST(VolumeCorrection, HoldsTheVolumeThatTheDiscreteFluxWouldDrift) {
 // (docs/validation.md §E: 1.4e-4 in L over t = 1 at (10,6)).
 TEST(QuiescentErythrocyte, StaysPutWithTheHingePenaltyMeasuredFromRest) {
   const std::string base =
-      "[cell]\nshape = \"biconcave\"\n[flow]\ntype = \"quiescent\"\n[mesh]\nelements = 10\npoints = 4\n"
+      "[cell]\nshape = \"biconcave\"\n[flow]\ntype = \"quiescent\"\n[mesh]\nelements = 10\npoints "
+      "= 4\n"
       "[time]\nt_end = 0.1\nscheme = \"rk4\"\ndt = 0.01\n"
       "[output]\nframe_interval = 100.0\ncheckpoint_interval = 100.0\n";
-  const dynamics::RunOutcome off = run_discarding(base + "[numerics]\nhinge_penalty = 0.0\n", "rest_rbc");
-  const dynamics::RunOutcome on = run_discarding(base + "[numerics]\nhinge_reference = \"rest\"\n", "rest_rbc");
+  const dynamics::RunOutcome off =
+      run_discarding(base + "[numerics]\nhinge_penalty = 0.0\n", "rest_rbc");
+  const dynamics::RunOutcome on =
+      run_discarding(base + "[numerics]\nhinge_reference = \"rest\"\n", "rest_rbc");
   const dynamics::RunOutcome flat = run_discarding(base, "rest_rbc");
   for (const dynamics::RunOutcome* r : {&off, &on}) {
     ASSERT_EQ(r->status, dynamics::RunStatus::complete) << r->failure;

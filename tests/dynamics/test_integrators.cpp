@@ -26,8 +26,10 @@ double rotation_error(double dt, bool rk4) {
   const Eigen::Matrix3Xd x0 = x;
   const int n = static_cast<int>(std::lround(1.0 / dt));
   for (int k = 0; k < n; ++k)
-    x = rk4 ? rk4_step(kRotation, k * dt, x, dt) : bogacki_shampine_step(kRotation, k * dt, x, dt).x;
-  const Eigen::Matrix3Xd exact = Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitZ()).toRotationMatrix() * x0;
+    x = rk4 ? rk4_step(kRotation, k * dt, x, dt)
+            : bogacki_shampine_step(kRotation, k * dt, x, dt).x;
+  const Eigen::Matrix3Xd exact =
+      Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitZ()).toRotationMatrix() * x0;
   return (x - exact).cwiseAbs().maxCoeff();
 }
 }  // namespace

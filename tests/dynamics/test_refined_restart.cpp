@@ -23,13 +23,16 @@ namespace {
 std::string scene_text(int nb, double t_end) {
   return "[cell]\nshape = \"sphere\"\nlaw = \"neo_hookean\"\ntilt_deg = 0.0\n"
          "[flow]\ntype = \"shear\"\ncapillary_number = 0.3\nviscosity_ratio = 1.0\n"
-         "[mesh]\nelements = 6\npoints = " + std::to_string(nb) + "\n[time]\nt_end = " + std::to_string(t_end) +
+         "[mesh]\nelements = 6\npoints = " +
+         std::to_string(nb) + "\n[time]\nt_end = " + std::to_string(t_end) +
          "\ndt = 0.004\n[output]\nframe_interval = 100.0\ncheckpoint_interval = 100.0\n";
 }
 
-dynamics::RunOutcome run(const std::string& text, const std::string& stem, const Eigen::Matrix3Xd* initial = nullptr) {
+dynamics::RunOutcome run(const std::string& text, const std::string& stem,
+                         const Eigen::Matrix3Xd* initial = nullptr) {
   dynamics::Simulation sim(config::parse_scene(text, stem + ".toml"));
-  const fs::path out = fs::temp_directory_path() / (stem + "_" + std::to_string(::getpid()) + ".h5");
+  const fs::path out =
+      fs::temp_directory_path() / (stem + "_" + std::to_string(::getpid()) + ".h5");
   dynamics::RunOptions opt;
   opt.output_path = out.string();
   opt.quiet = true;
@@ -52,16 +55,19 @@ TEST(RefinedRestart, ReproducesTheRunThatNeverRemeshed) {
   ASSERT_EQ(coarse_half.status, dynamics::RunStatus::complete) << coarse_half.failure;
   ASSERT_EQ(coarse.status, dynamics::RunStatus::complete) << coarse.failure;
   ASSERT_EQ(fine.status, dynamics::RunStatus::complete) << fine.failure;
-  const geometry::SurfaceMesh m8(geometry::Topology::with_elements(6), 8), m10(geometry::Topology::with_elements(6), 10);
+  const geometry::SurfaceMesh m8(geometry::Topology::with_elements(6), 8),
+      m10(geometry::Topology::with_elements(6), 10);
   const Eigen::Matrix3Xd start = geometry::interpolate_to_mesh(m8, coarse_half.final_x, m10);
   const dynamics::RunOutcome restarted = run(scene_text(10, 0.2), "refine_restarted", &start);
   ASSERT_EQ(restarted.status, dynamics::RunStatus::complete) << restarted.failure;
   const double stayed = std::abs(coarse.final.D - fine.final.D);
   const double refined = std::abs(restarted.final.D - fine.final.D);
   const double shape = (restarted.final_x - fine.final_x).cwiseAbs().maxCoeff();
-  std::printf("D(0.4): (6,10) %.10f, (6,8) %.10f, refined at 0.2 %.10f; |refined - (6,10)| %.2e, nodes %.2e, "
-              "|(6,8) - (6,10)| %.2e\n",
-              fine.final.D, coarse.final.D, restarted.final.D, refined, shape, stayed);
+  std::printf(
+      "D(0.4): (6,10) %.10f, (6,8) %.10f, refined at 0.2 %.10f; |refined - (6,10)| %.2e, nodes "
+      "%.2e, "
+      "|(6,8) - (6,10)| %.2e\n",
+      fine.final.D, coarse.final.D, restarted.final.D, refined, shape, stayed);
   EXPECT_LT(refined, stayed);
   EXPECT_LT(refined, tol::kRefinedRestartD);
   EXPECT_LT(shape, tol::kRefinedRestartNodes);

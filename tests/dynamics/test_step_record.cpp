@@ -20,16 +20,33 @@ TEST(StepRecordFields, NamesAreDistinctAndEveryValueGoesToItsOwnField) {
   const StepRecord r = record_from_values(v);
   EXPECT_EQ(values(r), v);
   // Every value lands in a distinct place of the record: the record holds all of them.
-  std::set<double> seen{r.t, r.dt, r.L, r.W, r.S, r.D, r.D_xy, r.phi_deg, r.area, r.volume,
-                        r.area_error, r.volume_error, r.tau_min, r.tau_max, r.edge_curvature,
-                        r.alpha, r.gmres_iterations, r.marker_angle, r.evaluations, r.asymmetry};
+  std::set<double> seen{r.t,
+                        r.dt,
+                        r.L,
+                        r.W,
+                        r.S,
+                        r.D,
+                        r.D_xy,
+                        r.phi_deg,
+                        r.area,
+                        r.volume,
+                        r.area_error,
+                        r.volume_error,
+                        r.tau_min,
+                        r.tau_max,
+                        r.edge_curvature,
+                        r.alpha,
+                        r.gmres_iterations,
+                        r.marker_angle,
+                        r.evaluations,
+                        r.asymmetry};
   for (int i = 0; i < 3; ++i) {
     seen.insert(r.tau_min_at[i]);
     seen.insert(r.tau_max_at[i]);
     seen.insert(r.centroid[i]);
   }
   EXPECT_EQ(seen.size(), std::size(kStepFields));
-  EXPECT_EQ(r.t, 1.0);  // the file's first column
+  EXPECT_EQ(r.t, 1.0);                                                  // the file's first column
   EXPECT_EQ(r.asymmetry, static_cast<double>(std::size(kStepFields)));  // and its last
 }
 
@@ -49,8 +66,8 @@ TEST(StepRecordFields, SummaryHasTheSummaryFieldsOnly) {
   }
   EXPECT_EQ(j.size(), expected);
   EXPECT_EQ(j.at("D_xy").get<double>(), 0.25);
-  for (const char* key : {"t", "L", "W", "S", "D", "D_xy", "phi_deg", "area", "volume", "area_error",
-                          "volume_error", "tau_min", "tau_max", "alpha"})
+  for (const char* key : {"t", "L", "W", "S", "D", "D_xy", "phi_deg", "area", "volume",
+                          "area_error", "volume_error", "tau_min", "tau_max", "alpha"})
     EXPECT_TRUE(j.contains(key)) << key;
 }
 

@@ -27,13 +27,15 @@ struct Capsule {
   double lambda = 1.0, ca = 0.1, t_end = 1.0, dt = 1e-3;
   int ne = 6, nb = 10;
   std::string scheme = "rk4";
-  int singular_radial = 0, singular_angular = 0;  // Duffy rule: 0, 0 the default sized rule (stokes/options.hpp)
-  double hinge_penalty = 0.0;                       // [numerics] hinge_penalty (mechanics/membrane.hpp)
+  int singular_radial = 0,
+      singular_angular = 0;    // Duffy rule: 0, 0 the default sized rule (stokes/options.hpp)
+  double hinge_penalty = 0.0;  // [numerics] hinge_penalty (mechanics/membrane.hpp)
 };
 
 /// Runs a scene; the run file is removed unless `keep` names where it was written.
 dynamics::RunOutcome run_text(const std::string& text, std::string* keep = nullptr) {
-  const fs::path out = fs::temp_directory_path() / ("vekta_validate_" + std::to_string(::getpid()) + ".h5");
+  const fs::path out =
+      fs::temp_directory_path() / ("vekta_validate_" + std::to_string(::getpid()) + ".h5");
   dynamics::Simulation sim(config::parse_scene(text, "validate.toml"));
   dynamics::RunOptions opt;
   opt.output_path = out.string();
@@ -50,19 +52,24 @@ dynamics::RunOutcome run_text(const std::string& text, std::string* keep = nullp
 std::string scene_text(const Capsule& c) {
   const std::string text =
       "[cell]\nshape = \"sphere\"\nlaw = \"" + c.law + "\"\nC = " + std::to_string(c.C) +
-      "\ntilt_deg = 0.0\n[flow]\ntype = \"" + c.flow + "\"\ncapillary_number = " +
-      std::to_string(c.ca) + "\nviscosity_ratio = " + std::to_string(c.lambda) +
+      "\ntilt_deg = 0.0\n[flow]\ntype = \"" + c.flow +
+      "\"\ncapillary_number = " + std::to_string(c.ca) +
+      "\nviscosity_ratio = " + std::to_string(c.lambda) +
       "\n[mesh]\nelements = " + std::to_string(c.ne) + "\npoints = " + std::to_string(c.nb) +
       "\n[time]\nt_end = " + std::to_string(c.t_end) + "\ndt = " + std::to_string(c.dt) +
       "\nscheme = \"" + c.scheme + "\"\ntolerance = 1e-6\n[numerics]\n" +
-      (c.singular_radial > 0 ? "singular_radial = " + std::to_string(c.singular_radial) +
-                                   "\nsingular_angular = " + std::to_string(c.singular_angular) + "\n"
-                             : std::string()) +
-      "hinge_penalty = " + std::to_string(c.hinge_penalty) + "\n[output]\nframe_interval = 1000.0\ncheckpoint_interval = 1000.0\n";
+      (c.singular_radial > 0
+           ? "singular_radial = " + std::to_string(c.singular_radial) +
+                 "\nsingular_angular = " + std::to_string(c.singular_angular) + "\n"
+           : std::string()) +
+      "hinge_penalty = " + std::to_string(c.hinge_penalty) +
+      "\n[output]\nframe_interval = 1000.0\ncheckpoint_interval = 1000.0\n";
   return text;
 }
 
-dynamics::RunOutcome run(const Capsule& c) { return run_text(scene_text(c)); }
+dynamics::RunOutcome run(const Capsule& c) {
+  return run_text(scene_text(c));
+}
 
 /// Leading-order steady Taylor deformation per unit Ca in simple shear (docs/validation.md §D):
 /// (5/4)(2+3C)/(1+2C) for Skalak, 25/12 for neo-Hookean [BarthesBiesel1981].
@@ -114,9 +121,10 @@ TEST(SmallDeformation, TaylorDeformationPerCaMatchesTheoryAndDeviationVanishesWi
         const dynamics::RunOutcome r = run(c);
         ASSERT_EQ(r.status, dynamics::RunStatus::complete) << r.failure;
         dev[k] = r.final.D / cas[k] / theory - 1.0;
-        std::printf("%s C=%g %s Ca=%.3f (t=%.2f): D/Ca = %.5f, theory %.5f, relative deviation %+.5f\n",
-                    law.name.c_str(), law.C, flow.c_str(), cas[k], c.t_end, r.final.D / cas[k], theory,
-                    dev[k]);
+        std::printf(
+            "%s C=%g %s Ca=%.3f (t=%.2f): D/Ca = %.5f, theory %.5f, relative deviation %+.5f\n",
+            law.name.c_str(), law.C, flow.c_str(), cas[k], c.t_end, r.final.D / cas[k], theory,
+            dev[k]);
       }
       // Newton form of the quadratic in x = Ca² through the three points, evaluated at x = 0.
       double x[3];
@@ -125,14 +133,15 @@ TEST(SmallDeformation, TaylorDeformationPerCaMatchesTheoryAndDeviationVanishesWi
       const double d12 = (dev[2] - dev[1]) / (x[2] - x[1]);
       const double d012 = (d12 - d01) / (x[2] - x[0]);
       const double limit = dev[0] - d01 * x[0] + d012 * x[0] * x[1];
-      std::printf("  -> dev(0.02)/dev(0.01) = %.3f (2 if O(Ca), 4 if O(Ca^2)); Ca -> 0 limit %+.6f\n",
-                  dev[2] / dev[1], limit);
+      std::printf(
+          "  -> dev(0.02)/dev(0.01) = %.3f (2 if O(Ca), 4 if O(Ca^2)); Ca -> 0 limit %+.6f\n",
+          dev[2] / dev[1], limit);
       EXPECT_LT(std::abs(dev[1]), 0.03);  // D/Ca within 3 % of theory at Ca = 0.01
       EXPECT_LT(std::abs(dev[2]), 0.10);  // and within 10 % at Ca = 0.02
       EXPECT_GT(dev[1] / dev[0], 2.0);    // the deviation shrinks at least linearly with Ca ...
       EXPECT_GT(dev[2] / dev[1], 3.0);    // ... and as Ca², as the symmetry requires
       EXPECT_LT(dev[2] / dev[1], 5.0);
-      EXPECT_LT(std::abs(limit), 2e-4);   // the leading-order theory is recovered as Ca -> 0
+      EXPECT_LT(std::abs(limit), 2e-4);  // the leading-order theory is recovered as Ca -> 0
     }
 }
 
@@ -161,14 +170,16 @@ TEST(SpectralConvergence, DeformationAtFixedTimeDecaysExponentiallyWithNB) {
     ASSERT_EQ(r.status, dynamics::RunStatus::complete) << r.failure;
     n.push_back(nb);
     err.push_back(std::abs(r.final.D / reference - 1.0));
-    std::printf("default Duffy rule, N_B = %d: D(0.15) = %.12f, relative error %.3e, %.0f s\n", nb, r.final.D,
-                err.back(), r.wall_seconds);
+    std::printf("default Duffy rule, N_B = %d: D(0.15) = %.12f, relative error %.3e, %.0f s\n", nb,
+                r.final.D, err.back(), r.wall_seconds);
     std::fflush(stdout);
   }
   // Measured 6.8e-5, 2.7e-7, 2.6e-9, 1.3e-12, 1.6e-12 for N_B = 6..14: N_B = 12 and 14 are at the
-  // reference's own level (kSpectralReferenceLevel), so the rate is fitted and the decay checked above it.
+  // reference's own level (kSpectralReferenceLevel), so the rate is fitted and the decay checked
+  // above it.
   const double rate = vekta::testing::fitted_decay_rate(n, err, tol::kSpectralReferenceLevel);
-  std::printf("default Duffy rule: fitted rate %.3f decades per N_B above %.0e\n", rate, tol::kSpectralReferenceLevel);
+  std::printf("default Duffy rule: fitted rate %.3f decades per N_B above %.0e\n", rate,
+              tol::kSpectralReferenceLevel);
   EXPECT_GT(rate, tol::kSpectralConvergenceRate);
   for (size_t k = 1; k < err.size(); ++k) {
     if (err[k - 1] > tol::kSpectralReferenceLevel) {
@@ -197,7 +208,8 @@ TEST(VolumeLeak, NeoHookeanExtensionCa02LeaksLessThanTheOldDefaultRule) {
   const dynamics::RunOutcome r = run_text(scene_text(c), &path);
   ASSERT_EQ(r.status, dynamics::RunStatus::complete) << r.failure;
   const io::H5File h5(path, io::H5File::Mode::read_only);
-  const std::vector<double> t = h5.read_doubles("/timeseries/t"), dv = h5.read_doubles("/timeseries/volume_error");
+  const std::vector<double> t = h5.read_doubles("/timeseries/t"),
+                            dv = h5.read_doubles("/timeseries/volume_error");
   fs::remove(path);
   // Least-squares slope of the volume error over t in [4, 8].
   double st = 0, sv = 0, stt = 0, stv = 0;
@@ -212,16 +224,18 @@ TEST(VolumeLeak, NeoHookeanExtensionCa02LeaksLessThanTheOldDefaultRule) {
   }
   ASSERT_GT(m, 3);
   const double slope = (m * stv - st * sv) / (m * stt - st * st);
-  std::printf("neo-Hookean extension Ca 0.2 (6,10): leak %.3e V per unit time (t = 4-8), D(8) = %.5f, "
-              "volume error %.2e, %ld steps, %.0f s\n",
-              slope, r.final.D, r.final.volume_error, r.steps, r.wall_seconds);
+  std::printf(
+      "neo-Hookean extension Ca 0.2 (6,10): leak %.3e V per unit time (t = 4-8), D(8) = %.5f, "
+      "volume error %.2e, %ld steps, %.0f s\n",
+      slope, r.final.D, r.final.volume_error, r.steps, r.wall_seconds);
   EXPECT_LT(std::abs(slope), tol::kVolumeLeakRate);
 }
 
 // docs/validation.md §E: steady D of a neo-Hookean capsule in shear, λ = 1.
 TEST(NeoHookeanShear, SteadyDeformationMatchesPublishedNumerics) {
   struct Target {
-    double ca, lo, hi;  // band spanned by Ramanujan & Pozrikidis 1998 and Doddi & Bagchi 2008, ±0.01
+    double ca, lo,
+        hi;  // band spanned by Ramanujan & Pozrikidis 1998 and Doddi & Bagchi 2008, ±0.01
   };
   for (const Target& t : {Target{0.075, 0.140, 0.173}, Target{0.15, 0.251, 0.289}}) {
     Capsule c;
@@ -253,7 +267,8 @@ TEST(QuiescentCapsule, PrestressedSphereStaysPutOverTenThousandSteps) {
       "capillary_number = 0.1\nviscosity_ratio = 1.0\n[prestress]\nmode = \"fixed\"\nalpha = 0.05\n"
       "[mesh]\nelements = 6\npoints = 8\n[time]\nt_end = 10.0\ndt = 1e-3\nscheme = \"rk4\"\n"
       "[output]\nframe_interval = 1000.0\ncheckpoint_interval = 1000.0\n";
-  const fs::path out = fs::temp_directory_path() / ("vekta_quiescent_" + std::to_string(::getpid()) + ".h5");
+  const fs::path out =
+      fs::temp_directory_path() / ("vekta_quiescent_" + std::to_string(::getpid()) + ".h5");
   dynamics::Simulation sim(config::parse_scene(text, "quiescent.toml"));
   dynamics::RunOptions opt;
   opt.output_path = out.string();
@@ -261,18 +276,23 @@ TEST(QuiescentCapsule, PrestressedSphereStaysPutOverTenThousandSteps) {
   const dynamics::RunOutcome r = sim.run(opt);
   ASSERT_EQ(r.status, dynamics::RunStatus::complete) << r.failure;
   const io::H5File h5(out.string(), io::H5File::Mode::read_only);
-  const std::vector<double> t = h5.read_doubles("/timeseries/t"), dv = h5.read_doubles("/timeseries/volume_error");
+  const std::vector<double> t = h5.read_doubles("/timeseries/t"),
+                            dv = h5.read_doubles("/timeseries/volume_error");
   const std::vector<double> u_end = h5.read_doubles("/checkpoint/u");  // the last velocity solved
   fs::remove(out);
   double u_max = 0.0;
   for (size_t k = 0; k + 2 < u_end.size(); k += 3)
-    u_max = std::max(u_max, std::sqrt(u_end[k] * u_end[k] + u_end[k + 1] * u_end[k + 1] + u_end[k + 2] * u_end[k + 2]));
-  const size_t half = static_cast<size_t>(std::lower_bound(t.begin(), t.end(), 0.5 * t.back()) - t.begin());
+    u_max = std::max(u_max, std::sqrt(u_end[k] * u_end[k] + u_end[k + 1] * u_end[k + 1] +
+                                      u_end[k + 2] * u_end[k + 2]));
+  const size_t half =
+      static_cast<size_t>(std::lower_bound(t.begin(), t.end(), 0.5 * t.back()) - t.begin());
   const double first = dv[half] - dv[0], second = dv.back() - dv[half];
-  std::printf("quiescent prestressed sphere: %ld steps, |dL| %.2e, |dS| %.2e, volume error %.3e (first half "
-              "%.3e, second %.3e), max|u| %.2e, centroid %.2e, %.0f s\n",
-              r.steps, std::abs(r.final.L - r.initial.L), std::abs(r.final.S - r.initial.S), r.final.volume_error,
-              first, second, u_max, r.final.centroid.norm(), r.wall_seconds);
+  std::printf(
+      "quiescent prestressed sphere: %ld steps, |dL| %.2e, |dS| %.2e, volume error %.3e (first "
+      "half "
+      "%.3e, second %.3e), max|u| %.2e, centroid %.2e, %.0f s\n",
+      r.steps, std::abs(r.final.L - r.initial.L), std::abs(r.final.S - r.initial.S),
+      r.final.volume_error, first, second, u_max, r.final.centroid.norm(), r.wall_seconds);
   EXPECT_GE(r.steps, 10000);
   EXPECT_LT(std::abs(r.final.L - r.initial.L), 1e-5);
   EXPECT_LT(std::abs(r.final.S - r.initial.S), 1e-5);

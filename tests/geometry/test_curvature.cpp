@@ -44,8 +44,7 @@ struct Case {
 
 // Dissertation Fig. 3.6: N_E = 6, N_B = 5..25, the curvature error decays exponentially.
 TEST(Curvature, ExponentialDecayWithNB) {
-  const std::vector<Case> cases = {
-      {{1, 1, 1}, 0.5}, {{2, 1, 0.5}, 0.3}, {{4, 1, 0.25}, 0.15}};
+  const std::vector<Case> cases = {{{1, 1, 1}, 0.5}, {{2, 1, 0.5}, 0.3}, {{4, 1, 0.25}, 0.15}};
   for (const Case& c : cases) {
     std::vector<double> n, e_mean, e_gauss;
     for (int nb = 5; nb <= 25; ++nb) {
@@ -59,10 +58,10 @@ TEST(Curvature, ExponentialDecayWithNB) {
     const double rate_mean = vekta::testing::fitted_decay_rate(n, e_mean, floor);
     const double rate_gauss = vekta::testing::fitted_decay_rate(n, e_gauss, floor);
     RecordProperty("axes", std::to_string(c.axes(0)) + "," + std::to_string(c.axes(2)));
-    std::printf("ellipsoid (%g,%g,%g): H error %.2e (N_B=5) -> %.2e (N_B=25), rate %.3f "
-                "decades/N_B; K rate %.3f\n",
-                c.axes(0), c.axes(1), c.axes(2), e_mean.front(), e_mean.back(), rate_mean,
-                rate_gauss);
+    std::printf(
+        "ellipsoid (%g,%g,%g): H error %.2e (N_B=5) -> %.2e (N_B=25), rate %.3f "
+        "decades/N_B; K rate %.3f\n",
+        c.axes(0), c.axes(1), c.axes(2), e_mean.front(), e_mean.back(), rate_mean, rate_gauss);
     EXPECT_GT(rate_mean, c.min_rate);
     EXPECT_GT(rate_gauss, c.min_rate);
     EXPECT_LT(e_mean.back(), floor * 10);

@@ -36,7 +36,8 @@ TEST(EquivalentEllipsoid, TiltedEllipsoidInShearPlane) {
   EXPECT_NEAR(e.phi_deg, 20.0, tol::kEllipsoidAngleDeg);
   // Projection of a y-axis rotation: semi-axes b and sqrt(a² cos² + c² sin²).
   const double phi = 20.0 * M_PI / 180.0;
-  const double lx = std::sqrt(4.0 * std::cos(phi) * std::cos(phi) + 0.25 * std::sin(phi) * std::sin(phi));
+  const double lx =
+      std::sqrt(4.0 * std::cos(phi) * std::cos(phi) + 0.25 * std::sin(phi) * std::sin(phi));
   EXPECT_NEAR(e.L_xy, lx, tol::kEllipsoidExact);
   EXPECT_NEAR(e.B_xy, 1.0, tol::kEllipsoidExact);
   EXPECT_NEAR(e.D_xy, (lx - 1.0) / (lx + 1.0), tol::kEllipsoidExact);

@@ -4,8 +4,8 @@
 
 #include "analysis/shape_diagnostics.hpp"
 #include "convergence.hpp"
-#include "geometry/reference_shape.hpp"
 #include "geometry/integrals.hpp"
+#include "geometry/reference_shape.hpp"
 #include "geometry/surface_geometry.hpp"
 #include "tolerances.hpp"
 
@@ -63,8 +63,10 @@ TEST(EvansFung, AreaErrorDecaysExponentiallyWithNB) {
   }
   const double ra = vekta::testing::fitted_decay_rate(n, e_area, 1e-12);
   const double rv = vekta::testing::fitted_decay_rate(n, e_vol, 1e-12);
-  std::printf("normal cell, N_E=10: area error %.2e -> %.2e (rate %.3f decades/N_B), volume "
-              "rate %.3f\n", e_area.front(), e_area.back(), ra, rv);
+  std::printf(
+      "normal cell, N_E=10: area error %.2e -> %.2e (rate %.3f decades/N_B), volume "
+      "rate %.3f\n",
+      e_area.front(), e_area.back(), ra, rv);
   EXPECT_GT(ra, 0.4);
   EXPECT_GT(rv, 0.4);
 }

@@ -13,7 +13,8 @@ using namespace vekta::geometry;
 
 namespace {
 Eigen::Matrix3Xd cell_on(const SurfaceMesh& mesh) {
-  const ReferenceShape shape = ReferenceShape::erythrocyte(ShapeKind::biconcave, units::ErythrocyteLength::a_eq);
+  const ReferenceShape shape =
+      ReferenceShape::erythrocyte(ShapeKind::biconcave, units::ErythrocyteLength::a_eq);
   return place_shape(mesh, shape, tilt_in_shear_plane(20.0));
 }
 }  // namespace
@@ -39,9 +40,10 @@ TEST(InterpolateToMesh, RefinedCellIsTheCoarseSurface) {
   const analysis::ShapeDiagnostics dc = analysis::shape_diagnostics(coarse, x);
   const analysis::ShapeDiagnostics df = analysis::shape_diagnostics(fine, up);
   const analysis::ShapeDiagnostics de = analysis::shape_diagnostics(fine, cell_on(fine));
-  std::printf("area %.2e, volume %.2e, nodes to the exact cell %.2e, volume to the exact cell's %.2e\n",
-              df.area / dc.area - 1.0, df.volume / dc.volume - 1.0, (up - cell_on(fine)).cwiseAbs().maxCoeff(),
-              df.volume / de.volume - 1.0);
+  std::printf(
+      "area %.2e, volume %.2e, nodes to the exact cell %.2e, volume to the exact cell's %.2e\n",
+      df.area / dc.area - 1.0, df.volume / dc.volume - 1.0,
+      (up - cell_on(fine)).cwiseAbs().maxCoeff(), df.volume / de.volume - 1.0);
   EXPECT_NEAR(df.area / dc.area, 1.0, tol::kRefineSameSurface);
   EXPECT_NEAR(df.volume / dc.volume, 1.0, tol::kRefineSameSurface);
   EXPECT_LT((up - cell_on(fine)).cwiseAbs().maxCoeff(), tol::kRefineInterpolation);

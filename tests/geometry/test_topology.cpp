@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "geometry/reference_shape.hpp"
 #include "geometry/integrals.hpp"
+#include "geometry/reference_shape.hpp"
 #include "geometry/surface_geometry.hpp"
 #include "geometry/surface_mesh.hpp"
 #include "tolerances.hpp"
@@ -85,9 +85,12 @@ TEST(Topology, TenElementsHaveTwoRowsOfFourAroundVorticity) {
   int caps = 0, upper = 0, lower = 0;
   for (int k = 0; k < t.size(); ++k) {
     const Eigen::Vector3d c = t.unit_sphere_point(k, 0.0, 0.0);
-    if (std::abs(std::abs(c.y()) - 1.0) < 1e-12) ++caps;
-    else if (c.y() > 0.1) ++upper;
-    else if (c.y() < -0.1) ++lower;
+    if (std::abs(std::abs(c.y()) - 1.0) < 1e-12)
+      ++caps;
+    else if (c.y() > 0.1)
+      ++upper;
+    else if (c.y() < -0.1)
+      ++lower;
   }
   EXPECT_EQ(caps, 2);
   EXPECT_EQ(upper, 4);

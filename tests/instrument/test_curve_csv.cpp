@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "instrument/curve_csv.hpp"
 #include "core/errors.hpp"
+#include "instrument/curve_csv.hpp"
 
 using namespace vekta;
 using namespace vekta::instrument;

@@ -60,7 +60,8 @@ TEST(CurveTable, WrittenTableReadsBackFieldByField) {
   const std::vector<CurveRow> back = read_curve_table(h5, path.string(), all_names());
   ASSERT_EQ(back.size(), rows.size());
   for (size_t k = 0; k < rows.size(); ++k)
-    for (const CurveField& f : kCurveFields) EXPECT_EQ(back[k].*f.member, rows[k].*f.member) << f.name;
+    for (const CurveField& f : kCurveFields)
+      EXPECT_EQ(back[k].*f.member, rows[k].*f.member) << f.name;
   fs::remove(path);
 }
 

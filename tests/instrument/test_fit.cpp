@@ -3,10 +3,10 @@
 #include <cmath>
 #include <random>
 
+#include "core/errors.hpp"
 #include "instrument/fit.hpp"
 #include "instrument/units_conversion.hpp"
 #include "instrument_tolerances.hpp"
-#include "core/errors.hpp"
 
 using namespace vekta;
 using namespace vekta::instrument;
@@ -18,9 +18,13 @@ constexpr double kTrueGs = 2.43;
 const std::vector<double> kLorcaStress_Pa{0.3, 0.53, 0.95, 1.69, 3.0, 5.33, 9.49, 16.87, 30.0};
 
 /// A saturating analytic D(Ca), shaped like a measured EI curve (0 at rest, ~0.65 at high Ca).
-double saturating_D(double ca) { return 0.7 * std::pow(ca, 0.8) / (std::pow(ca, 0.8) + 1.5); }
+double saturating_D(double ca) {
+  return 0.7 * std::pow(ca, 0.8) / (std::pow(ca, 0.8) + 1.5);
+}
 /// Dissertation Fig. 6.8 regression (base-10 log), extended beyond its Ca range for the test.
-double regression_D(double ca) { return 0.3663 * std::log10(ca) + 0.1133; }
+double regression_D(double ca) {
+  return 0.3663 * std::log10(ca) + 0.1133;
+}
 
 /// The model sampled at `n` log-spaced Ca in [lo, hi], as a sweep would give it.
 template <class F>

@@ -8,10 +8,10 @@
 #include <iostream>
 #include <random>
 
+#include "core/errors.hpp"
 #include "instrument/curve_csv.hpp"
 #include "instrument/lorca_parameters.hpp"
 #include "instrument_tolerances.hpp"
-#include "core/errors.hpp"
 
 using namespace vekta;
 using namespace vekta::instrument;
@@ -22,7 +22,8 @@ const std::vector<double> kLorcaStress_Pa{0.3, 0.53, 0.95, 1.69, 3.0, 5.33, 9.49
 constexpr double kEImax = 0.62, kSShalf_Pa = 1.7;  // about the LoRRca healthy curve's
 
 /// The replicate SDs of the shipped LoRRca curve, point by point (0.3 to 30 Pa).
-const std::vector<double> kLorrcaSd{0.0057, 0.0094, 0.0055, 0.0059, 0.0052, 0.0028, 0.0017, 0.0017, 0.0012};
+const std::vector<double> kLorrcaSd{0.0057, 0.0094, 0.0055, 0.0059, 0.0052,
+                                    0.0028, 0.0017, 0.0017, 0.0012};
 
 /// LB curve on the LORCA grid, EI_i = perturb(EI_true, sd_i, rng), with an EI_sd column when
 /// `with_sd`.
@@ -34,15 +35,20 @@ MeasuredCurve lb_curve(const Perturb& perturb, bool with_sd, std::mt19937_64& rn
   for (size_t i = 0; i < kLorcaStress_Pa.size(); ++i) {
     const double s = kLorcaStress_Pa[i];
     c.points.push_back({s, perturb(lineweaver_burk_EI(s, kEImax, kSShalf_Pa), kLorrcaSd[i], rng),
-                        with_sd ? std::optional<double>(kLorrcaSd[i]) : std::nullopt, static_cast<int>(i) + 2});
+                        with_sd ? std::optional<double>(kLorrcaSd[i]) : std::nullopt,
+                        static_cast<int>(i) + 2});
   }
   return c;
 }
 
 /// EI + N(0, sd_i²), independent points: the measurement model of a LORCA curve with SDs.
-double additive(double ei, double sd, std::mt19937_64& rng) { return ei + std::normal_distribution<>(0, sd)(rng); }
+double additive(double ei, double sd, std::mt19937_64& rng) {
+  return ei + std::normal_distribution<>(0, sd)(rng);
+}
 
-bool covers(const Estimate& e, double truth) { return e.low <= truth && truth <= e.high; }
+bool covers(const Estimate& e, double truth) {
+  return e.low <= truth && truth <= e.high;
+}
 
 struct Coverage {
   double EI_max = 0, SS_half = 0, ratio = 0;
@@ -62,8 +68,8 @@ Coverage coverage_of(const LineweaverBurkFit LorcaParameters::*form, int trials,
 }
 
 void expect_nominal(const Coverage& c, const std::string& what) {
-  std::cout << what << ": coverage EI_max " << c.EI_max << ", SS_half " << c.SS_half << ", SS_half/EI_max "
-            << c.ratio << "\n";
+  std::cout << what << ": coverage EI_max " << c.EI_max << ", SS_half " << c.SS_half
+            << ", SS_half/EI_max " << c.ratio << "\n";
   for (const double v : {c.EI_max, c.SS_half, c.ratio}) {
     EXPECT_GE(v, tol::kLbCoverageLow) << what;
     EXPECT_LE(v, tol::kLbCoverageHigh) << what;
@@ -79,7 +85,8 @@ TEST(LineweaverBurk, BothFormsRecoverAnExactCurve) {
   for (const LineweaverBurkFit* f : {&p.linear, &p.nonlinear}) {
     EXPECT_NEAR(f->EI_max.value, kEImax, tol::kLbExact * kEImax);
     EXPECT_NEAR(f->SS_half_Pa.value, kSShalf_Pa, tol::kLbExact * kSShalf_Pa);
-    EXPECT_NEAR(f->SS_half_over_EI_max_Pa.value, kSShalf_Pa / kEImax, tol::kLbExact * kSShalf_Pa / kEImax);
+    EXPECT_NEAR(f->SS_half_over_EI_max_Pa.value, kSShalf_Pa / kEImax,
+                tol::kLbExact * kSShalf_Pa / kEImax);
     EXPECT_EQ(f->points, 9);
   }
   // No residual: the intervals, scaled by the residuals, shrink to the estimates.
@@ -94,7 +101,9 @@ TEST(LineweaverBurk, NonlinearIntervalsCoverAtTheirNominalRate) {
   // Noise with the LoRRca curve's own SDs (0.0012-0.0094), weighted by them and unweighted.
   expect_nominal(coverage_of(&LorcaParameters::nonlinear, tol::kLbTrials, true, additive),
                  "non-linear, weights 1/sd^2, EI + N(0, sd_i^2)");
-  const auto uniform = [](double ei, double, std::mt19937_64& rng) { return additive(ei, 0.01, rng); };
+  const auto uniform = [](double ei, double, std::mt19937_64& rng) {
+    return additive(ei, 0.01, rng);
+  };
   expect_nominal(coverage_of(&LorcaParameters::nonlinear, tol::kLbTrials, false, uniform),
                  "non-linear, unweighted, EI + N(0, 0.01^2)");
 }
@@ -109,14 +118,15 @@ TEST(LineweaverBurk, LinearIntervalsCoverOnlyWhenTheErrorIsIn1OverEI) {
   // With the instrument's errors (in EI, largest relative error at low stress) the 1/EI
   // points are heteroscedastic and the unweighted regression's intervals miss their rate.
   const Coverage c = coverage_of(&LorcaParameters::linear, tol::kLbTrials, true, additive);
-  std::cout << "linear, EI + N(0, sd_i^2): coverage EI_max " << c.EI_max << ", SS_half " << c.SS_half
-            << ", SS_half/EI_max " << c.ratio << "\n";
+  std::cout << "linear, EI + N(0, sd_i^2): coverage EI_max " << c.EI_max << ", SS_half "
+            << c.SS_half << ", SS_half/EI_max " << c.ratio << "\n";
   EXPECT_LT(c.SS_half, tol::kLbCoverageLow);
   EXPECT_LT(c.ratio, tol::kLbCoverageLow);
 }
 
 TEST(LineweaverBurk, LinearFormIsTheOrdinaryRegressionOf1OverEIOn1OverSigma) {
-  const MeasuredCurve c = read_curve_csv(std::string(VEKTA_SOURCE_DIR) + "/data/published/lorrca_healthy_blank_2024.csv");
+  const MeasuredCurve c = read_curve_csv(std::string(VEKTA_SOURCE_DIR) +
+                                         "/data/published/lorrca_healthy_blank_2024.csv");
   Eigen::MatrixXd X(9, 2);
   Eigen::VectorXd y(9);
   for (int i = 0; i < 9; ++i) {
@@ -137,7 +147,8 @@ TEST(LineweaverBurk, LinearFormIsTheOrdinaryRegressionOf1OverEIOn1OverSigma) {
 }
 
 TEST(LineweaverBurk, LorrcaNonlinearFitIsStationaryAndItsIntervalEndsMeetTheThreshold) {
-  const MeasuredCurve c = read_curve_csv(std::string(VEKTA_SOURCE_DIR) + "/data/published/lorrca_healthy_blank_2024.csv");
+  const MeasuredCurve c = read_curve_csv(std::string(VEKTA_SOURCE_DIR) +
+                                         "/data/published/lorrca_healthy_blank_2024.csv");
   const LineweaverBurkFit f = fit_lorca_parameters(c).nonlinear;
   ASSERT_TRUE(f.weighted);
   const auto chi2 = [&](double E, double K) {
@@ -157,7 +168,8 @@ TEST(LineweaverBurk, LorrcaNonlinearFitIsStationaryAndItsIntervalEndsMeetTheThre
   for (const double end : {f.SS_half_Pa.low, f.SS_half_Pa.high}) {
     double num = 0.0, den = 0.0;
     for (const CurvePoint& p : c.points) {
-      const double g = p.shear_stress_Pa / (end + p.shear_stress_Pa), w = 1.0 / (*p.EI_sd * *p.EI_sd);
+      const double g = p.shear_stress_Pa / (end + p.shear_stress_Pa),
+                   w = 1.0 / (*p.EI_sd * *p.EI_sd);
       num += w * g * p.EI, den += w * g * g;
     }
     EXPECT_NEAR(chi2(num / den, end), chi2(E, K) * (1.0 + 5.591447851220738 / 7.0),
@@ -169,14 +181,16 @@ TEST(LineweaverBurk, LorrcaNonlinearFitIsStationaryAndItsIntervalEndsMeetTheThre
 }
 
 TEST(LineweaverBurk, FewerThanTwoPositivePointsIsAnInputErrorNamingTheFile) {
-  const MeasuredCurve c = parse_curve_csv("shear_stress_Pa,EI\n0.3,-0.01\n0.5,0.0\n3.0,0.4\n", "few.csv");
+  const MeasuredCurve c =
+      parse_curve_csv("shear_stress_Pa,EI\n0.3,-0.01\n0.5,0.0\n3.0,0.4\n", "few.csv");
   try {
     fit_lorca_parameters(c);
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), "few.csv");
   }
-  const MeasuredCurve ok = parse_curve_csv("shear_stress_Pa,EI\n0.3,-0.01\n1.0,0.25\n3.0,0.4\n", "two.csv");
+  const MeasuredCurve ok =
+      parse_curve_csv("shear_stress_Pa,EI\n0.3,-0.01\n1.0,0.25\n3.0,0.4\n", "two.csv");
   const LorcaParameters p = fit_lorca_parameters(ok);
   EXPECT_EQ(p.excluded_lines, std::vector<int>{2});
   EXPECT_EQ(p.nonlinear.points, 2);

@@ -9,9 +9,10 @@ using namespace vekta::instrument;
 namespace {
 /// Two G_s ramps of three stresses each.
 ProtocolConfig two_ramps(int chains) {
-  return parse_protocol("[cell]\nG_s_uN_per_m = [2.43, 5.0]\n[sweep]\nshear_stress_Pa = [1.0, 2.0, 3.0]\nchains = " +
-                            std::to_string(chains) + "\n",
-                        "chains.toml");
+  return parse_protocol(
+      "[cell]\nG_s_uN_per_m = [2.43, 5.0]\n[sweep]\nshear_stress_Pa = [1.0, 2.0, 3.0]\nchains = " +
+          std::to_string(chains) + "\n",
+      "chains.toml");
 }
 }  // namespace
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "instrument/protocol_config.hpp"
 #include "core/errors.hpp"
+#include "instrument/protocol_config.hpp"
 #include "instrument_tolerances.hpp"
 
 using namespace vekta;
@@ -85,8 +85,8 @@ TEST(ProtocolConfig, CytoplasmViscositySetsTheRatio) {
 }
 
 TEST(ProtocolConfig, ScalarGsAndGeometryList) {
-  const ProtocolConfig p = parse_protocol(
-      "[cell]\nG_s_uN_per_m = 4\ngeometry = [\"normal\", \"swollen\"]\n", "t.toml");
+  const ProtocolConfig p =
+      parse_protocol("[cell]\nG_s_uN_per_m = 4\ngeometry = [\"normal\", \"swollen\"]\n", "t.toml");
   EXPECT_EQ(p.cell.G_s_uN_per_m, std::vector<double>{4.0});
   ASSERT_EQ(p.cell.geometries.size(), 2u);
   EXPECT_EQ(p.cell.geometries[1], CellGeometry::swollen);
@@ -141,9 +141,9 @@ TEST(ProtocolConfig, UnknownKeyNamesTableKeyAndValue) {
   EXPECT_EQ(e.key(), "[output] imagez");
   EXPECT_EQ(e.value(), "true");
   EXPECT_EQ(error_of(std::string(kGood) + "[solver]\nx = 1\n").key(), "solver");
-  EXPECT_EQ(error_of(replace(kGood, "geometry = \"normal\"", "geometry = \"normal\"\nshape = 1"))
-                .key(),
-            "[cell] shape");
+  EXPECT_EQ(
+      error_of(replace(kGood, "geometry = \"normal\"", "geometry = \"normal\"\nshape = 1")).key(),
+      "[cell] shape");
 }
 
 TEST(ProtocolConfig, BadInstrumentAndGeometryNames) {

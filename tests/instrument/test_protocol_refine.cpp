@@ -41,7 +41,8 @@ instrument::ProtocolRunOptions options(const fs::path& dir, const std::string& n
 TEST(ProtocolRefinement, FailedCaseIsRefinedUpToMaxPointsAndKeepsEveryAttempt) {
   const fs::path dir = temp_dir();
   const instrument::ProtocolConfig p = instrument::parse_protocol(kProtocol, "refine.toml");
-  const std::vector<instrument::CaseResult> rs = instrument::run_protocol(p, options(dir, "area_drift = 1e-14\n"));
+  const std::vector<instrument::CaseResult> rs =
+      instrument::run_protocol(p, options(dir, "area_drift = 1e-14\n"));
   ASSERT_EQ(rs.size(), 2u);
   for (const instrument::CaseResult& r : rs) {
     // (10,4) failed, (10,6) failed, and (10,8) is beyond max_points: the case ends failed on
@@ -49,7 +50,8 @@ TEST(ProtocolRefinement, FailedCaseIsRefinedUpToMaxPointsAndKeepsEveryAttempt) {
     EXPECT_EQ(r.status, instrument::CaseStatus::failed);
     EXPECT_EQ(r.resolution.points, 6);
     EXPECT_NE(r.failure.find("area"), std::string::npos) << r.failure;
-    EXPECT_NE(r.mesh_reason.find("(10,6): (10,4) failed at t = "), std::string::npos) << r.mesh_reason;
+    EXPECT_NE(r.mesh_reason.find("(10,6): (10,4) failed at t = "), std::string::npos)
+        << r.mesh_reason;
     // Each attempt failed at its first step, so the finer one starts as the case did: at rest
     // on the finer mesh, not from the coarse interpolant of it.
     EXPECT_EQ(r.start, "rest");
@@ -81,8 +83,8 @@ TEST(ProtocolRefinement, FailedCaseIsRefinedUpToMaxPointsAndKeepsEveryAttempt) {
 
 TEST(ProtocolRefinement, CaseOnTheRuleMeshSaysWhy) {
   const fs::path dir = temp_dir();
-  const instrument::ProtocolConfig p =
-      instrument::parse_protocol("[sweep]\nshear_stress_Pa = [1.69]\n[accuracy]\nD_xy_abs_tol = 0.05\n", "rule.toml");
+  const instrument::ProtocolConfig p = instrument::parse_protocol(
+      "[sweep]\nshear_stress_Pa = [1.69]\n[accuracy]\nD_xy_abs_tol = 0.05\n", "rule.toml");
   const std::vector<instrument::CaseResult> rs = instrument::run_protocol(p, options(dir, ""));
   ASSERT_EQ(rs.size(), 1u);
   EXPECT_EQ(rs[0].status, instrument::CaseStatus::complete) << rs[0].failure;
@@ -97,17 +99,19 @@ TEST(ProtocolRefinement, CaseOnTheRuleMeshSaysWhy) {
 TEST(ProtocolRefinement, RefinedCaseCompletesAndTheRampContinuesOnItsMesh) {
   const fs::path dir = temp_dir();
   const char* accuracy = "[accuracy]\nD_xy_abs_tol = 0.05\nmax_points = 6\n";
-  const instrument::ProtocolConfig one =
-      instrument::parse_protocol(std::string("[sweep]\nshear_stress_Pa = [1.69]\n") + accuracy, "one.toml");
-  const std::vector<instrument::CaseResult> first = instrument::run_protocol(one, options(dir, "area_drift = 1.5e-10\n"));
+  const instrument::ProtocolConfig one = instrument::parse_protocol(
+      std::string("[sweep]\nshear_stress_Pa = [1.69]\n") + accuracy, "one.toml");
+  const std::vector<instrument::CaseResult> first =
+      instrument::run_protocol(one, options(dir, "area_drift = 1.5e-10\n"));
   ASSERT_EQ(first.size(), 1u);
   EXPECT_EQ(first[0].status, instrument::CaseStatus::complete) << first[0].failure;
   EXPECT_EQ(first[0].resolution.points, 6);
   EXPECT_EQ(first[0].start, "rest");
-  EXPECT_NE(first[0].mesh_reason.find("(10,6): (10,4) failed at t = "), std::string::npos) << first[0].mesh_reason;
+  EXPECT_NE(first[0].mesh_reason.find("(10,6): (10,4) failed at t = "), std::string::npos)
+      << first[0].mesh_reason;
 
-  const instrument::ProtocolConfig two =
-      instrument::parse_protocol(std::string("[sweep]\nshear_stress_Pa = [1.69, 1.8]\n") + accuracy, "two.toml");
+  const instrument::ProtocolConfig two = instrument::parse_protocol(
+      std::string("[sweep]\nshear_stress_Pa = [1.69, 1.8]\n") + accuracy, "two.toml");
   const std::vector<instrument::CaseResult> rs = instrument::run_protocol(two, options(dir, ""));
   ASSERT_EQ(rs.size(), 2u);
   EXPECT_EQ(rs[0].status, instrument::CaseStatus::reused);
@@ -115,7 +119,8 @@ TEST(ProtocolRefinement, RefinedCaseCompletesAndTheRampContinuesOnItsMesh) {
   EXPECT_EQ(rs[1].status, instrument::CaseStatus::complete) << rs[1].failure;
   EXPECT_EQ(rs[1].resolution.points, 6);
   EXPECT_EQ(rs[1].start, "ramp from case 0");
-  EXPECT_NE(rs[1].mesh_reason.find("continues the ramp from case 0"), std::string::npos) << rs[1].mesh_reason;
+  EXPECT_NE(rs[1].mesh_reason.find("continues the ramp from case 0"), std::string::npos)
+      << rs[1].mesh_reason;
   const std::vector<instrument::CaseResult> again = instrument::run_protocol(two, options(dir, ""));
   for (size_t k = 0; k < again.size(); ++k) {
     EXPECT_EQ(again[k].status, instrument::CaseStatus::reused);

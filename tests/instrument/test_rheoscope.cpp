@@ -5,10 +5,10 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/errors.hpp"
 #include "instrument/protocol_config.hpp"
 #include "instrument/rheoscope.hpp"
 #include "instrument_tolerances.hpp"
-#include "core/errors.hpp"
 
 namespace vekta::instrument {
 namespace {
@@ -80,9 +80,10 @@ TEST(Rheoscope, PopulationProtocolSimulatesTheLognormalNodes) {
   EXPECT_EQ(simulated_G_s(p), lognormal_nodes(2.43, 0.25, 3));
   EXPECT_EQ(expand_cases(p).size(), 6u);
   try {
-    parse_protocol("[protocol]\ninstrument = \"rheoscope\"\n[cell]\nG_s_uN_per_m = [2.0, 3.0]\n"
-                   "[rheoscope]\nG_s_cv = 0.25\n",
-                   "two.toml");
+    parse_protocol(
+        "[protocol]\ninstrument = \"rheoscope\"\n[cell]\nG_s_uN_per_m = [2.0, 3.0]\n"
+        "[rheoscope]\nG_s_cv = 0.25\n",
+        "two.toml");
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "[rheoscope] G_s_cv");

@@ -19,8 +19,9 @@ TEST(Silhouette, ConvexHullOfSquareWithInteriorPoints) {
 // silhouette must equal that ellipse's (A - B)/(A + B).
 TEST(Silhouette, DiffractionOfSpectralEllipsoidSilhouetteMatchesProjectedEllipse) {
   const geometry::SurfaceMesh mesh(geometry::Topology::with_elements(10), 12);
-  const Eigen::Matrix3Xd x = geometry::place_shape(
-      mesh, geometry::ReferenceShape::ellipsoid(4.0, 2.0, 1.0), geometry::tilt_in_shear_plane(30.0));
+  const Eigen::Matrix3Xd x =
+      geometry::place_shape(mesh, geometry::ReferenceShape::ellipsoid(4.0, 2.0, 1.0),
+                            geometry::tilt_in_shear_plane(30.0));
   const auto outline = instrument::xy_silhouette(mesh, x, 64);
   const double c = std::cos(M_PI / 6.0), s = std::sin(M_PI / 6.0);
   const double A = std::sqrt(16.0 * c * c + 1.0 * s * s), B = 2.0;

@@ -7,14 +7,14 @@
 
 #include "analysis/oscillation.hpp"
 #include "config/scene_config.hpp"
-#include "dynamics/simulation.hpp"
+#include "core/errors.hpp"
 #include "core/names.hpp"
 #include "core/units.hpp"
+#include "dynamics/simulation.hpp"
 #include "geometry/reference_shape.hpp"
 #include "instrument/protocol_config.hpp"
 #include "instrument/protocol_run.hpp"
 #include "instrument/units_conversion.hpp"
-#include "core/errors.hpp"
 #ifdef VEKTA_HAVE_RENDER
 #include "render/results_file.hpp"
 #include "render/views.hpp"
@@ -25,7 +25,8 @@ using namespace vekta;
 namespace {
 
 enum class Colour { red, green, blue };
-constexpr auto kColours = names::table<Colour>({{Colour::red, "red"}, {Colour::green, "green"}, {Colour::blue, "blue"}});
+constexpr auto kColours =
+    names::table<Colour>({{Colour::red, "red"}, {Colour::green, "green"}, {Colour::blue, "blue"}});
 
 // Usable at compile time.
 static_assert(names::name_of(kColours, Colour::green) == "green");
@@ -104,7 +105,8 @@ TEST(Names, UnknownNameIsAnInputErrorNamingKeyValueAndAllowedNames) {
   EXPECT_EQ(e.file(), "paint.toml");
   EXPECT_EQ(e.key(), "[wall] colour");
   EXPECT_EQ(e.value(), "mauve");
-  EXPECT_EQ(std::string(e.what()), "paint.toml: [wall] colour = mauve: expected \"red\", \"green\" or \"blue\"");
+  EXPECT_EQ(std::string(e.what()),
+            "paint.toml: [wall] colour = mauve: expected \"red\", \"green\" or \"blue\"");
   EXPECT_EQ(names::allowed(config::kAreaControlNames), "\"constraint\" or \"pid\"");
   // Names are case-sensitive, as TOML strings are.
   EXPECT_EQ(error_of("Red").value(), "Red");
@@ -119,6 +121,7 @@ TEST(Names, SceneChoiceNamesFileKeyValueAndAllowedNames) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "[time] scheme");
     EXPECT_EQ(e.value(), "'euler'");  // toml++ writes a string value as a literal string
-    EXPECT_EQ(std::string(e.what()), "s.toml: [time] scheme = 'euler': expected \"rk4\", \"adaptive\" or \"rkc\"");
+    EXPECT_EQ(std::string(e.what()),
+              "s.toml: [time] scheme = 'euler': expected \"rk4\", \"adaptive\" or \"rkc\"");
   }
 }

@@ -72,7 +72,8 @@ TEST(SceneConfig, SolverDefaultsAreTheSolversOwn) {
   EXPECT_EQ(s.numerics.singular_radial, b.singular_radial);
   EXPECT_EQ(s.numerics.singular_angular, b.singular_angular);
   EXPECT_EQ(s.numerics.deflate, b.deflate_flux);
-  EXPECT_EQ(error_of("[mesh]\npoints = " + std::to_string(stokes::kMaxPoints + 1) + "\n").key(), "[mesh] points");
+  EXPECT_EQ(error_of("[mesh]\npoints = " + std::to_string(stokes::kMaxPoints + 1) + "\n").key(),
+            "[mesh] points");
 }
 
 TEST(SceneConfig, UnknownKeyNamesTableKeyAndValue) {
@@ -87,7 +88,8 @@ TEST(SceneConfig, UnknownTableIsRejected) {
 }
 
 TEST(SceneConfig, WrongTypeIsRejected) {
-  const InputError e = error_of(replace(kGood, "capillary_number = 1.5", "capillary_number = \"1.5\""));
+  const InputError e =
+      error_of(replace(kGood, "capillary_number = 1.5", "capillary_number = \"1.5\""));
   EXPECT_EQ(e.key(), "[flow] capillary_number");
   EXPECT_NE(std::string(e.what()).find("expected a number"), std::string::npos);
 }
@@ -116,8 +118,9 @@ TEST(SceneConfig, SyntaxErrorNamesLine) {
 
 // Mooney-Rivlin has its own parameter key, psi in [0, 1]; Skalak keeps C.
 TEST(SceneConfig, MooneyRivlinReadsPsi) {
-  const config::SceneConfig s =
-      config::parse_scene(replace(replace(kGood, "\"skalak\"", "\"mooney_rivlin\""), "C = 1.0", "psi = 0.3"), "mr.toml");
+  const config::SceneConfig s = config::parse_scene(
+      replace(replace(kGood, "\"skalak\"", "\"mooney_rivlin\""), "C = 1.0", "psi = 0.3"),
+      "mr.toml");
   EXPECT_EQ(s.cell.law, mechanics::LawKind::mooney_rivlin);
   EXPECT_EQ(s.cell.psi, 0.3);
   EXPECT_EQ(config::law_parameter(s.cell), 0.3);
@@ -125,13 +128,15 @@ TEST(SceneConfig, MooneyRivlinReadsPsi) {
   EXPECT_FALSE(config::to_json(s)["cell"].contains("C"));
   const config::SceneConfig d = config::parse_scene("[cell]\nlaw = \"mooney_rivlin\"\n", "mr.toml");
   EXPECT_EQ(config::law_parameter(d.cell), 1.0);  // neo-Hookean, as before
-  const config::SceneConfig k = config::parse_scene(replace(kGood, "C = 1.0", "C = 2.5"), "sk.toml");
+  const config::SceneConfig k =
+      config::parse_scene(replace(kGood, "C = 1.0", "C = 2.5"), "sk.toml");
   EXPECT_EQ(config::law_parameter(k.cell), 2.5);
   EXPECT_EQ(config::to_json(k)["cell"]["C"].get<double>(), 2.5);
 }
 
 TEST(SceneConfig, MooneyRivlinWithCIsRejectedNamingPsi) {
-  const InputError e = error_of(replace(replace(kGood, "\"skalak\"", "\"mooney_rivlin\""), "C = 1.0", "C = 0.5"));
+  const InputError e =
+      error_of(replace(replace(kGood, "\"skalak\"", "\"mooney_rivlin\""), "C = 1.0", "C = 0.5"));
   EXPECT_EQ(e.file(), "bad.toml");
   EXPECT_EQ(e.key(), "[cell] C");
   EXPECT_EQ(e.value(), "0.5");
@@ -152,13 +157,16 @@ TEST(SceneConfig, MooneyRivlinPsiOutsideUnitIntervalIsRejected) {
 
 // The expert knobs live in [numerics]; each read there, with its documented default.
 TEST(SceneConfig, NumericsTableIsRead) {
-  const config::SceneConfig s = config::parse_scene(
-      std::string(kGood) +
-          "[numerics]\nstability = 0.25\nprestress_max_dt = 4e-3\nprestress_max_dt_per_sqrt_ca = 6e-3\n"
-          "gmres_restart = 30\ngmres_max_iterations = 200\npreconditioner_refresh = 7\ndeflate = false\n"
-          "singular_radial = 10\nsingular_angular = 6\nsmoothing = true\nhinge_penalty = 0.1\nhinge_reference = \"flat\"\n"
-          "volume_correction = false\nvolume_drift = 0.05\narea_drift = 0.2\n",
-      "n.toml");
+  const config::SceneConfig s =
+      config::parse_scene(std::string(kGood) +
+                              "[numerics]\nstability = 0.25\nprestress_max_dt = "
+                              "4e-3\nprestress_max_dt_per_sqrt_ca = 6e-3\n"
+                              "gmres_restart = 30\ngmres_max_iterations = "
+                              "200\npreconditioner_refresh = 7\ndeflate = false\n"
+                              "singular_radial = 10\nsingular_angular = 6\nsmoothing = "
+                              "true\nhinge_penalty = 0.1\nhinge_reference = \"flat\"\n"
+                              "volume_correction = false\nvolume_drift = 0.05\narea_drift = 0.2\n",
+                          "n.toml");
   const config::NumericsConfig& n = s.numerics;
   EXPECT_EQ(n.stability, 0.25);
   EXPECT_EQ(n.prestress_max_dt, 4e-3);
@@ -200,24 +208,29 @@ TEST(SceneConfig, MovedKeyNamesWhereItWent) {
     const std::string value = "0.5";  // rejected before it is read, whatever its type
     const std::string line = std::string(m.key) + " = " + value;
     // kGood has a [time] table already; the others are added.
-    const InputError e = error_of(std::string(m.table) == "time" ? replace(kGood, "t_end = 0.0", "t_end = 0.0\n" + line)
-                                                                 : std::string(kGood) + "[" + m.table + "]\n" + line + "\n");
+    const InputError e = error_of(std::string(m.table) == "time"
+                                      ? replace(kGood, "t_end = 0.0", "t_end = 0.0\n" + line)
+                                      : std::string(kGood) + "[" + m.table + "]\n" + line + "\n");
     EXPECT_EQ(e.file(), "bad.toml");
     EXPECT_EQ(e.key(), std::string("[") + m.table + "] " + m.key);
     EXPECT_EQ(e.value(), value);
-    EXPECT_NE(std::string(e.what()).find(std::string("moved to [numerics] ") + m.numerics_key), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find(std::string("moved to [numerics] ") + m.numerics_key),
+              std::string::npos)
         << e.what();
   }
   const InputError e = error_of(replace(kGood, "t_end = 0.0", "t_end = 0.0\nstability = 0.25"));
-  EXPECT_EQ(std::string(e.what()), "bad.toml: [time] stability = 0.25: moved to [numerics] stability");
+  EXPECT_EQ(std::string(e.what()),
+            "bad.toml: [time] stability = 0.25: moved to [numerics] stability");
   EXPECT_NE(std::string(error_of(std::string(kGood) + "[prestress]\nmax_dt = 5e-3\n").what())
                 .find("moved to [numerics] prestress_max_dt"),
             std::string::npos);
   // The [monitor] table is gone, whatever it holds.
   EXPECT_EQ(error_of(std::string(kGood) + "[monitor]\n").key(), "monitor");
   // The user-facing keys of [solver] stay there.
-  EXPECT_EQ(config::parse_scene(std::string(kGood) + "[solver]\ngmres_tolerance = 1e-8\nsymmetry = \"none\"\n"
-                                "preconditioner = \"none\"\n", "ok.toml")
+  EXPECT_EQ(config::parse_scene(std::string(kGood) +
+                                    "[solver]\ngmres_tolerance = 1e-8\nsymmetry = \"none\"\n"
+                                    "preconditioner = \"none\"\n",
+                                "ok.toml")
                 .solver.gmres_tolerance,
             1e-8);
 }

@@ -30,8 +30,10 @@ TEST(GllQuadrilaterals, CoverEveryNodeWithOutwardQuadsOnTheSphere) {
     EXPECT_EQ(*used.rbegin(), mesh.n_nodes() - 1);
     for (size_t k = 0; k < q.size(); k += 4) {
       // Normal from the diagonals: outward on the unit sphere for a counter-clockwise quad.
-      const Eigen::Vector3d n = (x.col(q[k + 2]) - x.col(q[k])).cross(x.col(q[k + 3]) - x.col(q[k + 1]));
-      const Eigen::Vector3d c = 0.25 * (x.col(q[k]) + x.col(q[k + 1]) + x.col(q[k + 2]) + x.col(q[k + 3]));
+      const Eigen::Vector3d n =
+          (x.col(q[k + 2]) - x.col(q[k])).cross(x.col(q[k + 3]) - x.col(q[k + 1]));
+      const Eigen::Vector3d c =
+          0.25 * (x.col(q[k]) + x.col(q[k + 1]) + x.col(q[k + 2]) + x.col(q[k + 3]));
       EXPECT_GT(n.normalized().dot(c.normalized()), 0.9) << "N_E " << ne << ", quad " << k / 4;
     }
   }
@@ -40,29 +42,34 @@ TEST(GllQuadrilaterals, CoverEveryNodeWithOutwardQuadsOnTheSphere) {
 namespace {
 
 using Result = vekta::testing::RunResult;
-Result run(const std::string& args, const fs::path& dir) { return vekta::testing::run_vekta(args, dir); }
+Result run(const std::string& args, const fs::path& dir) {
+  return vekta::testing::run_vekta(args, dir);
+}
 
 class XdmfExport : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("vekta_xdmf_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("vekta_xdmf_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
     // One OpenMP thread: ctest runs tests side by side on the CI's 2 cores, and an
     // oversubscribed OpenMP team spins (4x slower measured).
     ::setenv("OMP_NUM_THREADS", "1", 1);
     // An erythrocyte on the coarse mesh (10,4) over a short time: 5 frames with every field.
-    std::ofstream(dir_ / "scene.toml") << "[cell]\nshape = \"biconcave\"\n[flow]\ncapillary_number = 1.5\n"
-                                          "[mesh]\nelements = 10\npoints = 4\n"
-                                          "[time]\nt_end = 0.1\nscheme = \"adaptive\"\n"
-                                          "[output]\nframe_interval = 0.025\n";
+    std::ofstream(dir_ / "scene.toml")
+        << "[cell]\nshape = \"biconcave\"\n[flow]\ncapillary_number = 1.5\n"
+           "[mesh]\nelements = 10\npoints = 4\n"
+           "[time]\nt_end = 0.1\nscheme = \"adaptive\"\n"
+           "[output]\nframe_interval = 0.025\n";
   }
   void TearDown() override { fs::remove_all(dir_); }
 
   /// meshio's reading of the run's XDMF, compared with h5py (tests/io/read_xdmf_meshio.py).
   nlohmann::json read_with_meshio(const fs::path& xdmf, const fs::path& h5) const {
-    const std::string cmd = std::string(VEKTA_PYTHON) + " " + VEKTA_SOURCE_DIR + "/tests/io/read_xdmf_meshio.py " +
-                            xdmf.string() + " " + h5.string() + " >" + (dir_ / "meshio.json").string() + " 2>" +
+    const std::string cmd = std::string(VEKTA_PYTHON) + " " + VEKTA_SOURCE_DIR +
+                            "/tests/io/read_xdmf_meshio.py " + xdmf.string() + " " + h5.string() +
+                            " >" + (dir_ / "meshio.json").string() + " 2>" +
                             (dir_ / "meshio.err").string();
     const int rc = std::system(cmd.c_str());
     std::ifstream err(dir_ / "meshio.err");
@@ -78,8 +85,9 @@ class XdmfExport : public ::testing::Test {
 }  // namespace
 
 TEST_F(XdmfExport, MeshioReadsEveryFrameOfARunAsStoredInTheRunFile) {
-  const Result r = run("simulate " + (dir_ / "scene.toml").string() + " -o " + (dir_ / "run.h5").string() +
-                           " --json --quiet", dir_);
+  const Result r = run("simulate " + (dir_ / "scene.toml").string() + " -o " +
+                           (dir_ / "run.h5").string() + " --json --quiet",
+                       dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json summary = nlohmann::json::parse(r.out);
   ASSERT_EQ(summary["xdmf"], (dir_ / "run.xdmf").string());  // written at the end of the run
@@ -100,8 +108,11 @@ TEST_F(XdmfExport, MeshioReadsEveryFrameOfARunAsStoredInTheRunFile) {
 }
 
 TEST_F(XdmfExport, ExportCommandWritesItForAnExistingFileAndRejectsOthers) {
-  ASSERT_EQ(run("simulate " + (dir_ / "scene.toml").string() + " -o " + (dir_ / "run.h5").string() + " --quiet",
-                dir_).code, 0);
+  ASSERT_EQ(run("simulate " + (dir_ / "scene.toml").string() + " -o " + (dir_ / "run.h5").string() +
+                    " --quiet",
+                dir_)
+                .code,
+            0);
   fs::remove(dir_ / "run.xdmf");
   const auto size_before = fs::file_size(dir_ / "run.h5");
   const Result e = run("export " + (dir_ / "run.h5").string() + " --json", dir_);

@@ -38,15 +38,17 @@ Eigen::Matrix3Xd kinked(const SurfaceMesh& mesh, const Eigen::Matrix3Xd& x, doub
   for (int j = 1; j + 1 < nb; ++j)
     for (int i = 1; i + 1 < nb; ++i) {  // the interior of element 0 bulges out
       const int k = mesh.node(0, i, j);
-      y.col(k) += amplitude * std::sin(M_PI * i / (nb - 1)) * std::sin(M_PI * j / (nb - 1)) * g.n.col(k);
+      y.col(k) +=
+          amplitude * std::sin(M_PI * i / (nb - 1)) * std::sin(M_PI * j / (nb - 1)) * g.n.col(k);
     }
   return y;
 }
 
 /// The largest difference between the penalty's nodal force and central differences (h = 1e-6)
 /// of its energy, over the three coordinates of `nodes`.
-double gradient_error(const SurfaceMesh& mesh, const ReferenceGeometry& ref, const Eigen::Matrix3Xd& x,
-                      const HingePenalty& k, std::initializer_list<int> nodes) {
+double gradient_error(const SurfaceMesh& mesh, const ReferenceGeometry& ref,
+                      const Eigen::Matrix3Xd& x, const HingePenalty& k,
+                      std::initializer_list<int> nodes) {
   const Eigen::Matrix3Xd F = hinge_nodal_force(mesh, ref, x, k);
   const double h = 1e-6;
   double worst = 0.0;
@@ -70,9 +72,10 @@ TEST(HingePenalty, LoadTermIsTheEnergyGradient) {
   for (const bool from_rest : {true, false}) {
     const HingePenalty k{0.3, from_rest};
     const double scale = hinge_nodal_force(mesh, ref, x, k).cwiseAbs().maxCoeff();
-    const double worst = gradient_error(mesh, ref, x, k, {mesh.node(0, 0, 3), mesh.node(0, 2, 0), mesh.node(1, 0, 0),
-                                                          mesh.node(3, 7, 4), mesh.node(0, 3, 3)});
-    EXPECT_GT(scale, 1e-3);          // the kink is felt
+    const double worst = gradient_error(mesh, ref, x, k,
+                                        {mesh.node(0, 0, 3), mesh.node(0, 2, 0), mesh.node(1, 0, 0),
+                                         mesh.node(3, 7, 4), mesh.node(0, 3, 3)});
+    EXPECT_GT(scale, 1e-3);  // the kink is felt
     EXPECT_LT(worst / scale, vekta::tol::kHingeGradient);
   }
 }
@@ -109,9 +112,9 @@ TEST(HingePenalty, MeasuredFromTheReferenceLeavesItAndItsRotationsUnloaded) {
   EXPECT_EQ(hinge_nodal_force(mesh, ref, x_ref, rest).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_GT(hinge_energy(mesh, ref, x_ref, flat), 1e-4);
   EXPECT_GT(hinge_nodal_force(mesh, ref, x_ref, flat).cwiseAbs().maxCoeff(), 1e-3);
-  const Eigen::Matrix3d R =
-      (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()) * Eigen::AngleAxisd(-1.1, Eigen::Vector3d::UnitZ()))
-          .toRotationMatrix();
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()) *
+                             Eigen::AngleAxisd(-1.1, Eigen::Vector3d::UnitZ()))
+                                .toRotationMatrix();
   const Eigen::Matrix3Xd turned = R * x_ref;
   EXPECT_LT(hinge_energy(mesh, ref, turned, rest), vekta::tol::kRotatedHingeEnergy);
   EXPECT_LT(hinge_nodal_force(mesh, ref, turned, rest).cwiseAbs().maxCoeff(),
@@ -120,8 +123,9 @@ TEST(HingePenalty, MeasuredFromTheReferenceLeavesItAndItsRotationsUnloaded) {
   // own signed folds are far from 0.
   const Eigen::Matrix3Xd x = kinked(mesh, x_ref, 0.05);
   EXPECT_GT(hinge_energy(mesh, ref, x, rest), 1e-5);
-  const double worst =
-      gradient_error(mesh, ref, x, rest, {mesh.node(0, 0, 3), mesh.node(0, 7, 7), mesh.node(1, 0, 0), mesh.node(0, 3, 3)});
+  const double worst = gradient_error(
+      mesh, ref, x, rest,
+      {mesh.node(0, 0, 3), mesh.node(0, 7, 7), mesh.node(1, 0, 0), mesh.node(0, 3, 3)});
   EXPECT_LT(worst / hinge_nodal_force(mesh, ref, x, rest).cwiseAbs().maxCoeff(),
             vekta::tol::kHingeGradient);
 }

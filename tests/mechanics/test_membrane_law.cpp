@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <Eigen/LU>
+#include <cmath>
 #include <functional>
 
 #include "mechanics/membrane.hpp"
@@ -95,9 +95,8 @@ TEST(PrincipalStretches, ExplicitStretchAndDegenerateCase) {
   // Sheared tangents: A = t_a T^a, V² eigenvalues against a direct 3x3 eigen-solve.
   const Eigen::Vector3d t1(1.2, 0.3, 0.1), t2(-0.2, 0.9, 0.4);
   const Eigen::Vector3d T1(1.0, 0.1, 0.0), T2(0.2, 1.1, 0.0);
-  const Eigen::Matrix2d Gm = (Eigen::Matrix2d() << T1.dot(T1), T1.dot(T2), T1.dot(T2), T2.dot(T2))
-                                 .finished()
-                                 .inverse();
+  const Eigen::Matrix2d Gm =
+      (Eigen::Matrix2d() << T1.dot(T1), T1.dot(T2), T1.dot(T2), T2.dot(T2)).finished().inverse();
   const Eigen::Vector3d Tc1 = Gm(0, 0) * T1 + Gm(0, 1) * T2, Tc2 = Gm(1, 0) * T1 + Gm(1, 1) * T2;
   const Eigen::Matrix3d A = strain_tensor(t1, t2, Tc1, Tc2);
   EXPECT_NEAR((A * T1 - t1).norm(), 0.0, vekta::tol::kPointwiseRoundOff);

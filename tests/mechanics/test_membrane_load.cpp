@@ -53,8 +53,8 @@ TEST(MembraneLoad, InflatedSphereGivesLaplaceJump) {
     const LaplaceError err = laplace_error(mesh, x, s, T, R);
     RecordProperty("NE" + std::to_string(ne) + "_error", std::to_string(err.total));
     RecordProperty("NE" + std::to_string(ne) + "_tangential", std::to_string(err.tangential));
-    std::printf("Laplace jump N_E=%d N_B=12: rel. error %.3e, tangential %.3e, stretch %.15f\n",
-                ne, err.total, err.tangential, s.stretch1.maxCoeff());
+    std::printf("Laplace jump N_E=%d N_B=12: rel. error %.3e, tangential %.3e, stretch %.15f\n", ne,
+                err.total, err.tangential, s.stretch1.maxCoeff());
     EXPECT_LT(err.total, vekta::tol::kLaplaceJumpNB12) << "N_E = " << ne;
     EXPECT_LT(err.tangential, vekta::tol::kLaplaceJumpNB12) << "N_E = " << ne;
     EXPECT_NEAR(s.stretch1.maxCoeff(), 1.0 + e, vekta::tol::kStretchNB12);
@@ -111,8 +111,8 @@ TEST(MembraneLoad, RigidMotionOfReferenceHasZeroLoad) {
   for (LawKind kind : {LawKind::skalak, LawKind::neo_hookean, LawKind::mooney_rivlin}) {
     const MembraneState s = compute_membrane_state(mesh, ref, x, MembraneLaw(kind, 0.5), 0.0);
     const double fmax = s.load.colwise().norm().maxCoeff();
-    std::printf("Rigid motion, law %d: max |Δf| = %.3e, max |l-1| = %.3e\n",
-                static_cast<int>(kind), fmax,
+    std::printf("Rigid motion, law %d: max |Δf| = %.3e, max |l-1| = %.3e\n", static_cast<int>(kind),
+                fmax,
                 std::max((s.stretch1.array() - 1).abs().maxCoeff(),
                          (s.stretch2.array() - 1).abs().maxCoeff()));
     EXPECT_LT(fmax, vekta::tol::kRigidLoad);
@@ -125,8 +125,8 @@ TEST(MembraneLoad, RigidMotionOfReferenceHasZeroLoad) {
 // (Δf = -∇s·τ with τ tangential and symmetric), to the accuracy of the discretisation.
 TEST(MembraneLoad, NetForceAndTorqueOfDeformedMembraneVanish) {
   const SurfaceMesh mesh(Topology::with_elements(10), 14);
-  const ReferenceGeometry ref(
-      mesh, place_shape(mesh, ReferenceShape::ellipsoid(1.0, 0.8, 0.6), Eigen::Matrix3d::Identity()));
+  const ReferenceGeometry ref(mesh, place_shape(mesh, ReferenceShape::ellipsoid(1.0, 0.8, 0.6),
+                                                Eigen::Matrix3d::Identity()));
   const Eigen::Matrix3d Q = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY()).toRotationMatrix();
   const Eigen::Matrix3Xd x =
       place_shape(mesh, ReferenceShape::ellipsoid(1.4, 0.7, 0.65), Q);  // same material points
@@ -158,7 +158,8 @@ namespace {
 /// weak-form load, F = -∂E/∂x of the discrete energy, the same at every copy.
 double nodal_work(const SurfaceMesh& mesh, const ReferenceGeometry& ref, const Eigen::Matrix3Xd& x,
                   const Eigen::Matrix3Xd& v) {
-  const MembraneState s = compute_membrane_state(mesh, ref, x, MembraneLaw(LawKind::skalak, 1.0), 0.0);
+  const MembraneState s =
+      compute_membrane_state(mesh, ref, x, MembraneLaw(LawKind::skalak, 1.0), 0.0);
   const SurfaceGeometry g = compute_first_order_geometry(mesh, x);
   double w = 0.0;
   for (int k = 0; k < mesh.n_nodes(); ++k)
@@ -177,14 +178,17 @@ TEST(MembraneLoad, WeakFormLoadIsContinuousAndItsStiffnessSymmetric) {
   const ReferenceGeometry ref(mesh, sphere(mesh, 1.0));
   const Eigen::Matrix3Xd x =
       place_shape(mesh, ReferenceShape::ellipsoid(1.2, 0.9, 0.85), Eigen::Matrix3d::Identity());
-  const MembraneState s = compute_membrane_state(mesh, ref, x, MembraneLaw(LawKind::skalak, 1.0), 0.0);
+  const MembraneState s =
+      compute_membrane_state(mesh, ref, x, MembraneLaw(LawKind::skalak, 1.0), 0.0);
   EXPECT_EQ(mesh.coincident_mismatch(s.load), 0.0);
   // Continuous perturbations: smooth functions of the position.
   const Eigen::Matrix3Xd v = x.array().sin().matrix();
   const Eigen::Matrix3Xd w = (x.array() * x.array().cos()).matrix().rowwise().reverse();
   const double eps = 1e-5;  // central differences: O(eps^2) ~ 1e-10 relative
-  const double vkw = (nodal_work(mesh, ref, x + eps * w, v) - nodal_work(mesh, ref, x - eps * w, v)) / (2 * eps);
-  const double wkv = (nodal_work(mesh, ref, x + eps * v, w) - nodal_work(mesh, ref, x - eps * v, w)) / (2 * eps);
+  const double vkw =
+      (nodal_work(mesh, ref, x + eps * w, v) - nodal_work(mesh, ref, x - eps * w, v)) / (2 * eps);
+  const double wkv =
+      (nodal_work(mesh, ref, x + eps * v, w) - nodal_work(mesh, ref, x - eps * v, w)) / (2 * eps);
   std::printf("<v, dF[w]> = %.12f, <w, dF[v]> = %.12f\n", vkw, wkv);
   EXPECT_NEAR(vkw, wkv, vekta::tol::kStiffnessSymmetry * std::abs(vkw));
 }

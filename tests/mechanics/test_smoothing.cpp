@@ -75,7 +75,9 @@ Eigen::Matrix3Xd seed_mismatch(const SurfaceMesh& mesh, Eigen::Matrix3Xd x, doub
   return x;
 }
 
-double max_abs(const Eigen::MatrixXd& m) { return m.cwiseAbs().maxCoeff(); }
+double max_abs(const Eigen::MatrixXd& m) {
+  return m.cwiseAbs().maxCoeff();
+}
 
 /// Largest normal difference over coincident groups of 3 or more nodes (element corners).
 double corner_normal_mismatch(const SurfaceMesh& mesh, const Eigen::Matrix3Xd& x) {
@@ -83,7 +85,8 @@ double corner_normal_mismatch(const SurfaceMesh& mesh, const Eigen::Matrix3Xd& x
   double worst = 0.0;
   for (const auto& g : mesh.coincident_groups())
     if (g.size() > 2)
-      for (size_t a = 1; a < g.size(); ++a) worst = std::max(worst, (n.col(g[a]) - n.col(g[0])).norm());
+      for (size_t a = 1; a < g.size(); ++a)
+        worst = std::max(worst, (n.col(g[a]) - n.col(g[0])).norm());
   return worst;
 }
 
@@ -124,12 +127,14 @@ TEST(HermiteLine, MatchesEq310AndReproducesPolynomials) {
       const Eigen::VectorXd q = h.values * f + h.d_minus * dm + h.d_plus * dp;
       const Eigen::VectorXd fj = J * f;
       for (int k = 0; k < nb; ++k)
-        closed_form = std::max(closed_form, std::abs(q(k) - eq_3_10(h.jacobi_points, fj, f(0),
-                                                                    f(nb - 1), dm, dp, z(k))));
+        closed_form =
+            std::max(closed_form,
+                     std::abs(q(k) - eq_3_10(h.jacobi_points, fj, f(0), f(nb - 1), dm, dp, z(k))));
     }
-    std::printf("N_B=%2d: |collocation - eq.3.10| = %.2e, polynomial reproduction %.2e, "
-                "Lebesgue-like norm %.2f\n",
-                nb, closed_form, reproduce, h.values.cwiseAbs().rowwise().sum().maxCoeff());
+    std::printf(
+        "N_B=%2d: |collocation - eq.3.10| = %.2e, polynomial reproduction %.2e, "
+        "Lebesgue-like norm %.2f\n",
+        nb, closed_form, reproduce, h.values.cwiseAbs().rowwise().sum().maxCoeff());
     EXPECT_LT(closed_form, vekta::tol::kHermiteOperator) << "N_B = " << nb;
     EXPECT_LT(reproduce, vekta::tol::kHermiteOperator) << "N_B = " << nb;
   }
@@ -184,10 +189,11 @@ TEST(SmoothGeometry, SmoothShapeChangesOnlyAtTruncationLevel) {
       n.push_back(nb);
       change.push_back(max_abs(x - x0));
       const double nm0 = normal_mismatch(mesh, x0), nm1 = normal_mismatch(mesh, x);
-      std::printf("N_E=%2d N_B=%2d: change %.2e, second change %.2e, normal mismatch %.2e -> "
-                  "%.2e (corners %.2e), position mismatch %.2e\n",
-                  ne, nb, change.back(), max_abs(x2 - x), nm0, nm1, corner_normal_mismatch(mesh, x),
-                  mesh.coincident_mismatch(x));
+      std::printf(
+          "N_E=%2d N_B=%2d: change %.2e, second change %.2e, normal mismatch %.2e -> "
+          "%.2e (corners %.2e), position mismatch %.2e\n",
+          ne, nb, change.back(), max_abs(x2 - x), nm0, nm1, corner_normal_mismatch(mesh, x),
+          mesh.coincident_mismatch(x));
       EXPECT_LT(mesh.coincident_mismatch(x), vekta::tol::kSmoothedPosition);
       EXPECT_LT(corner_normal_mismatch(mesh, x), vekta::tol::kSmoothedCornerNormal);
       EXPECT_LT(nm1, nm0 / vekta::tol::kSmoothNormalReduction);
@@ -231,12 +237,13 @@ TEST(SmoothGeometry, SeededMismatchPositionsAndCornersBecomeContinuous) {
     Eigen::Matrix3Xd averaged = seeded, x = seeded;
     mesh.average_coincident(averaged);
     smoother.smooth_geometry(ref, x);
-    std::printf("Seeded N_E=%2d: position mismatch %.2e -> %.2e; corner normals %.2e -> %.2e; "
-                "edge normals %.2e (0-order only %.2e) -> %.2e; distance to shape %.2e\n",
-                ne, mesh.coincident_mismatch(seeded), mesh.coincident_mismatch(x),
-                corner_normal_mismatch(mesh, seeded), corner_normal_mismatch(mesh, x),
-                normal_mismatch(mesh, seeded), normal_mismatch(mesh, averaged),
-                normal_mismatch(mesh, x), max_abs(x - x0));
+    std::printf(
+        "Seeded N_E=%2d: position mismatch %.2e -> %.2e; corner normals %.2e -> %.2e; "
+        "edge normals %.2e (0-order only %.2e) -> %.2e; distance to shape %.2e\n",
+        ne, mesh.coincident_mismatch(seeded), mesh.coincident_mismatch(x),
+        corner_normal_mismatch(mesh, seeded), corner_normal_mismatch(mesh, x),
+        normal_mismatch(mesh, seeded), normal_mismatch(mesh, averaged), normal_mismatch(mesh, x),
+        max_abs(x - x0));
     EXPECT_LT(mesh.coincident_mismatch(x), vekta::tol::kSmoothedPosition);
     EXPECT_LT(corner_normal_mismatch(mesh, x), vekta::tol::kSmoothedCornerNormal);
   }
@@ -269,10 +276,11 @@ TEST(SmoothLoad, ConstantAndSmoothLoadsAreKept) {
     const double scale = max_abs(s.load);
     Eigen::Matrix3Xd seeded = seed_mismatch(mesh, s.load, 1e-3 * scale);
     smoother.smooth_load(x, seeded);
-    std::printf("Load N_E=%2d: constant %.2e; smooth load change %.2e (relative, load mismatch "
-                "%.2e); seeded: continuity %.2e\n",
-                ne, max_abs(constant - constant0), max_abs(load - s.load) / scale,
-                mesh.coincident_mismatch(s.load) / scale, mesh.coincident_mismatch(seeded) / scale);
+    std::printf(
+        "Load N_E=%2d: constant %.2e; smooth load change %.2e (relative, load mismatch "
+        "%.2e); seeded: continuity %.2e\n",
+        ne, max_abs(constant - constant0), max_abs(load - s.load) / scale,
+        mesh.coincident_mismatch(s.load) / scale, mesh.coincident_mismatch(seeded) / scale);
     EXPECT_LT(max_abs(constant - constant0), vekta::tol::kSmoothedPosition * 10.0);
     EXPECT_LT(max_abs(load - s.load) / scale, vekta::tol::kSmoothLoadChangeNB12);
     EXPECT_LT(mesh.coincident_mismatch(seeded) / scale, vekta::tol::kSmoothedPosition);

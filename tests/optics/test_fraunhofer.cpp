@@ -40,13 +40,14 @@ TEST(Fraunhofer, CentredIntensityPutsZeroFrequencyAtTheCentreAndPeaksThere) {
   for (int y = 0; y < 16; ++y)
     for (int x = 0; x < 16; ++x) {
       EXPECT_LE(I[static_cast<size_t>(y) * 16 + x], 1.0);
-      EXPECT_NEAR(I[static_cast<size_t>(y) * 16 + x], p.at(x - 8, y - 8) / p.peak(), tol::kFourierRoundOff);
+      EXPECT_NEAR(I[static_cast<size_t>(y) * 16 + x], p.at(x - 8, y - 8) / p.peak(),
+                  tol::kFourierRoundOff);
     }
   // A real silhouette's pattern is centrosymmetric: I(k) = I(-k), about (n/2, n/2).
   for (int y = 1; y < 16; ++y)
     for (int x = 1; x < 16; ++x)
-      EXPECT_NEAR(I[static_cast<size_t>(y) * 16 + x], I[static_cast<size_t>(16 - y) * 16 + (16 - x)],
-                  tol::kFourierRoundOff);
+      EXPECT_NEAR(I[static_cast<size_t>(y) * 16 + x],
+                  I[static_cast<size_t>(16 - y) * 16 + (16 - x)], tol::kFourierRoundOff);
 }
 
 }  // namespace

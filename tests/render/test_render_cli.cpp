@@ -1,4 +1,5 @@
-// Runs the real `vekta render` on results files written here in the layout of docs/results-format.md.
+// Runs the real `vekta render` on results files written here in the layout of
+// docs/results-format.md.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -31,11 +32,12 @@ std::string slurp(const fs::path& p) {
 /// `with_tension`. Shapes: /frames/x (3, 10, 8, 8, 3), /frames/tension_max (3, 10, 8, 8).
 void write_run(const fs::path& path, bool with_tension) {
   const vg::SurfaceMesh mesh(vg::Topology::with_elements(10), 8);
-  const vg::ReferenceShape rbc =
-      vg::ReferenceShape::erythrocyte(vg::ShapeKind::biconcave, vekta::units::ErythrocyteLength::R0);
+  const vg::ReferenceShape rbc = vg::ReferenceShape::erythrocyte(
+      vg::ShapeKind::biconcave, vekta::units::ErythrocyteLength::R0);
   std::vector<double> t{0.0, 0.5, 1.0}, x, tension;
   for (double ti : t) {
-    const Eigen::Matrix3Xd xf = vg::place_shape(mesh, rbc, vg::tilt_in_shear_plane(20.0 + 20.0 * ti));
+    const Eigen::Matrix3Xd xf =
+        vg::place_shape(mesh, rbc, vg::tilt_in_shear_plane(20.0 + 20.0 * ti));
     x.insert(x.end(), xf.data(), xf.data() + xf.size());
     for (int k = 0; k < xf.cols(); ++k) tension.push_back(xf(0, k));
   }
@@ -77,7 +79,8 @@ class RenderCli : public ::testing::Test {
 TEST_F(RenderCli, SameInputGivesIdenticalBytes) {
   for (const char* view : {"3d", "xy", "xz", "diffraction"}) {
     const fs::path a = dir_ / "a.png", b = dir_ / "b.png";
-    const std::string args = run_.string() + " --view " + view + " --color tension_max --size 256x256 -o ";
+    const std::string args =
+        run_.string() + " --view " + view + " --color tension_max --size 256x256 -o ";
     ASSERT_EQ(run(args + a.string()).exit_code, 0) << view;
     ASSERT_EQ(run(args + b.string()).exit_code, 0) << view;
     const std::string pa = slurp(a);
@@ -89,7 +92,8 @@ TEST_F(RenderCli, SameInputGivesIdenticalBytes) {
 
 TEST_F(RenderCli, MontageOfFramesIsWritten) {
   const fs::path out = dir_ / "m.png";
-  const RunResult r = run(run_.string() + " --view montage --frames 0:2 --size 300x200 -o " + out.string());
+  const RunResult r =
+      run(run_.string() + " --view montage --frames 0:2 --size 300x200 -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_GT(fs::file_size(out), 1000u);
 }

@@ -9,8 +9,8 @@
 #include "render/font.hpp"
 #include "render/gl_renderer.hpp"
 #include "render/overlays.hpp"
-#include "render/triangulation.hpp"
 #include "render/render_error.hpp"
+#include "render/triangulation.hpp"
 #include "render_tolerances.hpp"
 
 namespace vr = vekta::render;
@@ -18,8 +18,8 @@ namespace vg = vekta::geometry;
 
 namespace {
 
-constexpr int kPx = 400;          // image side
-constexpr double kHalf = 1.6;     // half the image side, world units
+constexpr int kPx = 400;       // image side
+constexpr double kHalf = 1.6;  // half the image side, world units
 constexpr double kPxPerUnit = kPx / (2.0 * kHalf);
 
 vr::TriangleMesh surface(const vg::ReferenceShape& shape, const Eigen::VectorXd& field = {},
@@ -60,7 +60,8 @@ Moments moments(const vr::Raster& r) {
 TEST(Silhouette, SphereAreaIsPiRSquared) {
   const vr::Raster r = draw_xy(surface(vg::ReferenceShape::sphere(1.0)), flat());
   const double r_px = 1.0 * kPxPerUnit;
-  EXPECT_NEAR(moments(r).area / (std::numbers::pi * r_px * r_px), 1.0, vekta::tol::render::kSilhouetteArea);
+  EXPECT_NEAR(moments(r).area / (std::numbers::pi * r_px * r_px), 1.0,
+              vekta::tol::render::kSilhouetteArea);
 }
 
 TEST(Silhouette, EllipsoidMomentsGiveItsSemiAxes) {
@@ -68,15 +69,17 @@ TEST(Silhouette, EllipsoidMomentsGiveItsSemiAxes) {
   const double a = 1.4, b = 0.9, c = 0.5;
   const vr::Raster r = draw_xy(surface(vg::ReferenceShape::ellipsoid(a, b, c)), flat());
   const Moments m = moments(r);
-  EXPECT_NEAR(2.0 * std::sqrt(m.var_x) / (a * kPxPerUnit), 1.0, vekta::tol::render::kSilhouetteAxes);
-  EXPECT_NEAR(2.0 * std::sqrt(m.var_y) / (b * kPxPerUnit), 1.0, vekta::tol::render::kSilhouetteAxes);
+  EXPECT_NEAR(2.0 * std::sqrt(m.var_x) / (a * kPxPerUnit), 1.0,
+              vekta::tol::render::kSilhouetteAxes);
+  EXPECT_NEAR(2.0 * std::sqrt(m.var_y) / (b * kPxPerUnit), 1.0,
+              vekta::tol::render::kSilhouetteAxes);
   EXPECT_NEAR(m.area / (std::numbers::pi * a * b * kPxPerUnit * kPxPerUnit), 1.0,
               vekta::tol::render::kSilhouetteArea);
 }
 
 TEST(Triangulation, SharedEdgeSamplesCoincideAndNormalsPointOutward) {
-  const vg::ReferenceShape rbc =
-      vg::ReferenceShape::erythrocyte(vg::ShapeKind::biconcave, vekta::units::ErythrocyteLength::R0);
+  const vg::ReferenceShape rbc = vg::ReferenceShape::erythrocyte(
+      vg::ShapeKind::biconcave, vekta::units::ErythrocyteLength::R0);
   const vr::TriangleMesh tri = surface(rbc, {}, 8);
   EXPECT_LT(vr::edge_sample_mismatch(tri, 10, 8), vekta::tol::render::kEdgeMismatch);
   const vr::TriangleMesh sphere = surface(vg::ReferenceShape::sphere(1.0), {}, 8);
@@ -87,7 +90,8 @@ TEST(Triangulation, SharedEdgeSamplesCoincideAndNormalsPointOutward) {
 TEST(ColorMap, FieldExtremaMapToTheColourBarEnds) {
   // Field f = z on the unit sphere over [-1, 1]: the pole facing the camera (+z) is the maximum.
   const vg::SurfaceMesh mesh(vg::Topology::with_elements(10), 12);
-  const Eigen::Matrix3Xd x = vg::place_shape(mesh, vg::ReferenceShape::sphere(1.0), Eigen::Matrix3d::Identity());
+  const Eigen::Matrix3Xd x =
+      vg::place_shape(mesh, vg::ReferenceShape::sphere(1.0), Eigen::Matrix3d::Identity());
   vr::SurfaceStyle s = flat();
   s.use_colormap = true;
   s.range = {-1.0, 1.0};
@@ -99,7 +103,8 @@ TEST(ColorMap, FieldExtremaMapToTheColourBarEnds) {
     const Eigen::VectorXd f = sign * x.row(2).transpose();
     const vr::Image img = vr::composite(draw_xy(vr::triangulate(mesh, x, f, 24), s), vr::Color{});
     const vr::Color centre = img.at(kPx / 2, kPx / 2);
-    const vr::Color end = sign > 0 ? bar.at(where.x + 10, where.y) : bar.at(where.x + 10, where.y + where.h - 1);
+    const vr::Color end =
+        sign > 0 ? bar.at(where.x + 10, where.y) : bar.at(where.x + 10, where.y + where.h - 1);
     const vr::Color expected = vr::viridis(sign > 0 ? 1.0 : 0.0);
     for (const vr::Color& c : {centre, end}) {
       EXPECT_NEAR(c.r, expected.r, vekta::tol::render::kColorChannel);

@@ -9,7 +9,9 @@
 using namespace vekta;
 
 namespace {
-double exact_moment(int k) { return k % 2 == 1 ? 0.0 : 2.0 / (k + 1.0); }
+double exact_moment(int k) {
+  return k % 2 == 1 ? 0.0 : 2.0 / (k + 1.0);
+}
 double rule_moment(const spectral::Rule1D& r, int k) {
   double s = 0.0;
   for (Eigen::Index i = 0; i < r.nodes.size(); ++i) s += r.weights(i) * std::pow(r.nodes(i), k);
@@ -38,8 +40,7 @@ TEST(GaussLobattoLegendre, NodesAreZerosOfLegendreDerivative) {
     EXPECT_EQ(r.nodes(n - 1), 1.0);
     const double scale = 0.5 * (n - 1) * n;  // |P'_{n-1}| at ±1 bounds it on [-1, 1]
     for (int i = 1; i < n - 1; ++i) {
-      EXPECT_NEAR(boost::math::legendre_p_prime(n - 1, r.nodes(i)) / scale, 0.0,
-                  tol::kQuadrature)
+      EXPECT_NEAR(boost::math::legendre_p_prime(n - 1, r.nodes(i)) / scale, 0.0, tol::kQuadrature)
           << "n = " << n << " i = " << i;
       EXPECT_NEAR(r.nodes(i), -r.nodes(n - 1 - i), tol::kQuadrature);
     }
@@ -66,8 +67,7 @@ TEST(GaussLobattoLegendre, ExactToDegree2nMinus3AndNotBeyond) {
     for (int k = 0; k <= 2 * n - 3; ++k)
       EXPECT_NEAR(rule_moment(r, k), exact_moment(k), tol::kExactness) << "n=" << n << " k=" << k;
     if (n <= 12) {
-      EXPECT_GT(std::abs(rule_moment(r, 2 * n - 2) - exact_moment(2 * n - 2)), 1e-10)
-          << "n=" << n;
+      EXPECT_GT(std::abs(rule_moment(r, 2 * n - 2) - exact_moment(2 * n - 2)), 1e-10) << "n=" << n;
     }
   }
 }

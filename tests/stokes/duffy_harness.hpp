@@ -45,8 +45,9 @@ inline Eigen::Matrix3Xd smooth_density(const Eigen::Matrix3Xd& x) {
 
 /// Errors of the rule of `tables` against the reference `ref`, accumulated (max) over the
 /// elements in `elements`; x the geometry of both.
-inline PairErrors pair_errors(const stokes::QuadratureTables& tables, const stokes::QuadratureTables& ref,
-                              const Eigen::Matrix3Xd& x, const std::vector<int>& elements) {
+inline PairErrors pair_errors(const stokes::QuadratureTables& tables,
+                              const stokes::QuadratureTables& ref, const Eigen::Matrix3Xd& x,
+                              const std::vector<int>& elements) {
   const geometry::SurfaceMesh& mesh = tables.mesh();
   const int nn = mesh.nodes_per_element(), n = mesh.n_nodes();
   const stokes::LayerPotentials lp(tables, x, true), lr(ref, x, true);
@@ -64,13 +65,17 @@ inline PairErrors pair_errors(const stokes::QuadratureTables& tables, const stok
     const double s_scale = sr.colwise().norm().maxCoeff(), d_scale = dr.colwise().norm().maxCoeff();
     for (int t = 0; t < n; ++t) {
       Eigen::Index c = 0;
-      const double dist =
-          (x.middleCols(Eigen::Index{e} * nn, nn).colwise() - x.col(t)).colwise().norm().minCoeff(&c);
+      const double dist = (x.middleCols(Eigen::Index{e} * nn, nn).colwise() - x.col(t))
+                              .colwise()
+                              .norm()
+                              .minCoeff(&c);
       const int nb = mesh.n_b(), ci = static_cast<int>(c) % nb, cj = static_cast<int>(c) / nb;
       const bool interior = ci > 0 && ci < nb - 1 && cj > 0 && cj < nb - 1;
       const std::vector<stokes::NearPair> pairs = lp.near_pairs(t);
-      const bool near = std::any_of(pairs.begin(), pairs.end(), [&](const stokes::NearPair& p) { return p.element == e; });
-      const double es = (s.col(t) - sr.col(t)).norm() / s_scale, ed = (d.col(t) - dr.col(t)).norm() / d_scale;
+      const bool near = std::any_of(pairs.begin(), pairs.end(),
+                                    [&](const stokes::NearPair& p) { return p.element == e; });
+      const double es = (s.col(t) - sr.col(t)).norm() / s_scale,
+                   ed = (d.col(t) - dr.col(t)).norm() / d_scale;
       if (dist < 1e-12) {
         out.self = std::max(out.self, es);  // the double layer at e's own nodes mixes in -u0 ∮ T·n
         if (interior) out.self_interior = std::max(out.self_interior, es);

@@ -10,10 +10,12 @@
 namespace vekta::stokes_test {
 
 inline Eigen::Matrix3Xd sphere_nodes(const geometry::SurfaceMesh& mesh, double radius = 1.0) {
-  return geometry::place_shape(mesh, geometry::ReferenceShape::sphere(radius), Eigen::Matrix3d::Identity());
+  return geometry::place_shape(mesh, geometry::ReferenceShape::sphere(radius),
+                               Eigen::Matrix3d::Identity());
 }
 
-inline Eigen::Matrix3Xd ellipsoid_nodes(const geometry::SurfaceMesh& mesh, const Eigen::Matrix3d& rotation) {
+inline Eigen::Matrix3Xd ellipsoid_nodes(const geometry::SurfaceMesh& mesh,
+                                        const Eigen::Matrix3d& rotation) {
   return geometry::place_shape(mesh, geometry::ReferenceShape::ellipsoid(2.0, 1.0, 0.5), rotation);
 }
 

@@ -23,7 +23,8 @@ double eshelby_error(int n_elements, int n_b) {
   const Eigen::Matrix3Xd x = stokes_test::sphere_nodes(mesh);
   const stokes::LinearFlow flow = stokes_test::extension_flow();
   const double lambda = 5.0;
-  const Eigen::Matrix3Xd exact = (5.0 / (2.0 * lambda + 3.0)) * flow.grad * x;  // [BilbyEshelbyKundu1975]
+  const Eigen::Matrix3Xd exact =
+      (5.0 / (2.0 * lambda + 3.0)) * flow.grad * x;  // [BilbyEshelbyKundu1975]
   const Eigen::Matrix3Xd zero = Eigen::Matrix3Xd::Zero(3, x.cols());
   const stokes::BieResult r = solver.solve(x, zero, flow, lambda, 1.0, nullptr);
   return stokes_test::max_relative_error(r.u, exact);
@@ -43,5 +44,9 @@ void check_rate(int n_elements) {
 
 }  // namespace
 
-TEST(BieConvergence, EshelbyErrorDecaysExponentiallyWithNB_NE6) { check_rate(6); }
-TEST(BieConvergence, EshelbyErrorDecaysExponentiallyWithNB_NE10) { check_rate(10); }
+TEST(BieConvergence, EshelbyErrorDecaysExponentiallyWithNB_NE6) {
+  check_rate(6);
+}
+TEST(BieConvergence, EshelbyErrorDecaysExponentiallyWithNB_NE10) {
+  check_rate(10);
+}

@@ -19,9 +19,11 @@ struct Solved {
 // Laplace load of an isotropic tension on the biconcave shape (-2 H n).
 Solved solve_both(double lambda) {
   const geometry::SurfaceMesh mesh(geometry::Topology::with_elements(10), 8);
-  const Eigen::Matrix3Xd x = geometry::place_shape(
-      mesh, geometry::ReferenceShape::erythrocyte(geometry::ShapeKind::biconcave, units::ErythrocyteLength::R0),
-      geometry::tilt_in_shear_plane(20.0));
+  const Eigen::Matrix3Xd x =
+      geometry::place_shape(mesh,
+                            geometry::ReferenceShape::erythrocyte(geometry::ShapeKind::biconcave,
+                                                                  units::ErythrocyteLength::R0),
+                            geometry::tilt_in_shear_plane(20.0));
   const geometry::SurfaceGeometry g = geometry::compute_geometry(mesh, x);
   const Eigen::Matrix3Xd load = -2.0 * g.n * g.H.asDiagonal();
   stokes::BieOptions plain, deflated;
@@ -48,9 +50,11 @@ TEST(BieDeflation, SameSolutionFewerIterationsAtLowViscosityRatio) {
     const Solved s = solve_both(lambda);
     ASSERT_TRUE(s.plain.converged && s.deflated.converged);
     const double diff = stokes_test::max_relative_error(s.deflated.u, s.plain.u);
-    std::printf("[stokes] deflation lambda %-4g iterations %d -> %d, |du|/|u| %.2e, flux/(|u|A) %.2e -> %.2e\n",
-                lambda, s.plain.iterations, s.deflated.iterations, diff, s.flux_plain / s.u_scale,
-                s.flux_deflated / s.u_scale);
+    std::printf(
+        "[stokes] deflation lambda %-4g iterations %d -> %d, |du|/|u| %.2e, flux/(|u|A) %.2e -> "
+        "%.2e\n",
+        lambda, s.plain.iterations, s.deflated.iterations, diff, s.flux_plain / s.u_scale,
+        s.flux_deflated / s.u_scale);
     // The two discrete solutions differ by the discrete flux error only.
     EXPECT_LT(diff, tol::kStokesDeflationChange);
     // The flux error is divided by 1 + λ instead of 2λ.

@@ -1,4 +1,5 @@
-// Boundary integral identities of docs/method.md §5 and docs/validation.md §B, at N_E = 10, N_B = 10.
+// Boundary integral identities of docs/method.md §5 and docs/validation.md §B,
+// at N_E = 10, N_B = 10.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,11 +22,15 @@ struct Case {
   mutable stokes::BoundaryIntegralSolver solver;  // a workspace: solving changes its state
   Eigen::Matrix3Xd x, zero;
   Case(int n_elements, int n_b, Eigen::Matrix3Xd (*shape)(const geometry::SurfaceMesh&))
-      : mesh(geometry::Topology::with_elements(n_elements), n_b), solver(mesh), x(shape(mesh)),
+      : mesh(geometry::Topology::with_elements(n_elements), n_b),
+        solver(mesh),
+        x(shape(mesh)),
         zero(Eigen::Matrix3Xd::Zero(3, mesh.n_nodes())) {}
 };
 
-Eigen::Matrix3Xd unit_sphere(const geometry::SurfaceMesh& m) { return stokes_test::sphere_nodes(m); }
+Eigen::Matrix3Xd unit_sphere(const geometry::SurfaceMesh& m) {
+  return stokes_test::sphere_nodes(m);
+}
 Eigen::Matrix3Xd tilted_ellipsoid(const geometry::SurfaceMesh& m) {
   return stokes_test::ellipsoid_nodes(m, geometry::tilt_in_shear_plane(20.0));
 }
@@ -58,7 +63,8 @@ TEST(Kernels, StressletFluxFromInsideIsMinusEightPi) {
   }
   EXPECT_LT((flux + 8.0 * kPi * Eigen::Matrix3d::Identity()).norm(), tol::kStokesKernelQuadrature);
   // ∮ S dS about an interior point of the unit sphere is (16π/3) I (independent of x0).
-  EXPECT_LT((sflux - (16.0 * kPi / 3.0) * Eigen::Matrix3d::Identity()).norm(), tol::kStokesKernelQuadrature);
+  EXPECT_LT((sflux - (16.0 * kPi / 3.0) * Eigen::Matrix3d::Identity()).norm(),
+            tol::kStokesKernelQuadrature);
 }
 
 class ViscosityRatio : public ::testing::TestWithParam<double> {};
@@ -88,7 +94,8 @@ TEST_P(ViscosityRatio, UniformNormalLoadOnSphereGivesZeroVelocity) {
   const geometry::SurfaceGeometry g = geometry::compute_first_order_geometry(c.mesh, c.x);
   const stokes::BieResult r = c.solver.solve(c.x, g.n, LinearFlow{}, GetParam(), 1.0, nullptr);
   // Scale: the single layer of |Δf| = 1 alone gives velocities of order 1/(1+λ).
-  EXPECT_LT(report("uniform normal load", GetParam(), r.u.colwise().norm().maxCoeff() * (1.0 + GetParam())),
+  EXPECT_LT(report("uniform normal load", GetParam(),
+                   r.u.colwise().norm().maxCoeff() * (1.0 + GetParam())),
             tol::kStokesSingleLayer);
 }
 
@@ -102,7 +109,8 @@ TEST_P(ViscosityRatio, SphereInShearMatchesEshelby) {
   const Eigen::Matrix3Xd exact = (5.0 / (2.0 * lambda + 3.0)) * E * c.x + W * c.x;
   const stokes::BieResult r = c.solver.solve(c.x, c.zero, flow, lambda, 1.0, nullptr);
   EXPECT_TRUE(r.converged);
-  EXPECT_LT(report("Eshelby shear", lambda, stokes_test::max_relative_error(r.u, exact)), tol::kStokesEshelby);
+  EXPECT_LT(report("Eshelby shear", lambda, stokes_test::max_relative_error(r.u, exact)),
+            tol::kStokesEshelby);
 }
 
 TEST_P(ViscosityRatio, SphereInPlanarExtensionMatchesEshelby) {
@@ -112,7 +120,8 @@ TEST_P(ViscosityRatio, SphereInPlanarExtensionMatchesEshelby) {
   const Eigen::Matrix3Xd exact = (5.0 / (2.0 * lambda + 3.0)) * flow.grad * c.x;
   const stokes::BieResult r = c.solver.solve(c.x, c.zero, flow, lambda, 1.0, nullptr);
   EXPECT_TRUE(r.converged);
-  EXPECT_LT(report("Eshelby extension", lambda, stokes_test::max_relative_error(r.u, exact)), tol::kStokesEshelby);
+  EXPECT_LT(report("Eshelby extension", lambda, stokes_test::max_relative_error(r.u, exact)),
+            tol::kStokesEshelby);
 }
 
 TEST_P(ViscosityRatio, RigidSphereTractionGivesRigidRotation) {
@@ -127,8 +136,9 @@ TEST_P(ViscosityRatio, RigidSphereTractionGivesRigidRotation) {
   const Eigen::Matrix3Xd load = -0.7 * g.n + 5.0 * E * g.n;
   const stokes::BieResult r = c.solver.solve(c.x, load, flow, GetParam(), 1.0, nullptr);
   EXPECT_TRUE(r.converged);
-  EXPECT_LT(report("rigid-sphere traction", GetParam(), stokes_test::max_relative_error(r.u, W * c.x)),
-            tol::kStokesSingleLayer);
+  EXPECT_LT(
+      report("rigid-sphere traction", GetParam(), stokes_test::max_relative_error(r.u, W * c.x)),
+      tol::kStokesSingleLayer);
 }
 
 TEST_P(ViscosityRatio, EllipsoidTranslatesAndRotatesRigidly) {
@@ -137,6 +147,7 @@ TEST_P(ViscosityRatio, EllipsoidTranslatesAndRotatesRigidly) {
   flow.U = Eigen::Vector3d(0.5, -1.0, 0.2);
   const stokes::BieResult r = c.solver.solve(c.x, c.zero, flow, GetParam(), 1.0, &c.zero);
   EXPECT_TRUE(r.converged);
-  EXPECT_LT(report("ellipsoid rigid motion", GetParam(), stokes_test::max_relative_error(r.u, flow.at(c.x))),
+  EXPECT_LT(report("ellipsoid rigid motion", GetParam(),
+                   stokes_test::max_relative_error(r.u, flow.at(c.x))),
             tol::kStokesEllipsoidRigid);
 }

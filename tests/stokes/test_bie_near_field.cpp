@@ -26,7 +26,8 @@ TEST(NearField, PassingAGeometrysOwnNearFieldChangesNothing) {
   const stokes::NearField near = solver.near_field(x);
   for (const double lambda : {1.0, 0.2}) {
     const stokes::BieResult a = solver.solve(x, x, stokes_test::shear_flow(), lambda, 0.5, nullptr);
-    const stokes::BieResult b = solver.solve(x, x, stokes_test::shear_flow(), lambda, 0.5, nullptr, &near);
+    const stokes::BieResult b =
+        solver.solve(x, x, stokes_test::shear_flow(), lambda, 0.5, nullptr, &near);
     EXPECT_EQ((a.u - b.u).cwiseAbs().maxCoeff(), 0.0) << "lambda " << lambda;
   }
 }
@@ -65,16 +66,21 @@ TEST(NearField, AFixedNearFieldMakesTheVelocityContinuousWhereTheClassificationS
   };
   const double own_jump = (u(x_hi, nullptr) - u(x_lo, nullptr)).cwiseAbs().maxCoeff();
   const double fixed_jump = (u(x_hi, &near_lo) - u(x_lo, &near_lo)).cwiseAbs().maxCoeff();
-  std::printf("[stokes] near field switches at s = %.12f: velocity jump %.3e with each geometry's own, %.3e "
-              "with a fixed near field (ds = %.1e)\n", lo, own_jump, fixed_jump, hi - lo);
-  EXPECT_LT(fixed_jump, 1e-9);             // continuous: the change is O(ds)
+  std::printf(
+      "[stokes] near field switches at s = %.12f: velocity jump %.3e with each geometry's own, "
+      "%.3e "
+      "with a fixed near field (ds = %.1e)\n",
+      lo, own_jump, fixed_jump, hi - lo);
+  EXPECT_LT(fixed_jump, 1e-9);              // continuous: the change is O(ds)
   EXPECT_GT(own_jump, 100.0 * fixed_jump);  // and there was a jump to remove
 }
 
 TEST(NearField, ANearFieldOfAnotherMeshIsRejected) {
-  const geometry::SurfaceMesh mesh(geometry::Topology::with_elements(6), 8), other(geometry::Topology::with_elements(6), 6);
+  const geometry::SurfaceMesh mesh(geometry::Topology::with_elements(6), 8),
+      other(geometry::Topology::with_elements(6), 6);
   stokes::BoundaryIntegralSolver solver(mesh), other_solver(other);
   const Eigen::Matrix3Xd x = stokes_test::sphere_nodes(mesh);
   const stokes::NearField wrong = other_solver.near_field(stokes_test::sphere_nodes(other));
-  EXPECT_THROW(solver.solve(x, x, stokes_test::shear_flow(), 1.0, 0.5, nullptr, &wrong), std::invalid_argument);
+  EXPECT_THROW(solver.solve(x, x, stokes_test::shear_flow(), 1.0, 0.5, nullptr, &wrong),
+               std::invalid_argument);
 }

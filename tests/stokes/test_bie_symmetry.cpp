@@ -16,14 +16,16 @@ using namespace vekta;
 namespace {
 
 Eigen::Matrix3Xd erythrocyte(const geometry::SurfaceMesh& mesh, double tilt_deg) {
-  return geometry::place_shape(
-      mesh, geometry::ReferenceShape::erythrocyte(geometry::ShapeKind::biconcave, units::ErythrocyteLength::a_eq),
-      geometry::tilt_in_shear_plane(tilt_deg));
+  return geometry::place_shape(mesh,
+                               geometry::ReferenceShape::erythrocyte(
+                                   geometry::ShapeKind::biconcave, units::ErythrocyteLength::a_eq),
+                               geometry::tilt_in_shear_plane(tilt_deg));
 }
 
 /// The full near field whose pairs are the images of the representatives' pairs: the
 /// classification of the symmetric solve, seen from every node.
-stokes::NearField expanded_near_field(const stokes::Symmetry& sym, const stokes::NearField& reduced, int nn) {
+stokes::NearField expanded_near_field(const stokes::Symmetry& sym, const stokes::NearField& reduced,
+                                      int nn) {
   const int n = sym.n_nodes();
   std::vector<std::vector<stokes::NearPair>> per_node(static_cast<size_t>(n));
   for (int r = 0; r < sym.n_representatives(); ++r) {
@@ -31,13 +33,17 @@ stokes::NearField expanded_near_field(const stokes::Symmetry& sym, const stokes:
     for (int g = 0; g < sym.order(); ++g) {
       const int node = sym.image(g, rep);
       if (!per_node[static_cast<size_t>(node)].empty()) continue;
-      for (int k = reduced.pair_begin[static_cast<size_t>(r)]; k < reduced.pair_begin[static_cast<size_t>(r) + 1]; ++k) {
+      for (int k = reduced.pair_begin[static_cast<size_t>(r)];
+           k < reduced.pair_begin[static_cast<size_t>(r) + 1]; ++k) {
         const stokes::NearPair& p = reduced.pairs[static_cast<size_t>(k)];
         const int img = sym.image(g, p.element * nn + p.centre);
         per_node[static_cast<size_t>(node)].push_back({img / nn, img % nn});
       }
-      std::sort(per_node[static_cast<size_t>(node)].begin(), per_node[static_cast<size_t>(node)].end(),
-                [](const stokes::NearPair& a, const stokes::NearPair& b) { return a.element < b.element; });
+      std::sort(per_node[static_cast<size_t>(node)].begin(),
+                per_node[static_cast<size_t>(node)].end(),
+                [](const stokes::NearPair& a, const stokes::NearPair& b) {
+                  return a.element < b.element;
+                });
     }
   }
   stokes::NearField out;
@@ -54,7 +60,8 @@ stokes::NearField expanded_near_field(const stokes::Symmetry& sym, const stokes:
 TEST(Symmetry, ShearOfATiltedCellHasFourElementsOnEveryTopology) {
   for (const int ne : {6, 10, 14}) {
     const geometry::SurfaceMesh mesh(geometry::Topology::with_elements(ne), 6);
-    const stokes::Symmetry s = stokes::Symmetry::detect(mesh, erythrocyte(mesh, 20.0), stokes_test::shear_flow().grad);
+    const stokes::Symmetry s =
+        stokes::Symmetry::detect(mesh, erythrocyte(mesh, 20.0), stokes_test::shear_flow().grad);
     EXPECT_EQ(s.order(), 4) << "N_E = " << ne;
     EXPECT_EQ(s.name(), "m_y, C2y, inversion");
     // Orbits of at most four nodes: a quarter of the nodes, plus those on a mirror or axis.
@@ -73,15 +80,20 @@ TEST(Symmetry, ShearOfATiltedCellHasFourElementsOnEveryTopology) {
 TEST(Symmetry, ExtensionOfACentredSphereHasEightAndABrokenShapeFewer) {
   const geometry::SurfaceMesh mesh(geometry::Topology::with_elements(10), 7);
   const Eigen::Matrix3Xd sphere = stokes_test::sphere_nodes(mesh);
-  const stokes::Symmetry ext = stokes::Symmetry::detect(mesh, sphere, stokes_test::extension_flow().grad);
+  const stokes::Symmetry ext =
+      stokes::Symmetry::detect(mesh, sphere, stokes_test::extension_flow().grad);
   EXPECT_EQ(ext.order(), 8);
   EXPECT_GE(8 * ext.n_representatives(), mesh.n_nodes());
   // A disc tilted about x keeps only the mirror x -> -x... and nothing that shear needs.
-  const Eigen::Matrix3d tilt_x = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  const Eigen::Matrix3Xd tilted = geometry::place_shape(
-      mesh, geometry::ReferenceShape::erythrocyte(geometry::ShapeKind::biconcave, units::ErythrocyteLength::a_eq),
-      tilt_x);
-  const stokes::Symmetry shear = stokes::Symmetry::detect(mesh, tilted, stokes_test::shear_flow().grad);
+  const Eigen::Matrix3d tilt_x =
+      Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3Xd tilted =
+      geometry::place_shape(mesh,
+                            geometry::ReferenceShape::erythrocyte(geometry::ShapeKind::biconcave,
+                                                                  units::ErythrocyteLength::a_eq),
+                            tilt_x);
+  const stokes::Symmetry shear =
+      stokes::Symmetry::detect(mesh, tilted, stokes_test::shear_flow().grad);
   EXPECT_EQ(shear.order(), 2);  // the inversion only
   EXPECT_EQ(shear.name(), "inversion");
   // A shape shifted off every mirror plane has no symmetry at all.
@@ -96,7 +108,8 @@ TEST(Symmetry, SolverRejectsAFieldThatBreaksIt) {
   stokes::BoundaryIntegralSolver solver(mesh, {}, &s);
   Eigen::Matrix3Xd load = Eigen::Matrix3Xd::Zero(3, mesh.n_nodes());
   load(1, 0) = 1.0;  // a y-force at one node only: a state's failure (the run's exit 3)
-  EXPECT_THROW(solver.solve(x, load, stokes_test::shear_flow(), 0.1, 1.0, nullptr), stokes::SymmetryBroken);
+  EXPECT_THROW(solver.solve(x, load, stokes_test::shear_flow(), 0.1, 1.0, nullptr),
+               stokes::SymmetryBroken);
   // a flow without the symmetry is the caller's error
   stokes::LinearFlow xy_shear;  // u = (y, 0, 0): not invariant under y -> -y
   xy_shear.grad(0, 1) = 1.0;
@@ -107,8 +120,9 @@ namespace {
 
 /// The symmetric and the full solve of one scene, with the same (expanded) near field and a
 /// GMRES tolerance near round-off, so that both are the exact discrete solution.
-double symmetric_against_full(int ne, int nb, const Eigen::Matrix3Xd& x, const stokes::LinearFlow& flow,
-                              double lambda, stokes::Preconditioner preconditioner) {
+double symmetric_against_full(int ne, int nb, const Eigen::Matrix3Xd& x,
+                              const stokes::LinearFlow& flow, double lambda,
+                              stokes::Preconditioner preconditioner) {
   const geometry::SurfaceMesh mesh(geometry::Topology::with_elements(ne), nb);
   const stokes::Symmetry s = stokes::Symmetry::detect(mesh, x, flow.grad);
   EXPECT_FALSE(s.trivial());
@@ -123,8 +137,9 @@ double symmetric_against_full(int ne, int nb, const Eigen::Matrix3Xd& x, const s
   const stokes::BieResult a = sym.solve(x, load, flow, lambda, 0.7, nullptr, &reduced);
   const stokes::BieResult b = full.solve(x, load, flow, lambda, 0.7, nullptr, &expanded);
   EXPECT_TRUE(a.converged && b.converged);
-  std::printf("[stokes] symmetric vs full (%d,%d) lambda %g: %d / %d iterations, difference %.2e\n", ne, nb, lambda,
-              a.iterations, b.iterations, stokes_test::max_relative_error(a.u, b.u));
+  std::printf("[stokes] symmetric vs full (%d,%d) lambda %g: %d / %d iterations, difference %.2e\n",
+              ne, nb, lambda, a.iterations, b.iterations,
+              stokes_test::max_relative_error(a.u, b.u));
   return stokes_test::max_relative_error(a.u, b.u);
 }
 
@@ -135,10 +150,11 @@ TEST(Symmetry, ReducedSolveEqualsFullSolve) {
   for (const int ne : {6, 10, 14}) {
     const geometry::SurfaceMesh mesh(geometry::Topology::with_elements(ne), 6);
     const Eigen::Matrix3Xd cell = erythrocyte(mesh, 20.0);
-    const Eigen::Matrix3Xd ellipsoid = geometry::place_shape(mesh, geometry::ReferenceShape::ellipsoid(1.3, 1.0, 0.8),
-                                                             Eigen::Matrix3d::Identity());
+    const Eigen::Matrix3Xd ellipsoid = geometry::place_shape(
+        mesh, geometry::ReferenceShape::ellipsoid(1.3, 1.0, 0.8), Eigen::Matrix3d::Identity());
     for (const double lambda : {1.0, 0.1}) {
-      EXPECT_LT(symmetric_against_full(ne, 6, cell, shear, lambda, stokes::Preconditioner::lu), tol::kSymmetrySolve);
+      EXPECT_LT(symmetric_against_full(ne, 6, cell, shear, lambda, stokes::Preconditioner::lu),
+                tol::kSymmetrySolve);
       EXPECT_LT(symmetric_against_full(ne, 6, ellipsoid, ext, lambda, stokes::Preconditioner::none),
                 tol::kSymmetrySolve);
     }

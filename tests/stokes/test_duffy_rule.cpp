@@ -40,14 +40,16 @@ TEST(DuffyRule, SizedRuleKeepsItsPointsOnLinesAndIntegratesTheSquare) {
       for (int i = 0; i < nb; ++i) {
         const stokes::Rule2D r = stokes::sized_duffy_rule(g(i), g(j), nb);
         expect_lines_partition(r);
-        EXPECT_TRUE((r.xi.array().abs() <= 1.0 + 1e-15).all() && (r.eta.array().abs() <= 1.0 + 1e-15).all());
+        EXPECT_TRUE((r.xi.array().abs() <= 1.0 + 1e-15).all() &&
+                    (r.eta.array().abs() <= 1.0 + 1e-15).all());
         // ∫∫ 1 = 4 and ∫∫ exp(0.7 ξ) cos(0.4 η) over the square.
         area_err = std::max(area_err, std::abs(r.w.sum() / 4.0 - 1.0));
-        const double f = (r.w.array() * (r.xi.array() * 0.7).exp() * (r.eta.array() * 0.4).cos()).sum();
+        const double f =
+            (r.w.array() * (r.xi.array() * 0.7).exp() * (r.eta.array() * 0.4).cos()).sum();
         smooth_err = std::max(smooth_err, std::abs(f / exact - 1.0));
       }
-    std::printf("[stokes] sized Duffy rule N_B %2d: area error %.1e, smooth integrand error %.1e\n", nb, area_err,
-                smooth_err);
+    std::printf("[stokes] sized Duffy rule N_B %2d: area error %.1e, smooth integrand error %.1e\n",
+                nb, area_err, smooth_err);
     EXPECT_LT(area_err, tol::kDuffyArea);
     EXPECT_LT(smooth_err, tol::kDuffyArea);
   }
@@ -65,8 +67,12 @@ TEST(DuffyRule, ExplicitPointCountsGiveTheFixedRule) {
   for (int c = 0; c < mesh.nodes_per_element(); ++c) {
     const stokes::Rule2D r = stokes::duffy_rule(g(c % 6), g(c / 6), 10, 6, 2.0);
     ASSERT_EQ(tables.duffy_size(c), r.size());
-    EXPECT_EQ((tables.duffy_weights().segment(tables.duffy_offset(c), r.size()) - r.w).cwiseAbs().maxCoeff(), 0.0);
-    // 10 radial rings per triangle, 6 points per piece of a side (2 pieces unless the foot is a corner)
+    EXPECT_EQ((tables.duffy_weights().segment(tables.duffy_offset(c), r.size()) - r.w)
+                  .cwiseAbs()
+                  .maxCoeff(),
+              0.0);
+    // 10 radial rings per triangle, 6 points per piece of a side (2 pieces unless the foot is a
+    // corner)
     EXPECT_EQ(r.size() % 60, 0);
   }
   const stokes::QuadratureTables sized(mesh, stokes::BieOptions{});

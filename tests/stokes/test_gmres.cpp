@@ -70,6 +70,7 @@ TEST(Gmres, RestartedCyclesReportTheirResiduals) {
   EXPECT_TRUE(r.converged);
   EXPECT_GT(r.iterations, 3);
   const int cycles = (r.iterations + 2) / 3;
-  EXPECT_EQ(r.applications, r.iterations + cycles - 1);  // a residual before every cycle but the first
+  EXPECT_EQ(r.applications,
+            r.iterations + cycles - 1);  // a residual before every cycle but the first
   EXPECT_LT((A * x - b).norm() / b.norm(), tol::kGmresRestarted);
 }

@@ -23,9 +23,10 @@ Eigen::Matrix3Xd ellipsoid(const geometry::SurfaceMesh& m) {
   return stokes_test::ellipsoid_nodes(m, geometry::tilt_in_shear_plane(20.0));
 }
 Eigen::Matrix3Xd erythrocyte(const geometry::SurfaceMesh& m) {
-  return geometry::place_shape(
-      m, geometry::ReferenceShape::erythrocyte(geometry::ShapeKind::biconcave, units::ErythrocyteLength::R0),
-      geometry::tilt_in_shear_plane(20.0));
+  return geometry::place_shape(m,
+                               geometry::ReferenceShape::erythrocyte(geometry::ShapeKind::biconcave,
+                                                                     units::ErythrocyteLength::R0),
+                               geometry::tilt_in_shear_plane(20.0));
 }
 
 struct Rule {
@@ -51,18 +52,21 @@ TEST(SingularQuadrature, PairErrorsAgainstNB) {
       std::vector<int> elements;
       for (int e = 0; e < mesh.n_elements(); ++e) elements.push_back(e);
       double fixed_self = 0;
-      for (const Rule& r : {Rule{"10x6", 10, 6, 0}, Rule{"20x12", 20, 12, 0}, Rule{"sized", 0, 0, 0},
-                            Rule{"sized far+4", 0, 0, nb + 4}, Rule{"sized far+8", 0, 0, nb + 8}}) {
+      for (const Rule& r :
+           {Rule{"10x6", 10, 6, 0}, Rule{"20x12", 20, 12, 0}, Rule{"sized", 0, 0, 0},
+            Rule{"sized far+4", 0, 0, nb + 4}, Rule{"sized far+8", 0, 0, nb + 8}}) {
         stokes::BieOptions o;
         o.singular_radial = r.radial;
         o.singular_angular = r.angular;
         o.far_order = r.far_order;
         const stokes::QuadratureTables tables(mesh, o);
         const stokes_test::PairErrors e = stokes_test::pair_errors(tables, ref, x, elements);
-        std::printf("%-11s N_B %2d %-12s pts/centre %6.1f | S self %.1e (interior c %.1e) near %.1e far %.1e | "
-                    "D near %.1e far %.1e all %.1e\n",
-                    shape.name, nb, r.name, stokes_test::points_per_centre(tables), e.self, e.self_interior, e.near,
-                    e.far, e.d_near, e.d_far, e.d_all);
+        std::printf(
+            "%-11s N_B %2d %-12s pts/centre %6.1f | S self %.1e (interior c %.1e) near %.1e far "
+            "%.1e | "
+            "D near %.1e far %.1e all %.1e\n",
+            shape.name, nb, r.name, stokes_test::points_per_centre(tables), e.self, e.self_interior,
+            e.near, e.far, e.d_near, e.d_far, e.d_all);
         std::fflush(stdout);
         if (r.radial == 10) fixed_self = e.self;
         if (r.radial == 0 && r.far_order == 0) {
