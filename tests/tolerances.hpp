@@ -1,5 +1,5 @@
 #pragma once
-// Every test tolerance in one place, with the reason for it (style.md §7).
+// Every test tolerance in one place, each named, with the reason for its value.
 
 namespace vekta::tol {
 
@@ -18,7 +18,7 @@ inline constexpr double kAnalyticDerivativeN16 = 2e-4;
 /// Evans-Fung area and volume at N_E = 10, N_B = 12 against independent 1-D quadrature
 /// (docs/validation.md §A): the target.
 inline constexpr double kErythrocyteRelative = 1e-6;
-/// Equivalent ellipsoid of an exact ellipsoid at N_B = 16: spectrally converged quadrature.
+/// Equivalent ellipsoid of an exact ellipsoid at N_B = 18: spectrally converged quadrature.
 inline constexpr double kEllipsoidExact = 1e-10;
 /// Its inclination in degrees (the tilted (2, 1, 0.5) ellipsoid at N_B = 18): an eigenvector of
 /// the converged moments, times 180/π (measured 2.1e-14).

@@ -74,5 +74,5 @@ TEST(EvansFung, AreaErrorDecaysExponentiallyWithNB) {
 TEST(EvansFung, EquivalentRadiusAndReducedVolume) {
   const EvansFung n = EvansFung::normal();
   const double v_sphere = 4.0 / 3.0 * M_PI * std::pow(n.area_um2() / (4.0 * M_PI), 1.5);
-  EXPECT_NEAR(n.volume_um3() / v_sphere, 0.644, tol::kPrintedDigits3);  // docs/method.md §2
+  EXPECT_NEAR(n.volume_um3() / v_sphere, 0.644, tol::kPrintedDigits3);  // 94.09 µm³ in 134.09 µm²
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Tolerances of the instrument tests, with the reason for each (style.md §7).
+// Tolerances of the instrument tests, each named, with the reason for its value.
 
 namespace vekta::tol {
 

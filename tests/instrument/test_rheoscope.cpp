@@ -64,7 +64,7 @@ TEST(Rheoscope, PopulationMixesGeometriesAndStrataInProportion) {
   const RheoscopeStratum normal_a{false, {0.20}}, normal_b{false, {0.30}}, swollen{true, {0.10}};
   const RheoscopeDistribution d = sample_rheoscope({normal_a, normal_b, swollen}, 10000, 0.3, 3);
   const auto n = [&](double v) { return std::count(d.samples.begin(), d.samples.end(), v); };
-  // Binomial SDs: sqrt(10^4 p (1 - p)) = 46 (p = 0.3) and 42 (p = 0.35); 4 SD bands.
+  // Binomial SDs: sqrt(10^4 p (1 - p)) = 46 (p = 0.3) and 48 (p = 0.35); 4 SD bands.
   EXPECT_NEAR(static_cast<double>(n(0.10)), 3000.0, tol::kSdBand * 46.0);
   EXPECT_NEAR(static_cast<double>(n(0.20)), 3500.0, tol::kSdBand * 48.0);
   EXPECT_NEAR(static_cast<double>(n(0.30)), 3500.0, tol::kSdBand * 48.0);

@@ -1,5 +1,5 @@
 #pragma once
-// Tolerances of the rendering tests, with the reason for each (style.md §7).
+// Tolerances of the rendering tests, each named, with the reason for its value.
 
 namespace vekta::tol::render {
 
