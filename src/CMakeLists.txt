@@ -1,11 +1,11 @@
-# The engine, one static library per layer (docs/method.md, "Layers"), each linked only to the
+# The engine, one static library per layer (docs/method.md §10), each linked only to the
 # layers below it:
 #   core -> spectral -> geometry -> {mechanics, stokes, analysis}, core -> {io, optics},
 #   config (the typed scene) -> dynamics -> instrument (../instrument), render (../render) -> cli.
 # An upward call fails to link: every layer is also linked whole into an empty program with only
 # its own dependencies (vekta_layer_check_<layer>, built by default). An upward include of a
 # header-only part is caught by the LayerIncludes unit test (scripts/check_layers.py), which reads
-# the same graph from these target_link_libraries calls.
+# the graph that vekta_layer() writes to build/layers.txt.
 
 # What every layer of the engine compiles against, as one set so that every translation unit
 # gets the same flags it had as one library. Threads are vekta's to use (over BIE targets and
