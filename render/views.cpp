@@ -203,6 +203,7 @@ Image diffraction(const RunFile& run, const Picture& p, const ViewSettings& s, c
   const Raster r =
       gl.draw(p.frames.at(0).surface,
               camera_xy(p.framing.box.centre(), half, 1.0, 2.0 * p.framing.radius), flat);
+  // The pixel size only labels the frequency bins, which this picture does not use: model units.
   optics::Mask mask{n, 2.0 * half / n, std::vector<double>(static_cast<size_t>(n) * n)};
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x)

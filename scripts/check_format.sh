@@ -4,6 +4,11 @@
 #   git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Another major version of clang-format lays the same code out differently.
+if ! command -v clang-format >/dev/null || ! clang-format --version | grep -q "version 14\."; then
+  echo "check_format: needs clang-format 14 (Debian 12's; bash scripts/setup.sh installs it)" >&2
+  exit 2
+fi
 bad=()
 while IFS= read -r f; do
   clang-format --dry-run --Werror "$f" >/dev/null 2>&1 || bad+=("$f")

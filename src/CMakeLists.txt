@@ -1,6 +1,6 @@
 # The engine, one static library per layer (docs/method.md §10), each linked only to the
 # layers below it:
-#   core -> spectral -> geometry -> {mechanics, stokes, analysis}, core -> {io, optics},
+#   {spectral, core} -> geometry -> {mechanics, stokes, analysis}; core -> {io, optics};
 #   config (the typed scene) -> dynamics -> instrument (../instrument), render (../render) -> cli.
 # An upward call fails to link: every layer is also linked whole into an empty program with only
 # its own dependencies (vekta_layer_check_<layer>, built by default). An upward include of a
@@ -18,7 +18,8 @@ target_link_libraries(vekta_engine_deps
   INTERFACE Eigen3::Eigen OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus
             nlohmann_json::nlohmann_json Boost::headers ${HDF5_C_LIBRARIES})
 
-# The graph as built, one "name directory dependency..." line per layer, for check_layers.py.
+# The graph as built, one tab-separated "name directory dependency..." line per layer, for
+# check_layers.py.
 set(VEKTA_LAYER_GRAPH ${PROJECT_BINARY_DIR}/layers.txt CACHE INTERNAL "")
 file(WRITE ${VEKTA_LAYER_GRAPH} "")
 
@@ -33,9 +34,9 @@ function(vekta_layer name dir)
     list(APPEND deps vekta_${dep})
   endforeach()
   target_link_libraries(vekta_${name} PUBLIC ${deps} vekta_engine_deps PRIVATE vekta_options)
-  string(REPLACE ";" " " dep_list "${arg_DEPS}")
+  string(REPLACE ";" "\t" dep_list "${arg_DEPS}")
   get_filename_component(abs_dir ${dir} ABSOLUTE)
-  file(APPEND ${VEKTA_LAYER_GRAPH} "${name} ${abs_dir} ${dep_list}\n")
+  file(APPEND ${VEKTA_LAYER_GRAPH} "${name}\t${abs_dir}\t${dep_list}\n")
   add_executable(vekta_layer_check_${name} ${PROJECT_SOURCE_DIR}/cmake/layer_check_main.cpp)
   target_link_libraries(vekta_layer_check_${name}
                         PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,vekta_${name}>")

@@ -10,10 +10,9 @@
 namespace vekta::cli {
 
 struct CurveCase {
-  instrument::Case c;  // the protocol's case (physical and dimensionless)
-  instrument::CurveRow
-      row;               // its row of the curve table (wall_seconds 0: reused from an earlier run)
-  std::string run_file;  // CURVE.h5.cases/case_NNN.h5
+  instrument::Case c;        // the protocol's case (physical and dimensionless)
+  instrument::CurveRow row;  // its row of the curve table
+  std::string run_file;      // CURVE.h5.cases/case_NNN.h5
   bool converged() const { return row.converged != 0.0; }
 };
 

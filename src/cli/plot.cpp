@@ -13,6 +13,7 @@
 #include "cli/model_curve.hpp"
 #include "core/errors.hpp"
 #include "instrument/curve_csv.hpp"
+#include "instrument/curve_table.hpp"
 #include "instrument/lorca_parameters.hpp"
 #include "instrument/protocol_config.hpp"
 #include "io/h5file.hpp"
@@ -26,14 +27,14 @@ void write_model_table(const std::string& curve, const fs::path& out) {
   const io::H5File h5(curve, io::H5File::Mode::read_only);
   if (!h5.exists("/curve/shear_stress_Pa"))
     throw InputError(curve, "/curve", "", "not a curve file written by vekta protocol");
-  const auto s = h5.read_doubles("/curve/shear_stress_Pa"), d = h5.read_doubles("/curve/D_xy_mean");
-  const auto lo = h5.read_doubles("/curve/D_xy_p05"), hi = h5.read_doubles("/curve/D_xy_p95");
-  const auto ei = h5.read_doubles("/curve/EI_diffraction"),
-             ok = h5.read_doubles("/curve/converged");
+  const std::vector<instrument::CurveRow> rows = instrument::read_curve_table(
+      h5, curve,
+      {"shear_stress_Pa", "D_xy_mean", "D_xy_p05", "D_xy_p95", "EI_diffraction", "converged"});
   std::ofstream f(out);
-  for (size_t k = 0; k < s.size(); ++k)
-    if (ok[k] != 0.0)
-      f << s[k] << " " << d[k] << " " << lo[k] << " " << hi[k] << " " << ei[k] << "\n";
+  for (const instrument::CurveRow& r : rows)
+    if (r.converged != 0.0)
+      f << r.shear_stress_Pa << " " << r.D_xy_mean << " " << r.D_xy_p05 << " " << r.D_xy_p95 << " "
+        << r.EI_diffraction << "\n";
 }
 
 /// Measured points, and the model at the fitted G_s on a fine log grid of stresses.

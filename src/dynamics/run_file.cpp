@@ -1,5 +1,7 @@
 #include "dynamics/run_file.hpp"
 
+#include "core/errors.hpp"
+
 #include <stdexcept>
 
 namespace vekta::dynamics {
@@ -73,15 +75,21 @@ RunState read_checkpoint(const io::H5File& h5, int n_nodes) {
   const std::vector<double> x = h5.read_doubles("/checkpoint/x");
   const std::vector<double> u = h5.read_doubles("/checkpoint/u");
   const std::vector<double> c = h5.read_doubles("/checkpoint/scalars");
-  if (static_cast<int>(x.size()) != 3 * n_nodes || c.size() != 12)
-    throw std::runtime_error("checkpoint does not match the scene's mesh");
+  const size_t n3 = 3 * static_cast<size_t>(n_nodes);
+  const auto check = [&](const char* dataset, size_t got, size_t want, const char* what) {
+    if (got != want)
+      throw InputError(h5.path(), dataset, std::to_string(got) + " values",
+                       "expected " + std::to_string(want) + " (" + what + ")");
+  };
+  check("/checkpoint/x", x.size(), n3, "3 per node of the mesh");
+  check("/checkpoint/u", u.size(), n3, "3 per node of the mesh");
+  check("/checkpoint/scalars", c.size(), 12, "the checkpoint's scalars");
   s.x = Eigen::Map<const Eigen::Matrix3Xd>(x.data(), 3, n_nodes);
   s.u = Eigen::Map<const Eigen::Matrix3Xd>(u.data(), 3, n_nodes);
   s.du = Eigen::Matrix3Xd::Zero(3, n_nodes);
   if (h5.exists("/checkpoint/du")) {
     const std::vector<double> du = h5.read_doubles("/checkpoint/du");
-    if (static_cast<int>(du.size()) == 3 * n_nodes)
-      s.du = Eigen::Map<const Eigen::Matrix3Xd>(du.data(), 3, n_nodes);
+    if (du.size() == n3) s.du = Eigen::Map<const Eigen::Matrix3Xd>(du.data(), 3, n_nodes);
   }
   s.t = c[0];
   s.step = static_cast<long>(c[1]);
@@ -94,11 +102,10 @@ RunState read_checkpoint(const io::H5File& h5, int n_nodes) {
 }
 
 RunState read_checkpoint(const io::H5File& h5) {
-  std::vector<hsize_t> shape;
-  h5.read_doubles("/checkpoint/x", &shape);
-  hsize_t values = 1;
-  for (hsize_t d : shape) values *= d;
-  if (values % 3 != 0) throw std::runtime_error("checkpoint positions are not 3-vectors");
+  const size_t values = h5.read_doubles("/checkpoint/x").size();
+  if (values == 0 || values % 3 != 0)
+    throw InputError(h5.path(), "/checkpoint/x", std::to_string(values) + " values",
+                     "not a set of node positions (3 per node)");
   return read_checkpoint(h5, static_cast<int>(values / 3));
 }
 

@@ -25,6 +25,7 @@ void append_frame(io::H5File& h5, const Simulation& sim, double t, double alpha,
 void write_checkpoint(io::H5File& h5, const RunState& s);
 RunState read_checkpoint(const io::H5File& h5, int n_nodes);
 /// The same, for a file whose mesh the caller does not hold: the node count is the checkpoint's.
+/// Both throw InputError naming the file and dataset when a dataset has the wrong size.
 RunState read_checkpoint(const io::H5File& h5);
 /// The steady-state analysis in /steady (every field of analysis::kSteadyFields, periods,
 /// converged, and the attribute regime), and back.

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/errors.hpp"
 #include "instrument/curve_table.hpp"
@@ -45,6 +47,36 @@ TEST(CurveTable, FieldNamesAreDistinctAndCoverTheRow) {
       }
   // Every member is a field: the row is all doubles, one per field.
   EXPECT_EQ(sizeof(CurveRow), std::size(kCurveFields) * sizeof(double));
+}
+
+// The /curve column names as 49dead2 wrote them, each with its member, written independently of
+// kCurveFields: a swapped name or member would read the shipped master curves wrongly.
+TEST(CurveTable, NamesAndMembersAreTheFilesOfBefore) {
+  const std::vector<std::pair<std::string, double CurveRow::*>> expected = {
+      {"shear_stress_Pa", &CurveRow::shear_stress_Pa},
+      {"G_s_uN_per_m", &CurveRow::G_s_uN_per_m},
+      {"capillary_number", &CurveRow::capillary_number},
+      {"viscosity_ratio", &CurveRow::viscosity_ratio},
+      {"swollen", &CurveRow::swollen},
+      {"D_xy_mean", &CurveRow::D_xy_mean},
+      {"D_xy_range", &CurveRow::D_xy_range},
+      {"EI_diffraction", &CurveRow::EI_diffraction},
+      {"D_xy_p05", &CurveRow::D_xy_p05},
+      {"D_xy_p95", &CurveRow::D_xy_p95},
+      {"period_s", &CurveRow::period_s},
+      {"tank_treading_Hz", &CurveRow::tank_treading_Hz},
+      {"converged", &CurveRow::converged},
+      {"mesh_points", &CurveRow::mesh_points},
+      {"wall_seconds", &CurveRow::wall_seconds},
+  };
+  ASSERT_EQ(std::size(kCurveFields), expected.size());
+  for (const auto& [name, member] : expected) {
+    const CurveField* f = nullptr;
+    for (const CurveField& g : kCurveFields)
+      if (name == g.name) f = &g;
+    ASSERT_NE(f, nullptr) << name;
+    EXPECT_EQ(f->member, member) << name;
+  }
 }
 
 TEST(CurveTable, WrittenTableReadsBackFieldByField) {
