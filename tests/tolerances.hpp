@@ -93,6 +93,21 @@ inline constexpr double kStiffnessSymmetry = 1e-7;
 /// rotation of it: round-off of the rotated normals (measured 6.9e-29 and 4.4e-14).
 inline constexpr double kRotatedHingeEnergy = 1e-26;
 inline constexpr double kRotatedHingeForce = 1e-12;
+/// The bending force against central differences of its energy (h = 1e-6), relative to the
+/// largest force: O(h²) and round-off / h.
+inline constexpr double kBendingGradient = 1e-6;
+/// Bending energy and force of the reference shape after a rigid motion: round-off of the
+/// rotated second derivatives.
+inline constexpr double kRigidBendingEnergy = 1e-24;
+inline constexpr double kRigidBendingForce = 1e-11;
+/// Net force and torque of the bending force relative to its largest nodal value: round-off.
+inline constexpr double kBendingBalance = 1e-11;
+/// Bending energy of an inflated sphere at N_E = 6, N_B = 10-14, against 8πκ(R - 1)²: the
+/// interpolation error of the sphere's director derivatives.
+inline constexpr double kSphereBending = 1e-4;
+/// Largest error of its nodal bending load against the pressure 4κ(R - 1)/R² at (6,14), relative
+/// to it: the weak-form load's convergence at element corners (measured 3.0e-3).
+inline constexpr double kSpherePressure = 1e-2;
 /// The hinge force against central differences of the energy (h = 1e-6), relative to the
 /// largest force: O(h²) and round-off / h (measured <= 3.8e-10).
 inline constexpr double kHingeGradient = 1e-6;

@@ -40,6 +40,7 @@ CellConfig read_cell(io::TableReader r) {
   if (axes.size() != 3) r.fail("axes", "", "expected three semi-axes [a, b, c]");
   c.axes = {axes[0], axes[1], axes[2]};
   c.length_unit = r.choice("length_unit", c.length_unit, units::kErythrocyteLengthNames);
+  c.bending_modulus = r.number("bending_modulus", c.bending_modulus, 0.0, 10.0);
   r.finish();
   return c;
 }
@@ -197,7 +198,8 @@ nlohmann::json to_json(const SceneConfig& s) {
                {"tilt_deg", s.cell.tilt_deg},
                {"roll_deg", s.cell.roll_deg},
                {"axes", s.cell.axes},
-               {"length_unit", units::to_string(s.cell.length_unit)}};
+               {"length_unit", units::to_string(s.cell.length_unit)},
+               {"bending_modulus", s.cell.bending_modulus}};
   j["flow"] = {{"type", to_string(s.flow.type)},
                {"capillary_number", s.flow.capillary_number},
                {"viscosity_ratio", s.flow.viscosity_ratio},

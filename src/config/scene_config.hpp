@@ -41,6 +41,10 @@ struct CellConfig {
   /// 0.001-0.004 of it at Ca = 1.25-2.25 with l = a_eq, 0.053-0.056 below it with l = R0;
   /// docs/validation.md §F). instrument/units_conversion.hpp uses the same default.
   units::ErythrocyteLength length_unit = units::ErythrocyteLength::a_eq;
+  /// κ = E_B / (G_s l²) of the bending resistance measured from the reference curvature
+  /// (mechanics/membrane.hpp, Bending), units of G_s l². 0 (the default): none, the
+  /// dissertation's model, whose prestress stands in for bending (§6.2).
+  double bending_modulus = 0.0;
 };
 
 struct FlowConfig {

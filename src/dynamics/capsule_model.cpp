@@ -45,13 +45,18 @@ void CapsuleModel::remove_normal_flux(const Eigen::Matrix3Xd& x, const mechanics
   u -= (normal_flux(area_normal, u) / normal_flux(area_normal, n)) * n;
 }
 
+mechanics::MembraneState CapsuleModel::membrane_state(const Eigen::Matrix3Xd& x,
+                                                      double alpha) const {
+  return mechanics::compute_membrane_state(mesh_, ref_, x, params_.law, alpha,
+                                           params_.hinge_penalty, params_.bending);
+}
+
 CapsuleModel::Evaluation CapsuleModel::evaluate(double t, const Eigen::Matrix3Xd& x, double alpha,
                                                 const Eigen::Matrix3Xd* guess,
                                                 const stokes::NearField* near) {
   Evaluation ev;
   ev.alpha = alpha;
-  ev.membrane =
-      mechanics::compute_membrane_state(mesh_, ref_, x, params_.law, alpha, params_.hinge_penalty);
+  ev.membrane = membrane_state(x, alpha);
   if (params_.smoothing) smoother_.smooth_load(x, ev.membrane.load);
   stokes::LinearFlow flow;
   flow.grad = params_.flow_gradient;
@@ -76,10 +81,8 @@ CapsuleModel::Evaluation CapsuleModel::evaluate_constrained(
   // α - α_g enters u.
   constexpr double kAlphaStep = 1e-6;
   Evaluation ev;
-  ev.membrane = mechanics::compute_membrane_state(mesh_, ref_, x, params_.law, alpha_guess,
-                                                  params_.hinge_penalty);
-  const mechanics::MembraneState shifted = mechanics::compute_membrane_state(
-      mesh_, ref_, x, params_.law, alpha_guess + kAlphaStep, params_.hinge_penalty);
+  ev.membrane = membrane_state(x, alpha_guess);
+  const mechanics::MembraneState shifted = membrane_state(x, alpha_guess + kAlphaStep);
   Eigen::Matrix3Xd dload = (shifted.load - ev.membrane.load) / kAlphaStep;
   if (params_.smoothing) {
     smoother_.smooth_load(x, ev.membrane.load);

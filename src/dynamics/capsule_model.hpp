@@ -28,6 +28,7 @@ struct ModelParameters {
   bool volume_correction = false;
   /// The mirror symmetry the BIE is reduced by (none: the full solve).
   stokes::Symmetry symmetry;
+  mechanics::Bending bending;  // bending resistance from the reference curvature (membrane.hpp)
 };
 
 /// The area constraint of adaptive prestress: α is chosen at every evaluation so that the
@@ -84,6 +85,9 @@ class CapsuleModel {
   const geometry::SurfaceMesh& mesh() const { return mesh_; }
   const ModelParameters& parameters() const { return params_; }
   const mechanics::ReferenceGeometry& reference() const { return ref_; }
+  /// The membrane state of shape x at prestress alpha under this model's law, hinge penalty and
+  /// bending: the load evaluate() solves with, and the tensions the records report.
+  mechanics::MembraneState membrane_state(const Eigen::Matrix3Xd& x, double alpha) const;
 
  private:
   /// (x_ξ × x_η) w_q at the Gauss-Legendre points (M = 2 N_B, the volume's rule),

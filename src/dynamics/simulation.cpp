@@ -32,7 +32,8 @@ ModelParameters model_parameters(const config::SceneConfig& s, stokes::Symmetry 
                     stokes::BieOptions{},
                     mechanics::HingePenalty{},
                     false,
-                    std::move(symmetry)};
+                    std::move(symmetry),
+                    mechanics::Bending{s.cell.bending_modulus}};
   p.bie.gmres_tolerance = s.solver.gmres_tolerance;
   p.bie.gmres_restart = s.numerics.gmres_restart;
   p.bie.gmres_max_iterations = s.numerics.gmres_max_iterations;
@@ -161,9 +162,7 @@ StepRecord Simulation::observe(const RunState& s, const StepStats& stats) const 
   if (!s.x.allFinite())
     throw NumericalError(s.t, "positions", "not finite (NaN or Inf)",
                          "reduce [time] dt or use scheme = \"adaptive\"");
-  const mechanics::MembraneState m =
-      mechanics::compute_membrane_state(mesh_, model_->reference(), s.x, model_->parameters().law,
-                                        s.prestress.alpha, model_->parameters().hinge_penalty);
+  const mechanics::MembraneState m = model_->membrane_state(s.x, s.prestress.alpha);
   const StepRecord r = record(s.t, s.x, s.prestress.alpha, m, stats);
   if (m.stretch1.cwiseProduct(m.stretch2).minCoeff() < 1e-2)
     throw NumericalError(s.t, "element Jacobian",

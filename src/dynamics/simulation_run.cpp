@@ -137,9 +137,7 @@ void Simulation::start(Run& run, const RunOptions& opt) {
     s.prestress.alpha =
         prestressed ? (opt.initial_x ? opt.initial_alpha : scene_.prestress.alpha) : 0.0;
     s.dt_next = scene_.time.dt;
-    const mechanics::MembraneState m0 =
-        mechanics::compute_membrane_state(mesh_, model_->reference(), s.x, model_->parameters().law,
-                                          s.prestress.alpha, model_->parameters().hinge_penalty);
+    const mechanics::MembraneState m0 = model_->membrane_state(s.x, s.prestress.alpha);
     run.out.initial = record(0.0, s.x, s.prestress.alpha, m0, StepStats{});
     append_timeseries(run.h5, run.out.initial);
     append_frame(run.h5, *this, 0.0, s.prestress.alpha, s.x, m0);
@@ -171,9 +169,7 @@ void Simulation::output(Run& run, const StepRecord& r) {
   RunState& s = run.s;
   append_timeseries(run.h5, r);
   if (s.t >= s.next_frame_t - 1e-12) {
-    const mechanics::MembraneState m =
-        mechanics::compute_membrane_state(mesh_, model_->reference(), s.x, model_->parameters().law,
-                                          s.prestress.alpha, model_->parameters().hinge_penalty);
+    const mechanics::MembraneState m = model_->membrane_state(s.x, s.prestress.alpha);
     append_frame(run.h5, *this, s.t, s.prestress.alpha, s.x, m);
     s.next_frame_t += scene_.output.frame_interval;
   }

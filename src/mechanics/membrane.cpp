@@ -1,5 +1,6 @@
 #include "mechanics/membrane.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "geometry/surface_geometry.hpp"
@@ -120,12 +121,109 @@ void add_hinge_force(const geometry::SurfaceMesh& mesh, const ReferenceGeometry&
   F += d_xi_adjoint(mesh, G1) + d_eta_adjoint(mesh, G2);
 }
 
+/// The bending energy density e = 2κ (H - H_R)² J of one copy, H = ½ a^{ab} t_a·d_b with
+/// d_b = ∂ñ/∂θ^b (reference_geometry.hpp, Director), and its gradient in t_1, t_2, d_1, d_2:
+///   ∂e/∂d_b = s ½ t^b,  s = 4κ (H - H_R) J,
+///   ∂e/∂t_c = s (½ a^{cb} d_b - ½ Σ_d (Q_cd + Q_dc) t_d) + 2κ (H - H_R)² ∂J/∂t_c,
+/// Q = a^{-1} C a^{-1}, C_ab = t_a·d_b (from δa^{ab} = -a^{ac} δa_cd a^{db}), and
+/// ∂J/∂t_1 = t_2 × n, ∂J/∂t_2 = n × t_1. Plain arrays (GCC bug 105593, as for cross()).
+struct BendingDensity {
+  double energy;
+  double d_t1[3], d_t2[3], d_d1[3], d_d2[3];
+};
+
+double dot(const double* a, const double* b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+BendingDensity bending_density(const geometry::SurfaceGeometry& g, const Director& dir,
+                               Eigen::Index c, double H_ref, double kappa) {
+  const double* t1 = g.t1.col(c).data();
+  const double* t2 = g.t2.col(c).data();
+  const double* d1 = dir.d1.col(c).data();
+  const double* d2 = dir.d2.col(c).data();
+  const double i11 = g.metric_inv(0, c), i12 = g.metric_inv(1, c), i22 = g.metric_inv(2, c);
+  const double c11 = dot(t1, d1), c12 = dot(t1, d2), c21 = dot(t2, d1), c22 = dot(t2, d2);
+  const double H = director_mean_curvature(g, dir, c);  // as the reference's H_R, bit for bit
+  const double dH = H - H_ref;
+  const double J = g.jacobian(c);
+  const double s = 4.0 * kappa * dH * J;
+  const double sJ = 2.0 * kappa * dH * dH;
+  // Q = a^{-1} C a^{-1} and its symmetric part P = Q + Q^T.
+  const double m11 = i11 * c11 + i12 * c21, m12 = i11 * c12 + i12 * c22;  // a^{-1} C
+  const double m21 = i12 * c11 + i22 * c21, m22 = i12 * c12 + i22 * c22;
+  const double q11 = m11 * i11 + m12 * i12, q12 = m11 * i12 + m12 * i22;
+  const double q21 = m21 * i11 + m22 * i12, q22 = m21 * i12 + m22 * i22;
+  const double p11 = 2.0 * q11, p12 = q12 + q21, p22 = 2.0 * q22;
+  const double* n = g.n.col(c).data();
+  double dJ1[3], dJ2[3];
+  cross(t2, n, dJ1);
+  cross(n, t1, dJ2);
+  BendingDensity d;
+  d.energy = 2.0 * kappa * dH * dH * J;
+  for (int r = 0; r < 3; ++r) {
+    d.d_t1[r] = s * 0.5 * (i11 * d1[r] + i12 * d2[r] - p11 * t1[r] - p12 * t2[r]) + sJ * dJ1[r];
+    d.d_t2[r] = s * 0.5 * (i12 * d1[r] + i22 * d2[r] - p12 * t1[r] - p22 * t2[r]) + sJ * dJ2[r];
+    d.d_d1[r] = s * 0.5 * g.tc1(r, c);
+    d.d_d2[r] = s * 0.5 * g.tc2(r, c);
+  }
+  return d;
+}
+
+/// The bending force of membrane.hpp's E_b, ∂E_b/∂x per copy, added to F (the hinge penalty's
+/// sign). Backwards through the director: g_ñ = D_ξ^T (W ∂e/∂d_1) + D_η^T (W ∂e/∂d_2) per copy,
+/// summed over the node's copies (they share ñ = m/|m|, m = Σ n_c), ∂E/∂n_c = (I - ññ) Σ g_ñ / |m|
+/// for each copy, then into its tangents as for the hinge penalty (δn = P(δt_1 × t_2 + t_1 ×
+/// δt_2)/J), and with the direct ∂e/∂t_a into the nodes by D_ξ^T, D_η^T.
+void add_bending_force(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& ref,
+                       const geometry::SurfaceGeometry& g, const Bending& bending,
+                       Eigen::MatrixXd& F) {
+  const Director dir = node_director(mesh, g);
+  const Eigen::VectorXd& w = mesh.parametric_weights();
+  const Eigen::Index n = F.cols();
+  Eigen::MatrixXd G1(3, n), G2(3, n), Gd1(3, n), Gd2(3, n);
+  for (Eigen::Index c = 0; c < n; ++c) {
+    const BendingDensity d = bending_density(g, dir, c, ref.mean_curvature()(c), bending.kappa);
+    for (int r = 0; r < 3; ++r) {
+      G1(r, c) = w(c) * d.d_t1[r];
+      G2(r, c) = w(c) * d.d_t2[r];
+      Gd1(r, c) = w(c) * d.d_d1[r];
+      Gd2(r, c) = w(c) * d.d_d2[r];
+    }
+  }
+  Eigen::MatrixXd gn = d_xi_adjoint(mesh, Gd1) + d_eta_adjoint(mesh, Gd2);  // ∂E/∂ñ per copy
+  for (const std::vector<int>& group : mesh.coincident_groups()) {
+    double sum[3] = {0.0, 0.0, 0.0};
+    for (const int c : group)
+      for (int r = 0; r < 3; ++r) sum[r] += gn(r, c);
+    for (const int c : group)
+      for (int r = 0; r < 3; ++r) gn(r, c) = sum[r];
+  }
+  for (Eigen::Index c = 0; c < n; ++c) {
+    const double* nt = dir.n.col(c).data();
+    const double* nc = g.n.col(c).data();
+    double v[3], q[3];
+    const double tn = dot(nt, gn.col(c).data());
+    for (int r = 0; r < 3; ++r) v[r] = (gn(r, c) - nt[r] * tn) / dir.length(c);  // ∂E/∂n_c
+    const double vn = dot(nc, v);
+    for (int r = 0; r < 3; ++r) q[r] = (v[r] - nc[r] * vn) / g.jacobian(c);
+    double a[3], b[3];
+    cross(g.t2.col(c).data(), q, a);
+    cross(q, g.t1.col(c).data(), b);
+    for (int r = 0; r < 3; ++r) {
+      G1(r, c) += a[r];
+      G2(r, c) += b[r];
+    }
+  }
+  F += d_xi_adjoint(mesh, G1) + d_eta_adjoint(mesh, G2);
+}
+
 }  // namespace
 
 MembraneState compute_membrane_state(const geometry::SurfaceMesh& mesh,
                                      const ReferenceGeometry& ref, const Eigen::Matrix3Xd& x,
                                      const MembraneLaw& law, double alpha,
-                                     const HingePenalty& hinge_penalty) {
+                                     const HingePenalty& hinge_penalty, const Bending& bending) {
   const Eigen::Index n = x.cols();
   if (n != mesh.n_nodes() || ref.T1().cols() != n)
     throw std::invalid_argument("compute_membrane_state: x, mesh and reference disagree");
@@ -154,10 +252,11 @@ MembraneState compute_membrane_state(const geometry::SurfaceMesh& mesh,
     w2.col(k) = g.jacobian(k) * (t * g.tc2.col(k));
   }
   s.normal = g.n;
-  if (hinge_penalty.k > 0.0) {
-    Eigen::MatrixXd hinge = Eigen::MatrixXd::Zero(3, n);
-    add_hinge_force(mesh, ref, g, x, hinge_penalty, hinge);
-    s.load = virtual_work_load(mesh, g.jacobian, w1, w2, &hinge);
+  if (hinge_penalty.k > 0.0 || bending.kappa > 0.0) {
+    Eigen::MatrixXd extra = Eigen::MatrixXd::Zero(3, n);
+    if (hinge_penalty.k > 0.0) add_hinge_force(mesh, ref, g, x, hinge_penalty, extra);
+    if (bending.kappa > 0.0) add_bending_force(mesh, ref, g, bending, extra);
+    s.load = virtual_work_load(mesh, g.jacobian, w1, w2, &extra);
   } else {
     s.load = virtual_work_load(mesh, g.jacobian, w1, w2, nullptr);
   }
@@ -186,6 +285,26 @@ Eigen::Matrix3Xd hinge_nodal_force(const geometry::SurfaceMesh& mesh, const Refe
   const geometry::SurfaceGeometry g = geometry::compute_first_order_geometry(mesh, x);
   Eigen::MatrixXd F = Eigen::MatrixXd::Zero(3, x.cols());
   add_hinge_force(mesh, ref, g, x, hinge, F);
+  return F;
+}
+
+double bending_energy(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& ref,
+                      const Eigen::Matrix3Xd& x, const Bending& bending) {
+  const geometry::SurfaceGeometry g = geometry::compute_first_order_geometry(mesh, x);
+  const Director dir = node_director(mesh, g);
+  double e = 0.0;
+  for (Eigen::Index c = 0; c < x.cols(); ++c)
+    e += mesh.parametric_weights()(c) *
+         bending_density(g, dir, c, ref.mean_curvature()(c), bending.kappa).energy;
+  return e;
+}
+
+Eigen::Matrix3Xd bending_nodal_force(const geometry::SurfaceMesh& mesh,
+                                     const ReferenceGeometry& ref, const Eigen::Matrix3Xd& x,
+                                     const Bending& bending) {
+  const geometry::SurfaceGeometry g = geometry::compute_first_order_geometry(mesh, x);
+  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(3, x.cols());
+  add_bending_force(mesh, ref, g, bending, F);
   return F;
 }
 

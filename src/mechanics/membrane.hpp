@@ -1,6 +1,7 @@
 #pragma once
-// Membrane load of an elastic capsule: Δf = -∇s·τ (dissertation eqs. 2.5-2.6 without bending;
-// docs/method.md §3), with the membrane laws, reference geometry and smoothing of this layer.
+// Membrane load of an elastic capsule: Δf = -∇s·τ (dissertation eqs. 2.5-2.6; docs/method.md §3),
+// with the membrane laws, reference geometry and smoothing of this layer, and an optional
+// bending resistance (dissertation §2.3).
 #include <Eigen/Core>
 
 #include "geometry/surface_mesh.hpp"
@@ -41,17 +42,32 @@ struct HingePenalty {
   bool from_rest = false;  // [numerics] hinge_reference = "rest" (true) or "flat" (the default)
 };
 
+/// Bending resistance measured from the reference shape's curvature (dissertation §2.3, eq. 18
+/// for κ): E_b = 2κ ∫ (H - H_R)² dS = (κ/2) ∫ (2H - 2H_R)² dS over the deformed surface, H the
+/// mean curvature of each element's own interpolant at its GLL nodes and H_R the reference's at
+/// the same material point (ReferenceGeometry::mean_curvature). Helfrich's energy with the
+/// spontaneous curvature 2H_R of the resting shape, so a resting cell carries no bending load.
+/// Discretely E_b = Σ_copies W_q 2κ (H - H_R)² √a, the GLL rule of the elastic energy; its
+/// gradient is added like the hinge penalty's (per copy, before the copies are summed). The
+/// fold across element edges, where H is not defined, is the hinge penalty's: E_b sees each
+/// element's interior. κ = E_B / (G_s l²) (units of G_s l²): 3.8e-3 for the dissertation's
+/// E_B = 1.8e-19 J (§2.4); 0 (off, the default) is the dissertation's erythrocyte model, where
+/// the adaptive prestress stands in for bending (§6.2).
+struct Bending {
+  double kappa = 0.0;  // [cell] bending_modulus; 0: off
+};
+
 /// Δf = -∇s·τ at the nodes of `x` (shape [3, N]). Prestress `alpha` multiplies both principal
 /// stretches by (1 + alpha) (dissertation §6.2, after Lac et al.). The divergence uses the
 /// conservative identity ∇s·τ = (1/√a) ∂_a (√a τ·t^a) (docs/method.md §3) in weak form: the
 /// nodal virtual-work force Σ_q W_q √a τ·t^a ∂_a h_p, summed over coincident copies and
 /// divided by the lumped area, so the load is continuous (the same at every copy) and the
 /// discrete elastic operator is symmetric (membrane.cpp).
-/// The force of `hinge` is added when its k > 0.
+/// The forces of `hinge` and `bending` are added when their k, κ > 0.
 MembraneState compute_membrane_state(const geometry::SurfaceMesh& mesh,
                                      const ReferenceGeometry& ref, const Eigen::Matrix3Xd& x,
                                      const MembraneLaw& law, double alpha,
-                                     const HingePenalty& hinge = {});
+                                     const HingePenalty& hinge = {}, const Bending& bending = {});
 
 /// The hinge penalty energy E_h of `x` and its per-copy gradient ∂E_h/∂x_c (before the
 /// coincident copies are summed; its contribution to the load, which is +∂E/∂x per lumped
@@ -60,6 +76,14 @@ double hinge_energy(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& 
                     const Eigen::Matrix3Xd& x, const HingePenalty& hinge);
 Eigen::Matrix3Xd hinge_nodal_force(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& ref,
                                    const Eigen::Matrix3Xd& x, const HingePenalty& hinge);
+
+/// The bending energy E_b of `x` and its per-copy gradient ∂E_b/∂x_c (before the coincident
+/// copies are summed), shape [3, N]: for tests and diagnostics.
+double bending_energy(const geometry::SurfaceMesh& mesh, const ReferenceGeometry& ref,
+                      const Eigen::Matrix3Xd& x, const Bending& bending);
+Eigen::Matrix3Xd bending_nodal_force(const geometry::SurfaceMesh& mesh,
+                                     const ReferenceGeometry& ref, const Eigen::Matrix3Xd& x,
+                                     const Bending& bending);
 
 /// Extreme principal tension over the surface and where it occurs.
 struct TensionExtreme {

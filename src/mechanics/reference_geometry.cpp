@@ -1,5 +1,6 @@
 #include "mechanics/reference_geometry.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "geometry/surface_geometry.hpp"
@@ -25,12 +26,39 @@ Fold signed_fold(const Eigen::Matrix3Xd& n, const Eigen::Matrix3Xd& centroid, in
   return f;
 }
 
+Director node_director(const geometry::SurfaceMesh& mesh, const geometry::SurfaceGeometry& g) {
+  Director d;
+  d.n = g.n;
+  d.length = Eigen::VectorXd::Ones(g.n.cols());
+  for (const std::vector<int>& group : mesh.coincident_groups()) {
+    double m[3] = {0.0, 0.0, 0.0};
+    for (const int c : group)
+      for (int r = 0; r < 3; ++r) m[r] += g.n(r, c);
+    const double length = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+    for (const int c : group) {
+      for (int r = 0; r < 3; ++r) d.n(r, c) = m[r] / length;
+      d.length(c) = length;
+    }
+  }
+  d.d1 = mesh.d_xi(d.n);
+  d.d2 = mesh.d_eta(d.n);
+  return d;
+}
+
+double director_mean_curvature(const geometry::SurfaceGeometry& g, const Director& d,
+                               Eigen::Index c) {
+  return 0.5 * (g.tc1.col(c).dot(d.d1.col(c)) + g.tc2.col(c).dot(d.d2.col(c)));
+}
+
 ReferenceGeometry::ReferenceGeometry(const geometry::SurfaceMesh& mesh,
                                      const Eigen::Matrix3Xd& x_ref)
     : x_ref_(x_ref) {
   if (x_ref.cols() != mesh.n_nodes())
     throw std::invalid_argument("ReferenceGeometry: x_ref has the wrong number of nodes");
   geometry::SurfaceGeometry g = geometry::compute_first_order_geometry(mesh, x_ref);
+  const Director director = node_director(mesh, g);
+  H_.resize(mesh.n_nodes());
+  for (Eigen::Index c = 0; c < H_.size(); ++c) H_(c) = director_mean_curvature(g, director, c);
   T1_ = std::move(g.t1);
   T2_ = std::move(g.t2);
   Tc1_ = std::move(g.tc1);

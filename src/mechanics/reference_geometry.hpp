@@ -4,9 +4,28 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "geometry/surface_geometry.hpp"
 #include "geometry/surface_mesh.hpp"
 
 namespace vekta::mechanics {
+
+/// The node director of a C0 surface: at each node the mean of its copies' unit normals,
+/// normalised (the copy's own normal at an interior node), shared by every copy, and its
+/// parametric derivatives within each element. The bending energy measures curvature as
+/// H = ½ t^a·∂_a ñ (½ ∇s·ñ: 1/R on a sphere, geometry/surface_geometry.hpp's sign) rather than
+/// from x_{,ab}: its edge terms then act on the rotation of the shared director, the same for the
+/// elements on both sides, and cancel to the jump of the bending moment across the edge, where
+/// the second derivatives of x would leave each element's edge moment on its own nodes
+/// (membrane.cpp, add_bending_force).
+struct Director {
+  Eigen::Matrix3Xd n;       // ñ of every copy, shape [3, N]
+  Eigen::VectorXd length;   // |Σ n_c| over the node's copies (1 at an interior node), shape [N]
+  Eigen::Matrix3Xd d1, d2;  // ∂ñ/∂ξ, ∂ñ/∂η within each element, shape [3, N]
+};
+Director node_director(const geometry::SurfaceMesh& mesh, const geometry::SurfaceGeometry& g);
+/// ½ t^a·∂_a ñ of copy c.
+double director_mean_curvature(const geometry::SurfaceGeometry& g, const Director& d,
+                               Eigen::Index c);
 
 /// Mean node position of every element of `x` (shape [3, N]), shape [3, n_elements].
 Eigen::Matrix3Xd element_centroids(const geometry::SurfaceMesh& mesh, const Eigen::Matrix3Xd& x);
@@ -49,9 +68,13 @@ class ReferenceGeometry {
   /// ℓ_c is the reference length that copy c carries along its element edge (1-D GLL weight
   /// times |dX/ds|, half of each direction at a corner); Ψ uses the reference normals N.
   const std::vector<HingePair>& hinge_pairs() const { return hinge_pairs_; }
+  /// The reference shape's mean curvature H_R of every copy, ½ t^a·∂_a ñ of its node director,
+  /// shape [N]: the curvature the bending energy is measured from (membrane.hpp, Bending).
+  const Eigen::VectorXd& mean_curvature() const { return H_; }
 
  private:
   Eigen::Matrix3Xd x_ref_, T1_, T2_, Tc1_, Tc2_;
+  Eigen::VectorXd H_;
   std::vector<HingePair> hinge_pairs_;
 };
 

@@ -212,7 +212,8 @@ TEST(VolumeCorrection, HoldsTheVolumeThatTheDiscreteFluxWouldDrift) {
 // "rest"), it carries no load and stays put to round-off. Measured from a flat edge (the
 // default), the penalty relaxes the small jumps that the (10,4) interpolant of the Evans-Fung
 // shape has at element edges, a shape change at the mesh's own resolution level
-// (docs/validation.md §E: 1.4e-4 in L over t = 1 at (10,6)).
+// (docs/validation.md §E: 1.4e-4 in L over t = 1 at (10,6)). The bending energy, measured from
+// the reference's curvature, loads nothing at rest either.
 TEST(QuiescentErythrocyte, StaysPutWithTheHingePenaltyMeasuredFromRest) {
   const std::string base =
       "[cell]\nshape = \"biconcave\"\n[flow]\ntype = \"quiescent\"\n[mesh]\nelements = 10\npoints "
@@ -224,7 +225,11 @@ TEST(QuiescentErythrocyte, StaysPutWithTheHingePenaltyMeasuredFromRest) {
   const dynamics::RunOutcome on =
       run_discarding(base + "[numerics]\nhinge_reference = \"rest\"\n", "rest_rbc");
   const dynamics::RunOutcome flat = run_discarding(base, "rest_rbc");
-  for (const dynamics::RunOutcome* r : {&off, &on}) {
+  const std::string bent =
+      std::string(base).insert(base.find("[flow]"), "bending_modulus = 0.01\n");
+  const dynamics::RunOutcome bending =
+      run_discarding(bent + "[numerics]\nhinge_reference = \"rest\"\n", "rest_rbc");
+  for (const dynamics::RunOutcome* r : {&off, &on, &bending}) {
     ASSERT_EQ(r->status, dynamics::RunStatus::complete) << r->failure;
     EXPECT_LT(std::abs(r->final.L - r->initial.L), tol::kRestErythrocyte);
     EXPECT_LT(std::abs(r->final.S - r->initial.S), tol::kRestErythrocyte);
