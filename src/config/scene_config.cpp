@@ -97,6 +97,7 @@ PrestressConfig read_prestress(io::TableReader r, geometry::ShapeKind shape) {
   p.mode = r.choice("mode", p.mode, kPrestressModeNames);
   p.alpha = r.number("alpha", p.alpha, -0.5, 1.0);
   p.controller = r.choice("controller", p.controller, kAreaControlNames);
+  p.form = r.choice("form", p.form, kPrestressFormNames);
   p.relaxation_time = r.positive("relaxation_time", p.relaxation_time, 1e3);
   r.finish();
   return p;
@@ -216,6 +217,7 @@ nlohmann::json to_json(const SceneConfig& s) {
   j["prestress"] = {{"mode", to_string(s.prestress.mode)},
                     {"alpha", s.prestress.alpha},
                     {"controller", to_string(s.prestress.controller)},
+                    {"form", std::string(names::name_of(kPrestressFormNames, s.prestress.form))},
                     {"relaxation_time", s.prestress.relaxation_time}};
   j["solver"] = {
       {"gmres_tolerance", s.solver.gmres_tolerance},

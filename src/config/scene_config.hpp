@@ -75,10 +75,17 @@ inline std::string to_string(AreaControl c) {
   return std::string(names::name_of(kAreaControlNames, c));
 }
 
+inline constexpr auto kPrestressFormNames =
+    names::table<mechanics::PrestressForm>({{mechanics::PrestressForm::stretch, "stretch"},
+                                            {mechanics::PrestressForm::tension, "tension"}});
+
 struct PrestressConfig {
   PrestressMode mode = PrestressMode::off;  // default: adaptive for erythrocytes, off otherwise
   double alpha = 0.0;                       // the fixed value, or the controller's start
   AreaControl controller = AreaControl::constraint;
+  /// [prestress] form: "stretch" scales the stretches by 1 + α (the dissertation's), "tension"
+  /// adds α as an isotropic tension (mechanics/membrane.hpp, PrestressForm).
+  mechanics::PrestressForm form = mechanics::PrestressForm::stretch;
   /// constraint: the time τ over which an area error (of the discretisation) is relaxed; the
   /// explicit step must stay below ~2.5 τ.
   double relaxation_time = 0.1;

@@ -48,7 +48,8 @@ void CapsuleModel::remove_normal_flux(const Eigen::Matrix3Xd& x, const mechanics
 mechanics::MembraneState CapsuleModel::membrane_state(const Eigen::Matrix3Xd& x,
                                                       double alpha) const {
   return mechanics::compute_membrane_state(mesh_, ref_, x, params_.law, alpha,
-                                           params_.hinge_penalty, params_.bending);
+                                           params_.hinge_penalty, params_.bending,
+                                           params_.prestress_form);
 }
 
 CapsuleModel::Evaluation CapsuleModel::evaluate(double t, const Eigen::Matrix3Xd& x, double alpha,

@@ -29,6 +29,7 @@ struct ModelParameters {
   /// The mirror symmetry the BIE is reduced by (none: the full solve).
   stokes::Symmetry symmetry;
   mechanics::Bending bending;  // bending resistance from the reference curvature (membrane.hpp)
+  mechanics::PrestressForm prestress_form = mechanics::PrestressForm::stretch;  // how α enters
 };
 
 /// The area constraint of adaptive prestress: α is chosen at every evaluation so that the

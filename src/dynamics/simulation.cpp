@@ -33,7 +33,8 @@ ModelParameters model_parameters(const config::SceneConfig& s, stokes::Symmetry 
                     mechanics::HingePenalty{},
                     false,
                     std::move(symmetry),
-                    mechanics::Bending{s.cell.bending_modulus}};
+                    mechanics::Bending{s.cell.bending_modulus},
+                    s.prestress.form};
   p.bie.gmres_tolerance = s.solver.gmres_tolerance;
   p.bie.gmres_restart = s.numerics.gmres_restart;
   p.bie.gmres_max_iterations = s.numerics.gmres_max_iterations;

@@ -223,7 +223,8 @@ void add_bending_force(const geometry::SurfaceMesh& mesh, const ReferenceGeometr
 MembraneState compute_membrane_state(const geometry::SurfaceMesh& mesh,
                                      const ReferenceGeometry& ref, const Eigen::Matrix3Xd& x,
                                      const MembraneLaw& law, double alpha,
-                                     const HingePenalty& hinge_penalty, const Bending& bending) {
+                                     const HingePenalty& hinge_penalty, const Bending& bending,
+                                     PrestressForm form) {
   const Eigen::Index n = x.cols();
   if (n != mesh.n_nodes() || ref.T1().cols() != n)
     throw std::invalid_argument("compute_membrane_state: x, mesh and reference disagree");
@@ -235,14 +236,18 @@ MembraneState compute_membrane_state(const geometry::SurfaceMesh& mesh,
   s.stretch2.resize(n);
   s.area_dilation.resize(n);
   Eigen::Matrix3Xd w1(3, n), w2(3, n);  // √a τ·t^a, shape [3, N]
-  const double prestress = 1.0 + alpha;
+  const bool scaled = form == PrestressForm::stretch;
+  const double stretch_factor = scaled ? 1.0 + alpha : 1.0;
+  const double isotropic_tension = scaled ? 0.0 : alpha;
   for (Eigen::Index k = 0; k < n; ++k) {
     PrincipalStretches ps = principal_stretches(g.t1.col(k), g.t2.col(k), ref.T1_contra().col(k),
                                                 ref.T2_contra().col(k));
     s.area_dilation(k) = ps.l1 * ps.l2;
-    ps.l1 *= prestress;
-    ps.l2 *= prestress;
-    const PrincipalTensions tau = law.tensions(ps.l1, ps.l2);
+    ps.l1 *= stretch_factor;
+    ps.l2 *= stretch_factor;
+    PrincipalTensions tau = law.tensions(ps.l1, ps.l2);
+    tau.t1 += isotropic_tension;
+    tau.t2 += isotropic_tension;
     s.stretch1(k) = ps.l1;
     s.stretch2(k) = ps.l2;
     s.tension_min(k) = std::min(tau.t1, tau.t2);

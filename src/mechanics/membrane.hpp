@@ -57,17 +57,18 @@ struct Bending {
   double kappa = 0.0;  // [cell] bending_modulus; 0: off
 };
 
-/// Δf = -∇s·τ at the nodes of `x` (shape [3, N]). Prestress `alpha` multiplies both principal
-/// stretches by (1 + alpha) (dissertation §6.2, after Lac et al.). The divergence uses the
-/// conservative identity ∇s·τ = (1/√a) ∂_a (√a τ·t^a) (docs/method.md §3) in weak form: the
-/// nodal virtual-work force Σ_q W_q √a τ·t^a ∂_a h_p, summed over coincident copies and
-/// divided by the lumped area, so the load is continuous (the same at every copy) and the
+/// Δf = -∇s·τ at the nodes of `x` (shape [3, N]). Prestress `alpha` enters as `form` says:
+/// by default it multiplies both principal stretches by (1 + alpha) (dissertation §6.2). The
+/// divergence uses the conservative identity ∇s·τ = (1/√a) ∂_a (√a τ·t^a) (docs/method.md §3) in
+/// weak form: the nodal virtual-work force Σ_q W_q √a τ·t^a ∂_a h_p, summed over coincident copies
+/// and divided by the lumped area, so the load is continuous (the same at every copy) and the
 /// discrete elastic operator is symmetric (membrane.cpp).
 /// The forces of `hinge` and `bending` are added when their k, κ > 0.
 MembraneState compute_membrane_state(const geometry::SurfaceMesh& mesh,
                                      const ReferenceGeometry& ref, const Eigen::Matrix3Xd& x,
                                      const MembraneLaw& law, double alpha,
-                                     const HingePenalty& hinge = {}, const Bending& bending = {});
+                                     const HingePenalty& hinge = {}, const Bending& bending = {},
+                                     PrestressForm form = PrestressForm::stretch);
 
 /// The hinge penalty energy E_h of `x` and its per-copy gradient ∂E_h/∂x_c (before the
 /// coincident copies are summed; its contribution to the load, which is +∂E/∂x per lumped

@@ -19,6 +19,16 @@ inline std::string to_string(LawKind k) {
 }
 
 /// Principal tensions tau_1^P, tau_2^P (units of G_s), along the principal stretch directions.
+/// How the prestress α of the area control enters the tensions.
+///   stretch: both principal stretches are multiplied by (1 + α) before the law (dissertation
+///            §6.2, after Lac et al.): the network's reference is scaled, so its tangent shear
+///            modulus grows with α (Skalak C = 1 at 1 + α = 1.9, where α stands at Ca 33: several
+///            times G_s);
+///   tension: α is an isotropic tension in units of G_s added to the law's, τ = τ(λ) + α P: the
+///            Lagrange multiplier of a global area constraint, which leaves the shear response
+///            as the law gives it at any Ca.
+enum class PrestressForm { stretch, tension };
+
 struct PrincipalTensions {
   double t1, t2;
 };

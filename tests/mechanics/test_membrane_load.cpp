@@ -192,3 +192,28 @@ TEST(MembraneLoad, WeakFormLoadIsContinuousAndItsStiffnessSymmetric) {
   std::printf("<v, dF[w]> = %.12f, <w, dF[v]> = %.12f\n", vkw, wkv);
   EXPECT_NEAR(vkw, wkv, vekta::tol::kStiffnessSymmetry * std::abs(vkw));
 }
+
+// [prestress] form = "tension": α is an isotropic tension added to the law's. On the resting
+// reference sphere the load is then the Laplace jump 2α/R alone, the stretches are unscaled, and
+// at α = 0 both forms give the same load bit for bit. The stretch form at the same α loads the
+// sphere with the law's tension at stretch 1 + α instead.
+TEST(MembraneLoad, TensionFormAddsAnIsotropicTension) {
+  const double R = 1.5, alpha = 0.3;
+  const MembraneLaw law(LawKind::skalak, 1.0);
+  const SurfaceMesh mesh(Topology::with_elements(10), 12);
+  const Eigen::Matrix3Xd x = sphere(mesh, R);
+  const ReferenceGeometry ref(mesh, x);
+  const MembraneState t =
+      compute_membrane_state(mesh, ref, x, law, alpha, {}, {}, PrestressForm::tension);
+  const LaplaceError err = laplace_error(mesh, x, t, alpha, R);
+  EXPECT_LT(err.total, vekta::tol::kLaplaceJumpNB12);
+  EXPECT_NEAR(t.stretch1.maxCoeff(), 1.0, vekta::tol::kStretchNB12);
+  EXPECT_NEAR(t.tension_min.minCoeff(), alpha, vekta::tol::kStretchNB12);
+  const MembraneState s = compute_membrane_state(mesh, ref, x, law, alpha);
+  const double T = law.tensions(1.0 + alpha, 1.0 + alpha).t1;
+  EXPECT_LT(laplace_error(mesh, x, s, T, R).total, vekta::tol::kLaplaceJumpNB12);
+  const MembraneState t0 =
+      compute_membrane_state(mesh, ref, x, law, 0.0, {}, {}, PrestressForm::tension);
+  const MembraneState s0 = compute_membrane_state(mesh, ref, x, law, 0.0);
+  EXPECT_EQ((t0.load - s0.load).cwiseAbs().maxCoeff(), 0.0);
+}
