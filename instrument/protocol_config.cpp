@@ -5,6 +5,7 @@
 #include <optional>
 #include <sstream>
 
+#include "config/scene_config.hpp"
 #include "core/errors.hpp"
 #include "instrument/rheoscope.hpp"
 #include "io/toml_reader.hpp"
@@ -130,6 +131,8 @@ RheoscopeConfig read_rheoscope(io::TableReader r, const ProtocolCellConfig& cell
 ModelConfig read_model(io::TableReader r) {
   ModelConfig m;
   m.length_unit = r.choice("length_unit", m.length_unit, units::kErythrocyteLengthNames);
+  m.C = r.positive("C", m.C, 1e6);
+  m.prestress_form = r.choice("prestress_form", m.prestress_form, config::kPrestressFormNames);
   r.finish();
   return m;
 }

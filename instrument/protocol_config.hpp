@@ -8,6 +8,7 @@
 
 #include "core/units.hpp"
 #include "instrument/units_conversion.hpp"
+#include "mechanics/membrane_law.hpp"
 
 namespace vekta::instrument {
 
@@ -57,6 +58,11 @@ struct RheoscopeConfig {
 
 struct ModelConfig {
   units::ErythrocyteLength length_unit = units::ErythrocyteLength::a_eq;  // l in Ca = l σ/G_s
+  /// Skalak C = K/G_s of every case, and how the area control's prestress enters the tensions
+  /// ([model] C, prestress_form; scene [cell] C and [prestress] form). The defaults, 1 and
+  /// "stretch", are the dissertation's model (§6.2); docs/validation.md, "Area incompressibility".
+  double C = 1.0;
+  mechanics::PrestressForm prestress_form = mechanics::PrestressForm::stretch;
 };
 
 struct ProtocolOutputConfig {

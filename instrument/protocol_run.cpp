@@ -45,8 +45,20 @@ constexpr double kCaseTolerance = 1e-4;
 /// 0.01 does not show the frame spacing (docs/validation.md, "Rheoscope populations").
 constexpr double kFrameInterval = 0.25, kRheoscopeFrameInterval = 0.05;
 
-/// The scene of one case: an Evans-Fung cell, Skalak C = 1, tilted 20° in shear (§6.3),
-/// adaptive prestress, run until its shape repeats over a period to half the tolerance.
+/// A TOML float: `v` at full precision with a decimal point (1 -> "1.0").
+std::string toml_float(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  std::string text = os.str();
+  if (text.find_first_of(".en") == std::string::npos) text += ".0";
+  return text;
+}
+
+/// The scene of one case: an Evans-Fung cell, Skalak with [model] C (1: the dissertation's),
+/// tilted 20° in shear (§6.3), adaptive prestress of [model] prestress_form (its [prestress]
+/// table is written only for the non-default "tension"), run until its shape repeats over a
+/// period to half the tolerance.
 std::string case_scene(const Case& c, const ProtocolConfig& p, Resolution r, double t_max,
                        const std::string& numerics) {
   std::ostringstream os;
@@ -54,8 +66,8 @@ std::string case_scene(const Case& c, const ProtocolConfig& p, Resolution r, dou
   os << "# protocol " << p.name << ", case " << c.index << ": " << c.shear_stress_Pa
      << " Pa, G_s = " << c.G_s_uN_per_m << " uN/m\n"
      << "[cell]\nshape = \"" << geometry::to_string(shape_kind(c.geometry))
-     << "\"\nlaw = \"skalak\"\nC = 1.0\ntilt_deg = 20.0\nlength_unit = \""
-     << units::to_string(p.model.length_unit) << "\"\n"
+     << "\"\nlaw = \"skalak\"\nC = " << toml_float(p.model.C)
+     << "\ntilt_deg = 20.0\nlength_unit = \"" << units::to_string(p.model.length_unit) << "\"\n"
      << "[flow]\ntype = \"shear\"\ncapillary_number = " << c.capillary_number
      << "\nviscosity_ratio = " << c.viscosity_ratio << "\n"
      << "[mesh]\nelements = " << r.elements << "\npoints = " << r.points << "\n"
@@ -64,6 +76,9 @@ std::string case_scene(const Case& c, const ProtocolConfig& p, Resolution r, dou
      << "[output]\nframe_interval = "
      << (p.instrument == InstrumentKind::rheoscope ? kRheoscopeFrameInterval : kFrameInterval)
      << "\ncheckpoint_interval = 2.0\n";
+  if (p.model.prestress_form != mechanics::PrestressForm::stretch)
+    os << "[prestress]\nform = \""
+       << names::name_of(config::kPrestressFormNames, p.model.prestress_form) << "\"\n";
   if (!numerics.empty()) os << "[numerics]\n" << numerics << (numerics.back() == '\n' ? "" : "\n");
   return os.str();
 }
@@ -191,20 +206,23 @@ bool finished(const std::string& path, const config::SceneConfig& expected,
   if (h5.exists("/scene/text")) {
     const config::SceneConfig was =
         config::parse_scene(h5.read_string("/scene/text"), path + ":/scene/text");
-    const bool same = was.cell.shape == expected.cell.shape &&
+    const bool same = was.cell.shape == expected.cell.shape && was.cell.C == expected.cell.C &&
+                      was.prestress.form == expected.prestress.form &&
                       was.flow.capillary_number == expected.flow.capillary_number &&
                       was.flow.viscosity_ratio == expected.flow.viscosity_ratio &&
                       was.mesh.elements == expected.mesh.elements &&
                       was.mesh.points == expected.mesh.points;
-    if (!same)
-      throw InputError(
-          path, "/scene/text",
-          "Ca " + std::to_string(was.flow.capillary_number) + ", mesh (" +
-              std::to_string(was.mesh.elements) + "," + std::to_string(was.mesh.points) + ")",
-          "this case file belongs to another protocol (expected Ca " +
-              std::to_string(expected.flow.capillary_number) + ", mesh (" +
-              std::to_string(expected.mesh.elements) + "," + std::to_string(expected.mesh.points) +
-              ")): remove it or choose another output");
+    if (!same) {
+      const auto describe = [](const config::SceneConfig& sc) {
+        return "Ca " + std::to_string(sc.flow.capillary_number) + ", mesh (" +
+               std::to_string(sc.mesh.elements) + "," + std::to_string(sc.mesh.points) + "), C " +
+               toml_float(sc.cell.C) + ", prestress form \"" +
+               std::string(names::name_of(config::kPrestressFormNames, sc.prestress.form)) + "\"";
+      };
+      throw InputError(path, "/scene/text", describe(was),
+                       "this case file belongs to another protocol (expected " +
+                           describe(expected) + "): remove it or choose another output");
+    }
   }
   if (!h5.exists("/steady/D_xy_mean") || h5.attribute("/", "status") != "complete") return false;
   *st = dynamics::read_steady(h5);
@@ -254,6 +272,8 @@ void read_instruments(CaseResult& r) {
 /// A converged case a run may start from: its shape and prestress, with what identifies it.
 struct Seed {
   geometry::ShapeKind shape;
+  double C;  // the membrane model: Skalak C and the prestress form
+  mechanics::PrestressForm form;
   double viscosity_ratio, capillary_number;
   int elements, points;
   Eigen::Matrix3Xd x;
@@ -274,8 +294,9 @@ std::vector<Seed> read_seeds(const std::vector<std::string>& paths) {
     const dynamics::RunState last = dynamics::read_checkpoint(h5);
     char label[64];
     std::snprintf(label, sizeof label, " (Ca %.4g)", sc.flow.capillary_number);
-    seeds.push_back({sc.cell.shape, sc.flow.viscosity_ratio, sc.flow.capillary_number,
-                     sc.mesh.elements, sc.mesh.points, last.x, last.prestress.alpha, path + label});
+    seeds.push_back({sc.cell.shape, sc.cell.C, sc.prestress.form, sc.flow.viscosity_ratio,
+                     sc.flow.capillary_number, sc.mesh.elements, sc.mesh.points, last.x,
+                     last.prestress.alpha, path + label});
   }
   return seeds;
 }
@@ -297,13 +318,15 @@ std::vector<std::string> seed_files(const std::vector<std::string>& curves) {
   return files;
 }
 
-/// The seed nearest in log Ca to the case, of the same geometry, viscosity ratio and mesh.
+/// The seed nearest in log Ca to the case, of the same geometry, membrane model, viscosity ratio
+/// and mesh.
 const Seed* nearest_seed(const std::vector<Seed>& seeds, const config::SceneConfig& scene) {
   const Seed* best = nullptr;
   double distance = 0.0;
   for (const Seed& s : seeds) {
-    if (s.shape != scene.cell.shape || s.viscosity_ratio != scene.flow.viscosity_ratio ||
-        s.elements != scene.mesh.elements || s.points != scene.mesh.points)
+    if (s.shape != scene.cell.shape || s.C != scene.cell.C || s.form != scene.prestress.form ||
+        s.viscosity_ratio != scene.flow.viscosity_ratio || s.elements != scene.mesh.elements ||
+        s.points != scene.mesh.points)
       continue;
     const double d = std::abs(std::log(s.capillary_number / scene.flow.capillary_number));
     if (!best || d < distance) {

@@ -75,6 +75,23 @@ TEST(ProtocolConfig, DefaultsOfAnEmptyFile) {
   EXPECT_EQ(p.sweep.shear_stress_Pa.size(), 9u);
   EXPECT_DOUBLE_EQ(p.accuracy.D_xy_abs_tol, 0.005);
   EXPECT_FALSE(p.output.images);
+  EXPECT_DOUBLE_EQ(p.model.C, 1.0);  // the dissertation's membrane model
+  EXPECT_EQ(p.model.prestress_form, mechanics::PrestressForm::stretch);
+}
+
+TEST(ProtocolConfig, MembraneModelKeys) {
+  const ProtocolConfig p =
+      parse_protocol(replace(kGood, "length_unit = \"a_eq\"",
+                             "length_unit = \"a_eq\"\nC = 100.0\nprestress_form = \"tension\""),
+                     "good.toml");
+  EXPECT_DOUBLE_EQ(p.model.C, 100.0);
+  EXPECT_EQ(p.model.prestress_form, mechanics::PrestressForm::tension);
+  const InputError form = error_of(replace(kGood, "length_unit = \"a_eq\"",
+                                           "length_unit = \"a_eq\"\nprestress_form = \"area\""));
+  EXPECT_EQ(form.key(), "[model] prestress_form");
+  const InputError c =
+      error_of(replace(kGood, "length_unit = \"a_eq\"", "length_unit = \"a_eq\"\nC = -1.0"));
+  EXPECT_EQ(c.key(), "[model] C");
 }
 
 TEST(ProtocolConfig, CytoplasmViscositySetsTheRatio) {
