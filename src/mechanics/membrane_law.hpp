@@ -21,12 +21,13 @@ inline std::string to_string(LawKind k) {
 /// Principal tensions tau_1^P, tau_2^P (units of G_s), along the principal stretch directions.
 /// How the prestress α of the area control enters the tensions.
 ///   stretch: both principal stretches are multiplied by (1 + α) before the law (dissertation
-///            §6.2, after Lac et al.): the network's reference is scaled, so its tangent shear
-///            modulus grows with α (Skalak C = 1 at 1 + α = 1.9, where α stands at Ca 33: several
-///            times G_s);
+///            §6.2, after Lac et al.): the network is pre-stretched by α, where a strain-hardening
+///            law is stiffer in shear (α ≈ 0.1 at Ca 1.5 with Skalak C = 1 lowers D_xy mean from
+///            the incompressible membrane's 0.231 to 0.175; docs/validation.md, "Area
+///            incompressibility");
 ///   tension: α is an isotropic tension in units of G_s added to the law's, τ = τ(λ) + α P: the
-///            Lagrange multiplier of a global area constraint, which leaves the shear response
-///            as the law gives it at any Ca.
+///            Lagrange multiplier of a global area constraint, which leaves the law's shear
+///            response as it is.
 enum class PrestressForm { stretch, tension };
 
 struct PrincipalTensions {
