@@ -98,6 +98,12 @@ std::string hinge_reference(const Json& r) {
   return (r.contains("numerics") ? r["numerics"] : r["solver"]).value("hinge_reference", "flat");
 }
 
+/// [prestress] form of a resolved scene: "stretch" or "tension" ("stretch" in files written
+/// before the key).
+std::string prestress_form(const Json& r) {
+  return r["prestress"].value("form", "stretch");
+}
+
 /// "C = 1" (Skalak) or "psi = 0.3" (Mooney-Rivlin) from a resolved scene.
 std::string law_parameter_text(const Json& r) {
   const char* key = r["cell"].contains("psi") ? "psi" : "C";
@@ -134,7 +140,8 @@ std::string assumptions(const ReportInputs& in) {
           number(r["cell"]["tilt_deg"].get<double>()) +
           "° at the start; its area is held by the "
           "prestress (mode " +
-          escape(r["prestress"]["mode"].get<std::string>()) +
+          escape(r["prestress"]["mode"].get<std::string>()) + ", form " +
+          escape(prestress_form(r)) +
           "). Stress enters only as the "
           "<b>capillary number Ca = l σ / G_s with l = " +
           unit + " = " + number(l_um) +
@@ -156,7 +163,8 @@ std::string model_section(const ReportInputs& in) {
       {"membrane law", escape(r["cell"]["law"].get<std::string>()) + ", " + law_parameter_text(r)},
       {"length unit l of Ca", escape(r["cell"]["length_unit"].get<std::string>())},
       {"prestress", escape(r["prestress"]["mode"].get<std::string>()) + ", area control " +
-                        escape(r["prestress"]["controller"].get<std::string>())},
+                        escape(r["prestress"]["controller"].get<std::string>()) + ", form " +
+                        escape(prestress_form(r))},
       {"edge penalty k",
        number(hinge_penalty(r)) + " G_s l, from the " + escape(hinge_reference(r)) + " edge"},
       {"time stepping", escape(r["time"]["scheme"].get<std::string>()) + ", tolerance " +
