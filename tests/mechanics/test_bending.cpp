@@ -13,33 +13,22 @@
 #include "geometry/reference_shape.hpp"
 #include "geometry/surface_geometry.hpp"
 #include "mechanics/membrane.hpp"
+#include "shapes.hpp"
 #include "tolerances.hpp"
 
 using namespace vekta::mechanics;
 using namespace vekta::geometry;
+using vekta::testing::bulged;
+using vekta::testing::ellipsoid;
 
 namespace {
 
-Eigen::Matrix3Xd ellipsoid(const SurfaceMesh& mesh, double a, double b, double c) {
-  Eigen::Matrix3Xd x = place_shape(mesh, ReferenceShape::sphere(1.0), Eigen::Matrix3d::Identity());
-  x.row(0) *= a;
-  x.row(1) *= b;
-  x.row(2) *= c;
-  return x;
-}
-
-/// The interior of element 0 bulged out along its normals: a curvature change of order 1 there.
-Eigen::Matrix3Xd bulged(const SurfaceMesh& mesh, const Eigen::Matrix3Xd& x, double amplitude) {
-  const SurfaceGeometry g = compute_first_order_geometry(mesh, x);
-  Eigen::Matrix3Xd y = x;
-  const int nb = mesh.n_b();
-  for (int j = 1; j + 1 < nb; ++j)
-    for (int i = 1; i + 1 < nb; ++i) {
-      const int k = mesh.node(0, i, j);
-      y.col(k) +=
-          amplitude * std::sin(M_PI * i / (nb - 1)) * std::sin(M_PI * j / (nb - 1)) * g.n.col(k);
-    }
-  return y;
+/// The Evans-Fung cell at rest, in the a_eq length unit.
+Eigen::Matrix3Xd erythrocyte(const SurfaceMesh& mesh) {
+  return place_shape(
+      mesh,
+      ReferenceShape::erythrocyte(ShapeKind::biconcave, vekta::units::ErythrocyteLength::a_eq),
+      Eigen::Matrix3d::Identity());
 }
 
 }  // namespace
@@ -71,10 +60,7 @@ TEST(Bending, LoadTermIsTheEnergyGradient) {
 // rigid rotation and translation, only round-off of the rotated derivatives.
 TEST(Bending, ReferenceShapeAndItsRigidMotionsAreUnloaded) {
   const SurfaceMesh mesh(Topology::with_elements(10), 8);
-  const Eigen::Matrix3Xd x_ref = place_shape(
-      mesh,
-      ReferenceShape::erythrocyte(ShapeKind::biconcave, vekta::units::ErythrocyteLength::a_eq),
-      Eigen::Matrix3d::Identity());
+  const Eigen::Matrix3Xd x_ref = erythrocyte(mesh);
   const ReferenceGeometry ref(mesh, x_ref);
   const Bending b{3.8e-3};
   EXPECT_EQ(bending_energy(mesh, ref, x_ref, b), 0.0);
@@ -91,10 +77,7 @@ TEST(Bending, ReferenceShapeAndItsRigidMotionsAreUnloaded) {
 // torque, on any shape.
 TEST(Bending, ExertsNoNetForceOrTorque) {
   const SurfaceMesh mesh(Topology::with_elements(10), 8);
-  const Eigen::Matrix3Xd x_ref = place_shape(
-      mesh,
-      ReferenceShape::erythrocyte(ShapeKind::biconcave, vekta::units::ErythrocyteLength::a_eq),
-      Eigen::Matrix3d::Identity());
+  const Eigen::Matrix3Xd x_ref = erythrocyte(mesh);
   const ReferenceGeometry ref(mesh, x_ref);
   Eigen::Matrix3Xd x = bulged(mesh, x_ref, 0.08);
   x.row(0) *= 1.3;

@@ -13,36 +13,15 @@
 #include "geometry/reference_shape.hpp"
 #include "geometry/surface_geometry.hpp"
 #include "mechanics/membrane.hpp"
+#include "shapes.hpp"
 #include "tolerances.hpp"
 
 using namespace vekta::mechanics;
 using namespace vekta::geometry;
+using vekta::testing::bulged;
+using vekta::testing::ellipsoid;
 
 namespace {
-
-Eigen::Matrix3Xd ellipsoid(const SurfaceMesh& mesh, double a, double b, double c) {
-  Eigen::Matrix3Xd x = place_shape(mesh, ReferenceShape::sphere(1.0), Eigen::Matrix3d::Identity());
-  x.row(0) *= a;
-  x.row(1) *= b;
-  x.row(2) *= c;
-  return x;
-}
-
-/// A kink along the edges: every copy of an edge node of element 0 moved along its normal,
-/// the other copies left, then all copies of the group set to their mean (positions stay
-/// continuous; the normals of element 0 tilt at its edges).
-Eigen::Matrix3Xd kinked(const SurfaceMesh& mesh, const Eigen::Matrix3Xd& x, double amplitude) {
-  const SurfaceGeometry g = compute_first_order_geometry(mesh, x);
-  Eigen::Matrix3Xd y = x;
-  const int nb = mesh.n_b();
-  for (int j = 1; j + 1 < nb; ++j)
-    for (int i = 1; i + 1 < nb; ++i) {  // the interior of element 0 bulges out
-      const int k = mesh.node(0, i, j);
-      y.col(k) +=
-          amplitude * std::sin(M_PI * i / (nb - 1)) * std::sin(M_PI * j / (nb - 1)) * g.n.col(k);
-    }
-  return y;
-}
 
 /// The largest difference between the penalty's nodal force and central differences (h = 1e-6)
 /// of its energy, over the three coordinates of `nodes`.
@@ -68,7 +47,7 @@ double gradient_error(const SurfaceMesh& mesh, const ReferenceGeometry& ref,
 TEST(HingePenalty, LoadTermIsTheEnergyGradient) {
   const SurfaceMesh mesh(Topology::with_elements(6), 8);
   const ReferenceGeometry ref(mesh, ellipsoid(mesh, 1.0, 1.0, 1.0));
-  const Eigen::Matrix3Xd x = kinked(mesh, ellipsoid(mesh, 1.2, 0.9, 0.8), 0.05);
+  const Eigen::Matrix3Xd x = bulged(mesh, ellipsoid(mesh, 1.2, 0.9, 0.8), 0.05);
   for (const bool from_rest : {true, false}) {
     const HingePenalty k{0.3, from_rest};
     const double scale = hinge_nodal_force(mesh, ref, x, k).cwiseAbs().maxCoeff();
@@ -89,7 +68,7 @@ TEST(HingePenalty, VanishesOnASmoothSurfaceAndResistsAKink) {
   for (const bool from_rest : {true, false}) {
     const HingePenalty k{1.0, from_rest};
     EXPECT_LT(hinge_energy(mesh, ref, smooth, k), 1e-10);
-    const Eigen::Matrix3Xd x = kinked(mesh, smooth, 0.05);
+    const Eigen::Matrix3Xd x = bulged(mesh, smooth, 0.05);
     const double e0 = hinge_energy(mesh, ref, x, k);
     EXPECT_GT(e0, 1e-4);
     // A small step against the summed gradient (along the force the penalty exerts) lowers it.
@@ -105,7 +84,7 @@ TEST(HingePenalty, VanishesOnASmoothSurfaceAndResistsAKink) {
 // none after a rigid rotation; measured from a flat edge it loads the reference's own kinks.
 TEST(HingePenalty, MeasuredFromTheReferenceLeavesItAndItsRotationsUnloaded) {
   const SurfaceMesh mesh(Topology::with_elements(6), 8);
-  const Eigen::Matrix3Xd x_ref = kinked(mesh, ellipsoid(mesh, 1.2, 0.9, 0.8), 0.1);
+  const Eigen::Matrix3Xd x_ref = bulged(mesh, ellipsoid(mesh, 1.2, 0.9, 0.8), 0.1);
   const ReferenceGeometry ref(mesh, x_ref);
   const HingePenalty rest{1.0, true}, flat{1.0, false};
   EXPECT_EQ(hinge_energy(mesh, ref, x_ref, rest), 0.0);
@@ -121,7 +100,7 @@ TEST(HingePenalty, MeasuredFromTheReferenceLeavesItAndItsRotationsUnloaded) {
             vekta::tol::kRotatedHingeForce);
   // A further kink costs energy from there, and the force is its gradient where the reference's
   // own signed folds are far from 0.
-  const Eigen::Matrix3Xd x = kinked(mesh, x_ref, 0.05);
+  const Eigen::Matrix3Xd x = bulged(mesh, x_ref, 0.05);
   EXPECT_GT(hinge_energy(mesh, ref, x, rest), 1e-5);
   const double worst = gradient_error(
       mesh, ref, x, rest,
