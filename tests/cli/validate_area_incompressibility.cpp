@@ -31,7 +31,8 @@ double steady_D_xy(const fs::path& dir, const std::string& C, const std::string&
                           "[time]\nt_end = 60\nscheme = \"rkc\"\ntolerance = 1e-4\n"
                           "until = \"steady\"\nsteady_tolerance = 1e-3\n"
                           "[prestress]\nform = \""
-                       << form << "\"\n[output]\nframe_interval = 0.25\ncheckpoint_interval = 2.0\n";
+                       << form
+                       << "\"\n[output]\nframe_interval = 0.25\ncheckpoint_interval = 2.0\n";
   const vekta::testing::RunResult r = vekta::testing::run_vekta(
       "simulate " + scene.string() + " -o " + (dir / (scene.stem().string() + ".h5")).string() +
           " --json --quiet",
