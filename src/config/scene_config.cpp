@@ -95,9 +95,15 @@ PrestressConfig read_prestress(io::TableReader r, geometry::ShapeKind shape) {
   PrestressConfig p;
   p.mode = geometry::is_erythrocyte(shape) ? PrestressMode::adaptive : PrestressMode::off;
   p.mode = r.choice("mode", p.mode, kPrestressModeNames);
-  p.alpha = r.number("alpha", p.alpha, -0.5, 1.0);
-  p.controller = r.choice("controller", p.controller, kAreaControlNames);
   p.form = r.choice("form", p.form, kPrestressFormNames);
+  const bool tension = p.form == mechanics::PrestressForm::tension;
+  // α is a stretch factor - 1, or with the tension form a tension in units of G_s.
+  p.alpha = tension ? r.number("alpha", p.alpha, -1e3, 1e3) : r.number("alpha", p.alpha, -0.5, 1.0);
+  p.controller = r.choice("controller", p.controller, kAreaControlNames);
+  if (tension && p.mode == PrestressMode::adaptive && p.controller == AreaControl::pid)
+    r.fail("controller", "pid",
+           "the PID's gains are the dissertation's, for form = \"stretch\"; with form = "
+           "\"tension\" use controller = \"constraint\"");
   p.relaxation_time = r.positive("relaxation_time", p.relaxation_time, 1e3);
   r.finish();
   return p;

@@ -84,7 +84,7 @@ struct PrestressConfig {
   double alpha = 0.0;                       // the fixed value, or the controller's start
   AreaControl controller = AreaControl::constraint;
   /// [prestress] form: "stretch" scales the stretches by 1 + α (the dissertation's), "tension"
-  /// adds α as an isotropic tension (mechanics/membrane.hpp, PrestressForm).
+  /// adds α as an isotropic tension in units of G_s (mechanics/membrane_law.hpp, PrestressForm).
   mechanics::PrestressForm form = mechanics::PrestressForm::stretch;
   /// constraint: the time τ over which an area error (of the discretisation) is relaxed; the
   /// explicit step must stay below ~2.5 τ.

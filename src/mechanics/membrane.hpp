@@ -43,16 +43,16 @@ struct HingePenalty {
 };
 
 /// Bending resistance measured from the reference shape's curvature (dissertation §2.3, eq. 18
-/// for κ): E_b = 2κ ∫ (H - H_R)² dS = (κ/2) ∫ (2H - 2H_R)² dS over the deformed surface, H the
-/// mean curvature of each element's own interpolant at its GLL nodes and H_R the reference's at
-/// the same material point (ReferenceGeometry::mean_curvature). Helfrich's energy with the
-/// spontaneous curvature 2H_R of the resting shape, so a resting cell carries no bending load.
-/// Discretely E_b = Σ_copies W_q 2κ (H - H_R)² √a, the GLL rule of the elastic energy; its
-/// gradient is added like the hinge penalty's (per copy, before the copies are summed). The
-/// fold across element edges, where H is not defined, is the hinge penalty's: E_b sees each
-/// element's interior. κ = E_B / (G_s l²) (units of G_s l²): 3.8e-3 for the dissertation's
-/// E_B = 1.8e-19 J (§2.4); 0 (off, the default) is the dissertation's erythrocyte model, where
-/// the adaptive prestress stands in for bending (§6.2).
+/// for κ): E_b = 2κ ∫ (H - H_R)² dS = (κ/2) ∫ (2H - 2H_R)² dS over the deformed surface, with
+/// H = ½ t^a·∂_a ñ from the node director ñ (reference_geometry.hpp, Director) within each
+/// element, and H_R the same on the reference shape at the same material point
+/// (ReferenceGeometry::mean_curvature): Helfrich's energy with the resting shape's spontaneous
+/// curvature 2H_R, so a resting cell carries no bending load. Discretely
+/// E_b = Σ_copies W_q 2κ (H - H_R)² √a, the GLL rule of the elastic energy; its gradient is added
+/// like the hinge penalty's (per copy, before the copies are summed). κ = E_B / (G_s l²) (units
+/// of G_s l²): 3.8e-3 for the dissertation's E_B = 1.8e-19 J at 6 µN/m and l = a_eq (§2.4); 0
+/// (off, the default) is the dissertation's erythrocyte model, where the adaptive prestress
+/// stands in for bending (§6.2).
 struct Bending {
   double kappa = 0.0;  // [cell] bending_modulus; 0: off
 };

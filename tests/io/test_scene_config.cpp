@@ -234,3 +234,30 @@ TEST(SceneConfig, MovedKeyNamesWhereItWent) {
                 .solver.gmres_tolerance,
             1e-8);
 }
+
+// [cell] bending_modulus and [prestress] form: defaults (off, "stretch"), values, and the
+// errors: a negative modulus, an unknown form, and the PID with the tension form (its gains are
+// for the stretch form). With the tension form α is a tension, so its range is wider.
+TEST(SceneConfig, BendingAndPrestressForm) {
+  const config::SceneConfig d = config::parse_scene(kGood, "good.toml");
+  EXPECT_EQ(d.cell.bending_modulus, 0.0);
+  EXPECT_EQ(d.prestress.form, mechanics::PrestressForm::stretch);
+  const config::SceneConfig s =
+      config::parse_scene(replace(kGood, "C = 1.0", "C = 1.0\nbending_modulus = 0.01") +
+                              "[prestress]\nform = \"tension\"\nmode = \"fixed\"\nalpha = 5.0\n",
+                          "good.toml");
+  EXPECT_DOUBLE_EQ(s.cell.bending_modulus, 0.01);
+  EXPECT_EQ(s.prestress.form, mechanics::PrestressForm::tension);
+  EXPECT_DOUBLE_EQ(s.prestress.alpha, 5.0);
+  EXPECT_EQ(config::to_json(s)["prestress"]["form"], "tension");
+  EXPECT_EQ(config::to_json(s)["cell"]["bending_modulus"], 0.01);
+  EXPECT_EQ(error_of(replace(kGood, "C = 1.0", "C = 1.0\nbending_modulus = -1.0")).key(),
+            "[cell] bending_modulus");
+  EXPECT_EQ(error_of(std::string(kGood) + "[prestress]\nform = \"area\"\n").key(),
+            "[prestress] form");
+  EXPECT_EQ(error_of(std::string(kGood) + "[prestress]\nmode = \"fixed\"\nalpha = 5.0\n").key(),
+            "[prestress] alpha");
+  EXPECT_EQ(error_of(std::string(kGood) + "[prestress]\nform = \"tension\"\ncontroller = \"pid\"\n")
+                .key(),
+            "[prestress] controller");
+}
