@@ -199,6 +199,15 @@ std::string case_file(const std::string& output, int index) {
 /// A case file that finished ("complete") and holds its steady-state analysis. A file of the
 /// same name from another protocol (another Ca, viscosity ratio, geometry or mesh) is an input
 /// error: reusing it would put a wrong case into the curve.
+/// Whether two case scenes have the same cell model and mesh (Ca aside): what a case file must
+/// share with its case to be reused, and a seed to be started from.
+bool same_model(const config::SceneConfig& a, const config::SceneConfig& b) {
+  return a.cell.shape == b.cell.shape && a.cell.C == b.cell.C &&
+         a.cell.bending_modulus == b.cell.bending_modulus && a.prestress.form == b.prestress.form &&
+         a.flow.viscosity_ratio == b.flow.viscosity_ratio && a.mesh.elements == b.mesh.elements &&
+         a.mesh.points == b.mesh.points;
+}
+
 bool finished(const std::string& path, const config::SceneConfig& expected,
               analysis::SteadyState* st) {
   if (!fs::exists(path)) return false;
@@ -206,13 +215,7 @@ bool finished(const std::string& path, const config::SceneConfig& expected,
   if (h5.exists("/scene/text")) {
     const config::SceneConfig was =
         config::parse_scene(h5.read_string("/scene/text"), path + ":/scene/text");
-    const bool same = was.cell.shape == expected.cell.shape && was.cell.C == expected.cell.C &&
-                      was.prestress.form == expected.prestress.form &&
-                      was.flow.capillary_number == expected.flow.capillary_number &&
-                      was.flow.viscosity_ratio == expected.flow.viscosity_ratio &&
-                      was.mesh.elements == expected.mesh.elements &&
-                      was.mesh.points == expected.mesh.points;
-    if (!same) {
+    if (!same_model(was, expected) || was.flow.capillary_number != expected.flow.capillary_number) {
       const auto describe = [](const config::SceneConfig& sc) {
         return "Ca " + std::to_string(sc.flow.capillary_number) + ", mesh (" +
                std::to_string(sc.mesh.elements) + "," + std::to_string(sc.mesh.points) + "), C " +
@@ -271,11 +274,7 @@ void read_instruments(CaseResult& r) {
 
 /// A converged case a run may start from: its shape and prestress, with what identifies it.
 struct Seed {
-  geometry::ShapeKind shape;
-  double C;  // the membrane model: Skalak C and the prestress form
-  mechanics::PrestressForm form;
-  double viscosity_ratio, capillary_number;
-  int elements, points;
+  config::SceneConfig scene;  // its case's scene: model, mesh and Ca
   Eigen::Matrix3Xd x;
   double alpha;
   std::string label;  // file and Ca, for the case's record of where it started
@@ -294,9 +293,7 @@ std::vector<Seed> read_seeds(const std::vector<std::string>& paths) {
     const dynamics::RunState last = dynamics::read_checkpoint(h5);
     char label[64];
     std::snprintf(label, sizeof label, " (Ca %.4g)", sc.flow.capillary_number);
-    seeds.push_back({sc.cell.shape, sc.cell.C, sc.prestress.form, sc.flow.viscosity_ratio,
-                     sc.flow.capillary_number, sc.mesh.elements, sc.mesh.points, last.x,
-                     last.prestress.alpha, path + label});
+    seeds.push_back({sc, last.x, last.prestress.alpha, path + label});
   }
   return seeds;
 }
@@ -324,11 +321,9 @@ const Seed* nearest_seed(const std::vector<Seed>& seeds, const config::SceneConf
   const Seed* best = nullptr;
   double distance = 0.0;
   for (const Seed& s : seeds) {
-    if (s.shape != scene.cell.shape || s.C != scene.cell.C || s.form != scene.prestress.form ||
-        s.viscosity_ratio != scene.flow.viscosity_ratio || s.elements != scene.mesh.elements ||
-        s.points != scene.mesh.points)
-      continue;
-    const double d = std::abs(std::log(s.capillary_number / scene.flow.capillary_number));
+    if (!same_model(s.scene, scene)) continue;
+    const double d =
+        std::abs(std::log(s.scene.flow.capillary_number / scene.flow.capillary_number));
     if (!best || d < distance) {
       best = &s;
       distance = d;
