@@ -213,6 +213,15 @@ TEST_F(FitCli, WithoutAModelFitsTheShippedMasterCurveAndSaysSo) {
                 "swollen_lambda0.1.curve.h5"),
             std::string::npos);
 
+  // Each shipped viscosity ratio has its own curve, and a fit against it differs from λ = 0.1's.
+  const Result lambda2 =
+      run("fit " + csv + " --stress-range 0.3 9.5 --viscosity-ratio 0.2 --json", dir_);
+  ASSERT_EQ(lambda2.code, 0) << lambda2.err;
+  const nlohmann::json j2 = nlohmann::json::parse(lambda2.out);
+  EXPECT_NE(j2["model"].get<std::string>().find("normal_lambda0.2.curve.h5"), std::string::npos)
+      << j2["model"];
+  EXPECT_NE(j2["G_s_uN_per_m"].get<double>(), G_s);
+
   const Result other = run("fit " + csv + " --stress-range 0.3 9.5 --viscosity-ratio 0.37", dir_);
   EXPECT_EQ(other.code, 2);
   EXPECT_NE(other.err.find("--viscosity-ratio"), std::string::npos) << other.err;
