@@ -332,7 +332,8 @@ const Seed* nearest_seed(const std::vector<Seed>& seeds, const config::SceneConf
   return best;
 }
 
-/// Where a refined attempt starts: the failed attempt's frame, interpolated to the finer mesh.
+/// Where a refined attempt starts: the failed attempt's frame, moved to the finer mesh by its
+/// displacement from the rest shape (geometry::interpolate_displacement_to_mesh).
 struct RefinedStart {
   Eigen::Matrix3Xd x;
   double alpha;
@@ -452,10 +453,19 @@ CaseResult run_case(const Case& c, const ProtocolConfig& p, const ProtocolRunOpt
     if (f.frame > 0) {
       const geometry::SurfaceMesh fine(geometry::Topology::with_elements(finer.elements),
                                        finer.points);
+      // By the displacement, not the shape: the shape would carry the coarse mesh's interpolant
+      // of the rest shape, a strain against the finer rest shape that the coarse run never had.
+      const config::CellConfig cell =
+          config::parse_scene(case_scene(c, p, finer, opt.t_max, opt.case_numerics),
+                              file + ":/scene/text")
+              .cell;
       char at[64];
       std::snprintf(at, sizeof at, "refined from %s at t = %.4g", mesh_text(res).c_str(), f.t);
       start =
-          RefinedStart{geometry::interpolate_to_mesh(coarse, f.x, fine), f.alpha,
+          RefinedStart{geometry::interpolate_displacement_to_mesh(
+                           coarse, f.x, dynamics::rest_positions(cell, coarse), fine,
+                           dynamics::rest_positions(cell, fine)),
+                       f.alpha,
                        std::string(at) + " (that attempt, " + fs::path(kept).filename().string() +
                            ", started from " + r.start + ")"};
       std::snprintf(restart, sizeof restart, "restarted from its shape at t = %.4g", f.t);

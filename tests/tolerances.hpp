@@ -237,6 +237,13 @@ inline constexpr double kRefinedRestartD = 2e-7;
 /// The same two runs' node positions (radius units; measured 2.1e-5: mostly along the surface,
 /// where the material points drift as the membrane tank-treads).
 inline constexpr double kRefinedRestartNodes = 1e-4;
+/// The smallest tension that the normal erythrocyte's (10,6) rest shape, interpolated to (10,8),
+/// shows against the (10,8) rest shape: the spurious load that moving the displacement removes
+/// (measured below; a lower bound, so the test shows the effect is there to remove).
+inline constexpr double kRefinedRestSpuriousTension = 1e-3;
+/// The tension of that rest shape moved by its displacement: the finer rest shape itself, whose
+/// stretches are 1 to round-off (units of G_s).
+inline constexpr double kRestTension = 1e-12;
 
 }  // namespace vekta::tol
 

@@ -88,19 +88,26 @@ double edge_curvature(const geometry::SurfaceMesh& mesh, const Eigen::Matrix3Xd&
 
 }  // namespace
 
+Eigen::Matrix3Xd rest_positions(const config::CellConfig& cell, const geometry::SurfaceMesh& mesh) {
+  Eigen::Matrix3Xd x = geometry::place_shape(mesh, config::reference_shape(cell),
+                                             geometry::tilt_in_shear_plane(cell.tilt_deg));
+  if (cell.roll_deg != 0.0) x = geometry::roll_about_flow_axis(cell.roll_deg) * x;
+  return x;
+}
+
 Simulation::Simulation(config::SceneConfig scene)
     : scene_(std::move(scene)),
       mesh_(geometry::Topology::with_elements(scene_.mesh.elements), scene_.mesh.points),
       quad_(mesh_, 2 * scene_.mesh.points),
       shape_(config::reference_shape(scene_.cell)) {
-  x_ref_ =
-      geometry::place_shape(mesh_, shape_, geometry::tilt_in_shear_plane(scene_.cell.tilt_deg));
   // The mirror group of the unrolled start, whether or not the solve is reduced by it: its
   // departure is recorded per step (StepRecord::asymmetry), the measure of whether the symmetric
   // state is the stable one.
-  start_symmetry_ = stokes::Symmetry::detect(mesh_, x_ref_, flow_gradient(scene_.flow.type));
-  if (scene_.cell.roll_deg != 0.0)
-    x_ref_ = geometry::roll_about_flow_axis(scene_.cell.roll_deg) * x_ref_;
+  config::CellConfig unrolled = scene_.cell;
+  unrolled.roll_deg = 0.0;
+  start_symmetry_ = stokes::Symmetry::detect(mesh_, rest_positions(unrolled, mesh_),
+                                             flow_gradient(scene_.flow.type));
+  x_ref_ = rest_positions(scene_.cell, mesh_);
   x_ref_.row(0).maxCoeff(&marker_);  // the tracked material point: the node furthest along x
   const analysis::ShapeDiagnostics d0 = analysis::shape_diagnostics(quad_, x_ref_);
   area0_ = d0.area;

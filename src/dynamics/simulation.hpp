@@ -90,6 +90,13 @@ struct StepStats {
   bool reused_first_stage = false;
 };
 
+/// The cell of `cell` at rest on `mesh`, where a run without an initial shape starts (before
+/// its mirror symmetry's exact images): the reference shape at the nodes, tilted in the shear
+/// plane by tilt_deg, then rolled about the flow axis by roll_deg. Refined protocol cases move
+/// their shape between meshes by its displacement from this (geometry::
+/// interpolate_displacement_to_mesh).
+Eigen::Matrix3Xd rest_positions(const config::CellConfig& cell, const geometry::SurfaceMesh& mesh);
+
 class Simulation {
  public:
   explicit Simulation(config::SceneConfig scene);

@@ -26,4 +26,18 @@ Eigen::MatrixXd interpolate_to_mesh(const SurfaceMesh& from,
   return g;
 }
 
+Eigen::Matrix3Xd interpolate_displacement_to_mesh(const SurfaceMesh& from,
+                                                  const Eigen::Matrix3Xd& x,
+                                                  const Eigen::Matrix3Xd& rest_from,
+                                                  const SurfaceMesh& to,
+                                                  const Eigen::Matrix3Xd& rest_to) {
+  if (rest_from.cols() != x.cols() || rest_to.cols() != to.n_nodes())
+    throw std::invalid_argument(
+        "interpolate_displacement_to_mesh: rest shapes of " + std::to_string(rest_from.cols()) +
+        " and " + std::to_string(rest_to.cols()) + " nodes for meshes of " +
+        std::to_string(from.n_nodes()) + " and " + std::to_string(to.n_nodes()));
+  const Eigen::MatrixXd d = interpolate_to_mesh(from, x - rest_from, to);
+  return rest_to + d;
+}
+
 }  // namespace vekta::geometry

@@ -15,4 +15,16 @@ Eigen::MatrixXd interpolate_to_mesh(const SurfaceMesh& from,
                                     const Eigen::Ref<const Eigen::MatrixXd>& f,
                                     const SurfaceMesh& to);
 
+/// A deformed shape x of mesh `from` on mesh `to`, moved by its displacement from the rest
+/// shape: rest_to + interpolate_to_mesh(from, x - rest_from, to), where rest_from and rest_to
+/// are the rest shape at each mesh's own nodes (shape [3, N] of each mesh). A cell at rest stays
+/// exactly at rest. Interpolating x itself instead carries the coarse mesh's interpolant of the
+/// rest shape onto the finer mesh, and its difference from the finer rest shape loads the
+/// membrane as a strain that the coarse run never had.
+Eigen::Matrix3Xd interpolate_displacement_to_mesh(const SurfaceMesh& from,
+                                                  const Eigen::Matrix3Xd& x,
+                                                  const Eigen::Matrix3Xd& rest_from,
+                                                  const SurfaceMesh& to,
+                                                  const Eigen::Matrix3Xd& rest_to);
+
 }  // namespace vekta::geometry

@@ -1,5 +1,6 @@
-// The restart of a refined protocol case (instrument/protocol_run.cpp, run_case): a shape
-// interpolated to a finer N_B continues the run as if it had been on the finer mesh.
+// The restart of a refined protocol case (instrument/protocol_run.cpp, run_case): a shape moved
+// to a finer N_B by its displacement from the rest shape continues the run as if it had been on
+// the finer mesh, and a cell at rest stays at rest.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -12,6 +13,7 @@
 #include "config/scene_config.hpp"
 #include "dynamics/simulation.hpp"
 #include "geometry/refine.hpp"
+#include "mechanics/membrane.hpp"
 #include "tolerances.hpp"
 
 using namespace vekta;
@@ -57,18 +59,58 @@ TEST(RefinedRestart, ReproducesTheRunThatNeverRemeshed) {
   ASSERT_EQ(fine.status, dynamics::RunStatus::complete) << fine.failure;
   const geometry::SurfaceMesh m8(geometry::Topology::with_elements(6), 8),
       m10(geometry::Topology::with_elements(6), 10);
-  const Eigen::Matrix3Xd start = geometry::interpolate_to_mesh(m8, coarse_half.final_x, m10);
+  const config::CellConfig cell = config::parse_scene(scene_text(8, 0.2), "cell.toml").cell;
+  // As run_case moves it: by the displacement from each mesh's rest shape.
+  const Eigen::Matrix3Xd start = geometry::interpolate_displacement_to_mesh(
+      m8, coarse_half.final_x, dynamics::rest_positions(cell, m8), m10,
+      dynamics::rest_positions(cell, m10));
   const dynamics::RunOutcome restarted = run(scene_text(10, 0.2), "refine_restarted", &start);
   ASSERT_EQ(restarted.status, dynamics::RunStatus::complete) << restarted.failure;
+  // The shape itself interpolated, as before 2026-12-20, for comparison.
+  const Eigen::Matrix3Xd by_shape = geometry::interpolate_to_mesh(m8, coarse_half.final_x, m10);
+  const dynamics::RunOutcome shape_restarted =
+      run(scene_text(10, 0.2), "refine_shape_restarted", &by_shape);
+  ASSERT_EQ(shape_restarted.status, dynamics::RunStatus::complete) << shape_restarted.failure;
   const double stayed = std::abs(coarse.final.D - fine.final.D);
   const double refined = std::abs(restarted.final.D - fine.final.D);
   const double shape = (restarted.final_x - fine.final_x).cwiseAbs().maxCoeff();
+  const double refined_by_shape = std::abs(shape_restarted.final.D - fine.final.D);
   std::printf(
-      "D(0.4): (6,10) %.10f, (6,8) %.10f, refined at 0.2 %.10f; |refined - (6,10)| %.2e, nodes "
-      "%.2e, "
-      "|(6,8) - (6,10)| %.2e\n",
-      fine.final.D, coarse.final.D, restarted.final.D, refined, shape, stayed);
+      "D(0.4): (6,10) %.10f, (6,8) %.10f, refined at 0.2 %.10f (by the shape: %.10f); |refined "
+      "- (6,10)| %.2e (by the shape: %.2e), nodes %.2e, |(6,8) - (6,10)| %.2e\n",
+      fine.final.D, coarse.final.D, restarted.final.D, shape_restarted.final.D, refined,
+      refined_by_shape, shape, stayed);
   EXPECT_LT(refined, stayed);
   EXPECT_LT(refined, tol::kRefinedRestartD);
   EXPECT_LT(shape, tol::kRefinedRestartNodes);
+}
+
+// The normal erythrocyte at rest on (10,6), moved to (10,8). By its displacement it is the finer
+// mesh's rest shape exactly, so it carries no load. The shape itself, interpolated, carries the
+// (10,6) interpolant of the biconcave shape, whose strain against the (10,8) rest shape loads the
+// membrane with tensions that the coarse run never had.
+TEST(RefinedRestart, ARestingCellStaysAtRestOnTheFinerMesh) {
+  const config::CellConfig cell;  // normal, tilted 20 degrees in the shear plane
+  const geometry::SurfaceMesh m6(geometry::Topology::with_elements(10), 6),
+      m8(geometry::Topology::with_elements(10), 8);
+  const Eigen::Matrix3Xd rest6 = dynamics::rest_positions(cell, m6),
+                         rest8 = dynamics::rest_positions(cell, m8);
+  const Eigen::Matrix3Xd moved =
+      geometry::interpolate_displacement_to_mesh(m6, rest6, rest6, m8, rest8);
+  EXPECT_EQ((moved - rest8).cwiseAbs().maxCoeff(), 0.0);
+
+  const Eigen::Matrix3Xd by_shape = geometry::interpolate_to_mesh(m6, rest6, m8);
+  const mechanics::ReferenceGeometry ref(m8, rest8);
+  const mechanics::MembraneLaw law(mechanics::LawKind::skalak, 1.0);
+  const auto tension = [&](const Eigen::Matrix3Xd& x) {
+    const mechanics::MembraneState s = mechanics::compute_membrane_state(m8, ref, x, law, 0.0);
+    return std::max(s.tension_max.cwiseAbs().maxCoeff(), s.tension_min.cwiseAbs().maxCoeff());
+  };
+  const double shape_offset = (by_shape - rest8).cwiseAbs().maxCoeff();
+  std::printf(
+      "(10,6) -> (10,8) at rest: max |tau| %.2e by the displacement, %.2e by the shape "
+      "(node offset %.2e)\n",
+      tension(moved), tension(by_shape), shape_offset);
+  EXPECT_LT(tension(moved), tol::kRestTension);
+  EXPECT_GT(tension(by_shape), tol::kRefinedRestSpuriousTension);
 }

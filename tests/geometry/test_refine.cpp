@@ -55,3 +55,11 @@ TEST(InterpolateToMesh, MismatchedMeshesAreRejected) {
   EXPECT_THROW(interpolate_to_mesh(a, cell_on(a), b), std::invalid_argument);
   EXPECT_THROW(interpolate_to_mesh(a, Eigen::Matrix3Xd::Zero(3, 7), a), std::invalid_argument);
 }
+
+TEST(InterpolateDisplacementToMesh, RestShapesOfTheWrongSizeAreRejected) {
+  const SurfaceMesh a(Topology::with_elements(10), 6), b(Topology::with_elements(10), 8);
+  const Eigen::Matrix3Xd xa = cell_on(a), xb = cell_on(b);
+  EXPECT_NO_THROW(interpolate_displacement_to_mesh(a, xa, xa, b, xb));
+  EXPECT_THROW(interpolate_displacement_to_mesh(a, xa, xb, b, xb), std::invalid_argument);
+  EXPECT_THROW(interpolate_displacement_to_mesh(a, xa, xa, b, xa), std::invalid_argument);
+}
