@@ -196,9 +196,6 @@ std::string case_file(const std::string& output, int index) {
   return (fs::path(output + ".cases") / name).string();
 }
 
-/// A case file that finished ("complete") and holds its steady-state analysis. A file of the
-/// same name from another protocol (another Ca, viscosity ratio, geometry or mesh) is an input
-/// error: reusing it would put a wrong case into the curve.
 /// Whether two case scenes have the same cell model and mesh (Ca aside): what a case file must
 /// share with its case to be reused, and a seed to be started from.
 bool same_model(const config::SceneConfig& a, const config::SceneConfig& b) {
@@ -208,6 +205,9 @@ bool same_model(const config::SceneConfig& a, const config::SceneConfig& b) {
          a.mesh.points == b.mesh.points;
 }
 
+/// A case file that finished ("complete") and holds its steady-state analysis. A file of the
+/// same name from another protocol (another Ca, model or mesh: same_model) is an input error:
+/// reusing it would put a wrong case into the curve.
 bool finished(const std::string& path, const config::SceneConfig& expected,
               analysis::SteadyState* st) {
   if (!fs::exists(path)) return false;

@@ -105,9 +105,9 @@ Simulation::Simulation(config::SceneConfig scene)
   // state is the stable one.
   config::CellConfig unrolled = scene_.cell;
   unrolled.roll_deg = 0.0;
-  start_symmetry_ = stokes::Symmetry::detect(mesh_, rest_positions(unrolled, mesh_),
-                                             flow_gradient(scene_.flow.type));
-  x_ref_ = rest_positions(scene_.cell, mesh_);
+  x_ref_ = rest_positions(unrolled, mesh_);
+  start_symmetry_ = stokes::Symmetry::detect(mesh_, x_ref_, flow_gradient(scene_.flow.type));
+  if (scene_.cell.roll_deg != 0.0) x_ref_ = rest_positions(scene_.cell, mesh_);
   x_ref_.row(0).maxCoeff(&marker_);  // the tracked material point: the node furthest along x
   const analysis::ShapeDiagnostics d0 = analysis::shape_diagnostics(quad_, x_ref_);
   area0_ = d0.area;

@@ -66,20 +66,13 @@ TEST(RefinedRestart, ReproducesTheRunThatNeverRemeshed) {
       dynamics::rest_positions(cell, m10));
   const dynamics::RunOutcome restarted = run(scene_text(10, 0.2), "refine_restarted", &start);
   ASSERT_EQ(restarted.status, dynamics::RunStatus::complete) << restarted.failure;
-  // The shape itself interpolated, as before 2026-12-20, for comparison.
-  const Eigen::Matrix3Xd by_shape = geometry::interpolate_to_mesh(m8, coarse_half.final_x, m10);
-  const dynamics::RunOutcome shape_restarted =
-      run(scene_text(10, 0.2), "refine_shape_restarted", &by_shape);
-  ASSERT_EQ(shape_restarted.status, dynamics::RunStatus::complete) << shape_restarted.failure;
   const double stayed = std::abs(coarse.final.D - fine.final.D);
   const double refined = std::abs(restarted.final.D - fine.final.D);
   const double shape = (restarted.final_x - fine.final_x).cwiseAbs().maxCoeff();
-  const double refined_by_shape = std::abs(shape_restarted.final.D - fine.final.D);
   std::printf(
-      "D(0.4): (6,10) %.10f, (6,8) %.10f, refined at 0.2 %.10f (by the shape: %.10f); |refined "
-      "- (6,10)| %.2e (by the shape: %.2e), nodes %.2e, |(6,8) - (6,10)| %.2e\n",
-      fine.final.D, coarse.final.D, restarted.final.D, shape_restarted.final.D, refined,
-      refined_by_shape, shape, stayed);
+      "D(0.4): (6,10) %.10f, (6,8) %.10f, refined at 0.2 %.10f; |refined - (6,10)| %.2e, nodes "
+      "%.2e, |(6,8) - (6,10)| %.2e\n",
+      fine.final.D, coarse.final.D, restarted.final.D, refined, shape, stayed);
   EXPECT_LT(refined, stayed);
   EXPECT_LT(refined, tol::kRefinedRestartD);
   EXPECT_LT(shape, tol::kRefinedRestartNodes);
@@ -106,11 +99,11 @@ TEST(RefinedRestart, ARestingCellStaysAtRestOnTheFinerMesh) {
     const mechanics::MembraneState s = mechanics::compute_membrane_state(m8, ref, x, law, 0.0);
     return std::max(s.tension_max.cwiseAbs().maxCoeff(), s.tension_min.cwiseAbs().maxCoeff());
   };
-  const double shape_offset = (by_shape - rest8).cwiseAbs().maxCoeff();
+  const double at_rest = tension(moved), spurious = tension(by_shape);
   std::printf(
       "(10,6) -> (10,8) at rest: max |tau| %.2e by the displacement, %.2e by the shape "
       "(node offset %.2e)\n",
-      tension(moved), tension(by_shape), shape_offset);
-  EXPECT_LT(tension(moved), tol::kRestTension);
-  EXPECT_GT(tension(by_shape), tol::kRefinedRestSpuriousTension);
+      at_rest, spurious, (by_shape - rest8).cwiseAbs().maxCoeff());
+  EXPECT_LT(at_rest, tol::kRestTension);
+  EXPECT_GT(spurious, tol::kRefinedRestSpuriousTension);
 }
