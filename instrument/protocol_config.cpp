@@ -98,6 +98,7 @@ AccuracyConfig read_accuracy(io::TableReader r) {
   AccuracyConfig a;
   a.D_xy_abs_tol = r.positive("D_xy_abs_tol", a.D_xy_abs_tol, 0.1);
   a.max_points = r.integer("max_points", a.max_points, 4, stokes::kMaxPoints);
+  a.time_scheme = r.choice("time_scheme", a.time_scheme, kCaseTimeSchemeNames);
   r.finish();
   return a;
 }

@@ -41,11 +41,21 @@ struct SweepConfig {
   int chains = 1;
 };
 
+/// How the cases are stepped ([accuracy] time_scheme): "auto" by each case's mesh (the explicit
+/// 3(2) pair up to N_B = 6, Runge-Kutta-Chebyshev on finer meshes: docs/performance.md, "Time
+/// stepping"), or one scheme for every case.
+enum class CaseTimeScheme { automatic, adaptive, rkc };
+inline constexpr auto kCaseTimeSchemeNames =
+    names::table<CaseTimeScheme>({{CaseTimeScheme::automatic, "auto"},
+                                  {CaseTimeScheme::adaptive, "adaptive"},
+                                  {CaseTimeScheme::rkc, "rkc"}});
+
 struct AccuracyConfig {
   double D_xy_abs_tol = 0.005;  // absolute tolerance of the time-averaged D_xy
   /// The finest N_B a case that fails by a numerical failure is refined to, two points at a
   /// time (no refinement when it is at most the resolution rule's N_B).
   int max_points = 12;
+  CaseTimeScheme time_scheme = CaseTimeScheme::automatic;
 };
 
 struct RheoscopeConfig {

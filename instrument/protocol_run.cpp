@@ -34,10 +34,18 @@ namespace vekta::instrument {
 namespace fs = std::filesystem;
 namespace {
 
-/// Local error per step of a case: Runge-Kutta-Chebyshev steps at 1e-4 give the steady D_xy mean
-/// and range of the Bogacki-Shampine pair at 1e-5 to 1e-7 at Ca 1.5, (10,8), in 0.77 of its
-/// evaluations (docs/method.md §6).
-constexpr double kCaseTolerance = 1e-4;
+/// Local error per step of a case's scheme. Runge-Kutta-Chebyshev at 1e-4 and the
+/// Bogacki-Shampine pair at 1e-5 give the same steady D_xy mean and range, to 1e-7 at Ca 1.5 on
+/// (10,8) and to 2e-5 at Ca 1.5, 3.48 and 11 on (10,6) (docs/performance.md, "Time stepping").
+constexpr double kRkcTolerance = 1e-4, kPairTolerance = 1e-5;
+
+/// Where "auto" steps a case with the 3(2) pair: N_B at most 6 and Ca at least 1. Its step is
+/// held by the stability guard dt <= 0.5 Ca dx_min, so it loses at small Ca and on fine meshes.
+/// Velocity evaluations, pair over RKC, normal cell, lambda = 0.1, to the steady state
+/// (docs/performance.md, "Time stepping"): on (10,6) 1.34 at Ca 0.35, 1.07 at 0.6, 0.80 at 1.1,
+/// 0.79 at 1.5, 0.75 at 3.48, 0.74 at 11 and 0.68 at 34.8; on (10,8) 1.30 at Ca 1.5.
+constexpr int kPairMaxPoints = 6;
+constexpr double kPairMinCa = 1.0;
 
 /// Shape frames every this much time (units of 1/G): about 35 per period at Ca 1.5-3.5 serve
 /// the diffraction EI and the case images. The rheoscope's distribution is its frames' own
@@ -57,10 +65,10 @@ std::string toml_float(double v) {
 
 /// The scene of one case: an Evans-Fung cell, Skalak with [model] C (1: the dissertation's),
 /// tilted 20° in shear (§6.3), adaptive prestress of [model] prestress_form (its [prestress]
-/// table is written only for the non-default "tension"), run until its shape repeats over a
-/// period to half the tolerance.
-std::string case_scene(const Case& c, const ProtocolConfig& p, Resolution r, double t_max,
-                       const std::string& numerics) {
+/// table is written only for the non-default "tension"), stepped by `st` until its shape repeats
+/// over a period to half the tolerance.
+std::string case_scene(const Case& c, const ProtocolConfig& p, Resolution r, CaseStepping st,
+                       double t_max, const std::string& numerics) {
   std::ostringstream os;
   os.precision(17);
   os << "# protocol " << p.name << ", case " << c.index << ": " << c.shear_stress_Pa
@@ -71,7 +79,8 @@ std::string case_scene(const Case& c, const ProtocolConfig& p, Resolution r, dou
      << "[flow]\ntype = \"shear\"\ncapillary_number = " << c.capillary_number
      << "\nviscosity_ratio = " << c.viscosity_ratio << "\n"
      << "[mesh]\nelements = " << r.elements << "\npoints = " << r.points << "\n"
-     << "[time]\nt_end = " << t_max << "\nscheme = \"rkc\"\ntolerance = " << kCaseTolerance << "\n"
+     << "[time]\nt_end = " << t_max << "\nscheme = \"" << config::to_string(st.scheme)
+     << "\"\ntolerance = " << st.tolerance << "\n"
      << "until = \"steady\"\nsteady_tolerance = " << 0.5 * p.accuracy.D_xy_abs_tol << "\n"
      << "[output]\nframe_interval = "
      << (p.instrument == InstrumentKind::rheoscope ? kRheoscopeFrameInterval : kFrameInterval)
@@ -340,6 +349,17 @@ struct RefinedStart {
   std::string label;
 };
 
+/// The stepping in the scene of case file `path`, if an earlier invocation began it: a resumed
+/// case goes on as it began, whatever the protocol's time_scheme is now.
+std::optional<CaseStepping> recorded_stepping(const std::string& path) {
+  if (!fs::exists(path)) return std::nullopt;
+  const io::H5File h5(path, io::H5File::Mode::read_only);
+  if (!h5.exists("/scene/text")) return std::nullopt;
+  const config::SceneConfig was =
+      config::parse_scene(h5.read_string("/scene/text"), path + ":/scene/text");
+  return CaseStepping{was.time.scheme, was.time.tolerance};
+}
+
 /// One run of case `c` on mesh `res` (reused, resumed, or new from `refined`, the ramp, a seed
 /// or rest), recorded in its case file with where it started and why it has its mesh.
 /// `wall_earlier`: the wall time of the case's failed attempts, counted towards its own.
@@ -352,7 +372,11 @@ CaseResult run_attempt(const Case& c, const ProtocolConfig& p, const ProtocolRun
   r.resolution = res;
   r.mesh_reason = mesh_reason;
   r.run_file = case_file(opt.output_path, c.index);
-  const std::string text = case_scene(c, p, r.resolution, opt.t_max, opt.case_numerics);
+  const std::string text =
+      case_scene(c, p, r.resolution,
+                 recorded_stepping(r.run_file)
+                     .value_or(stepping_for(p.accuracy.time_scheme, res, c.capillary_number)),
+                 opt.t_max, opt.case_numerics);
   const config::SceneConfig scene = config::parse_scene(text, r.run_file + ":/scene/text");
   if (finished(r.run_file, scene, &r.steady)) {
     r.status = CaseStatus::reused;
@@ -456,8 +480,11 @@ CaseResult run_case(const Case& c, const ProtocolConfig& p, const ProtocolRunOpt
       // By the displacement, not the shape: the shape would carry the coarse mesh's interpolant
       // of the rest shape, a strain against the finer rest shape that the coarse run never had.
       const config::CellConfig cell =
-          config::parse_scene(case_scene(c, p, finer, opt.t_max, opt.case_numerics),
-                              file + ":/scene/text")
+          config::parse_scene(
+              case_scene(c, p, finer,
+                         stepping_for(p.accuracy.time_scheme, finer, c.capillary_number), opt.t_max,
+                         opt.case_numerics),
+              file + ":/scene/text")
               .cell;
       char at[64];
       std::snprintf(at, sizeof at, "refined from %s at t = %.4g", mesh_text(res).c_str(), f.t);
@@ -637,6 +664,14 @@ Resolution resolution_for(double tol, bool images) {
   return r;
 }
 
+CaseStepping stepping_for(CaseTimeScheme choice, Resolution r, double capillary_number) {
+  const bool pair = choice == CaseTimeScheme::adaptive ||
+                    (choice == CaseTimeScheme::automatic && r.points <= kPairMaxPoints &&
+                     capillary_number >= kPairMinCa);
+  return pair ? CaseStepping{config::TimeScheme::adaptive, kPairTolerance}
+              : CaseStepping{config::TimeScheme::rkc, kRkcTolerance};
+}
+
 std::vector<std::vector<size_t>> chain_layout(const std::vector<Case>& cases, int chains) {
   // Ramps: the cases of one (geometry, G_s) in ascending stress, run in order; ramps in parallel.
   std::map<std::pair<int, double>, std::vector<size_t>> ramps;
@@ -692,8 +727,11 @@ std::vector<CaseResult> run_protocol(const ProtocolConfig& p, const ProtocolRunO
       const Resolution r = case_mesh(p, own[k], nullptr).first;
       analysis::SteadyState unused;
       finished(own[k],
-               config::parse_scene(case_scene(cases[k], p, r, opt.t_max, opt.case_numerics),
-                                   own[k] + ":/scene/text"),
+               config::parse_scene(
+                   case_scene(cases[k], p, r,
+                              stepping_for(p.accuracy.time_scheme, r, cases[k].capillary_number),
+                              opt.t_max, opt.case_numerics),
+                   own[k] + ":/scene/text"),
                &unused);
     }
     mpi->barrier();

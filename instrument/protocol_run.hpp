@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "analysis/oscillation.hpp"
+#include "config/scene_config.hpp"
 #include "core/names.hpp"
 #include "instrument/protocol_config.hpp"
 #include "instrument/rheoscope.hpp"
@@ -45,6 +46,18 @@ struct Resolution {
   int elements, points;
 };
 Resolution resolution_for(double D_xy_abs_tol, bool images);
+
+/// How a case is stepped: its scheme and local error tolerance.
+struct CaseStepping {
+  config::TimeScheme scheme;
+  double tolerance;
+};
+/// The stepping of a case at `capillary_number` on mesh `r` under the protocol's `[accuracy]
+/// time_scheme`. Under "auto": the explicit 3(2) pair at 1e-5 on N_B <= 6 at Ca >= 1, where its
+/// stability-bound step is large enough, and Runge-Kutta-Chebyshev at 1e-4 on finer meshes and
+/// at smaller Ca, where the membrane's stiffness bounds the explicit step (docs/performance.md,
+/// "Time stepping").
+CaseStepping stepping_for(CaseTimeScheme choice, Resolution r, double capillary_number);
 
 /// Where a case of a sweep stands: not run (yet), run to its end (complete), taken from an
 /// earlier invocation's finished case file (reused), stopped by a numerical failure, or

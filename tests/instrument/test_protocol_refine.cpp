@@ -93,12 +93,13 @@ TEST(ProtocolRefinement, CaseOnTheRuleMeshSaysWhy) {
 }
 
 // An area limit that the first steps on (10,4) exceed (2.1e-10) and those on (10,6) do not
-// (8.5e-11; measured at 1.69 Pa, t = 0.002): the case is refined once and completes. A longer
+// (8.5e-11; measured at 1.69 Pa, t = 0.002, under RKC, which the protocol sets for the limit to
+// hold): the case is refined once and completes. A longer
 // sweep (without the limit) then reuses it on (10,6), and its next case continues the ramp on
 // (10,6) from its final shape; a third run reuses both.
 TEST(ProtocolRefinement, RefinedCaseCompletesAndTheRampContinuesOnItsMesh) {
   const fs::path dir = temp_dir();
-  const char* accuracy = "[accuracy]\nD_xy_abs_tol = 0.05\nmax_points = 6\n";
+  const char* accuracy = "[accuracy]\nD_xy_abs_tol = 0.05\nmax_points = 6\ntime_scheme = \"rkc\"\n";
   const instrument::ProtocolConfig one = instrument::parse_protocol(
       std::string("[sweep]\nshear_stress_Pa = [1.69]\n") + accuracy, "one.toml");
   const std::vector<instrument::CaseResult> first =
