@@ -41,9 +41,9 @@ struct SweepConfig {
   int chains = 1;
 };
 
-/// How the cases are stepped ([accuracy] time_scheme): "auto" by each case's mesh (the explicit
-/// 3(2) pair up to N_B = 6, Runge-Kutta-Chebyshev on finer meshes: docs/performance.md, "Time
-/// stepping"), or one scheme for every case.
+/// How the cases are stepped ([accuracy] time_scheme): "auto" by each case's mesh and Ca (the
+/// explicit 3(2) pair on N_B <= 6 at Ca >= 1, Runge-Kutta-Chebyshev otherwise: stepping_for,
+/// docs/performance.md, "Time stepping"), or one scheme for every case.
 enum class CaseTimeScheme { automatic, adaptive, rkc };
 inline constexpr auto kCaseTimeSchemeNames =
     names::table<CaseTimeScheme>({{CaseTimeScheme::automatic, "auto"},
