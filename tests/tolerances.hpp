@@ -47,6 +47,27 @@ inline constexpr double kRefineInterpolation = 1e-3;
 /// Volume of the refined N_B = 8 cell against the exact cell's on N_B = 12 (measured 1.1e-7).
 inline constexpr double kRefineExactVolume = 5e-7;
 
+/// The capsule stepping experiment (protocols/capsules/skalak_extension_stepping.toml, (10,10),
+/// RKC 1e-6): D at the end of each Ca step on the way down against the way up, Ca 2-2.75. The
+/// last 2 units of a 10-unit step still drift by up to 2e-5 per unit, so equilibrium is reached
+/// to about 2e-4 (measured differences 1.0e-4 to 1.9e-4).
+inline constexpr double kSteppingHysteresis = 5e-4;
+/// Its volume error with the volume correction (measured 3.5e-5 at t = 130; 2 % without).
+inline constexpr double kSteppingVolume = 1e-4;
+/// Its median step in each Ca window: the session-4 code's step halved every ~2 units from Ca
+/// 2.25 on, to 1.2e-4 (docs/validation.md §J); measured now 7.2e-3 to 1.8e-2.
+inline constexpr double kSteppingMedianStep = 2e-3;
+
+/// follow_centroid (tests/dynamics/test_follow_centroid.cpp), a capsule at x = 0.1 in planar
+/// extension, (6,6), RK4 0.01 to t = 0.4: the fixed-flow centroid against 0.1 e^{0.4}
+/// (measured 5e-12: RK4's error in e^{0.4}, the fore-aft symmetric shape moving with u∞(x_c));
+inline constexpr double kFollowCentroidDrift = 1e-9;
+/// the followed centroid against 0.1 (measured 4e-17);
+inline constexpr double kFollowCentroidStill = 1e-12;
+/// D of either against the centred capsule's: translation invariance, round-off (measured 0 and
+/// 1.7e-16).
+inline constexpr double kFollowCentroidShape = 1e-12;
+
 }  // namespace vekta::tol
 
 // ---- printed and quoted values (docs/validation.md, the dissertation) ----

@@ -61,6 +61,7 @@ FlowConfig read_flow(io::TableReader r) {
         r.fail("ca_schedule", "", "step times must increase");
     f.capillary_number = f.ca_schedule.front().second;
   }
+  f.follow_centroid = r.boolean("follow_centroid", f.type == FlowKind::extensional);
   r.finish();
   return f;
 }
@@ -210,7 +211,8 @@ nlohmann::json to_json(const SceneConfig& s) {
   j["flow"] = {{"type", to_string(s.flow.type)},
                {"capillary_number", s.flow.capillary_number},
                {"viscosity_ratio", s.flow.viscosity_ratio},
-               {"ca_schedule", s.flow.ca_schedule}};
+               {"ca_schedule", s.flow.ca_schedule},
+               {"follow_centroid", s.flow.follow_centroid}};
   j["mesh"] = {{"elements", s.mesh.elements}, {"points", s.mesh.points}};
   j["time"] = {{"t_end", s.time.t_end},
                {"scheme", to_string(s.time.scheme)},

@@ -53,6 +53,12 @@ struct FlowConfig {
   double viscosity_ratio = 0.1;   // lambda
   /// Optional schedule of (t, Ca) steps; empty: Ca is constant. The first step is at t = 0.
   std::vector<std::pair<double, double>> ca_schedule;
+  /// Impose the flow about the cell's centroid x_c, u∞ = grad·(x − x_c): the frame follows the
+  /// cell. The stagnation point of planar extension is a saddle, so a centroid off it leaves
+  /// along the outflow axis as e^{Gt}, from round-off (docs/validation.md §J, "The stepping
+  /// experiment"). Default: on in extension, off otherwise. A symmetric solve pins the centroid
+  /// and does not use it.
+  bool follow_centroid = false;
 };
 
 enum class PrestressMode { off, fixed, adaptive };

@@ -6,6 +6,8 @@
 #include <string>
 
 #include "core/errors.hpp"
+#include "geometry/integrals.hpp"
+#include "geometry/surface_geometry.hpp"
 
 namespace vekta::dynamics {
 
@@ -59,8 +61,7 @@ CapsuleModel::Evaluation CapsuleModel::evaluate(double t, const Eigen::Matrix3Xd
   ev.alpha = alpha;
   ev.membrane = membrane_state(x, alpha);
   if (params_.smoothing) smoother_.smooth_load(x, ev.membrane.load);
-  stokes::LinearFlow flow;
-  flow.grad = params_.flow_gradient;
+  const stokes::LinearFlow flow = imposed_flow(x);
   const double ca = params_.capillary_number.at(t);
   try {
     ev.bie = bie_.solve(x, ev.membrane.load, flow, params_.viscosity_ratio, ca, guess, near);
@@ -89,8 +90,7 @@ CapsuleModel::Evaluation CapsuleModel::evaluate_constrained(
     smoother_.smooth_load(x, ev.membrane.load);
     smoother_.smooth_load(x, dload);
   }
-  stokes::LinearFlow flow;
-  flow.grad = params_.flow_gradient;
+  const stokes::LinearFlow flow = imposed_flow(x);
   const double ca = params_.capillary_number.at(t);
   stokes::BiePair pair;
   try {
@@ -143,6 +143,18 @@ double CapsuleModel::area_rate(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd
          c.norm();
   }
   return r;
+}
+
+stokes::LinearFlow CapsuleModel::imposed_flow(const Eigen::Matrix3Xd& x) const {
+  stokes::LinearFlow flow;
+  flow.grad = params_.flow_gradient;
+  if (params_.follow_centroid) {
+    const Eigen::Vector3d centroid =
+        geometry::volume_moments(quad_.values(x), geometry::compute_quadrature_geometry(quad_, x))
+            .centroid;
+    flow.U = -(flow.grad * centroid);
+  }
+  return flow;
 }
 
 Eigen::Matrix3Xd CapsuleModel::quadrature_area_normal(const Eigen::Matrix3Xd& x) const {

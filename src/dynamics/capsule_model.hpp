@@ -30,6 +30,8 @@ struct ModelParameters {
   stokes::Symmetry symmetry;
   mechanics::Bending bending;  // bending resistance from the reference curvature (membrane.hpp)
   mechanics::PrestressForm prestress_form = mechanics::PrestressForm::stretch;  // how α enters
+  /// Impose the flow about the cell's centroid (scene [flow] follow_centroid; full solves only).
+  bool follow_centroid = false;
 };
 
 /// The area constraint of adaptive prestress: α is chosen at every evaluation so that the
@@ -94,6 +96,8 @@ class CapsuleModel {
   /// (x_ξ × x_η) w_q at the Gauss-Legendre points (M = 2 N_B, the volume's rule),
   /// shape [3, N_E M²].
   Eigen::Matrix3Xd quadrature_area_normal(const Eigen::Matrix3Xd& x) const;
+  /// The imposed linear flow, about the centroid of `x` if params.follow_centroid.
+  stokes::LinearFlow imposed_flow(const Eigen::Matrix3Xd& x) const;
   /// ∮ v·n dS over the interpolated surface, given its quadrature_area_normal.
   double normal_flux(const Eigen::Matrix3Xd& area_normal, const Eigen::MatrixXd& v) const;
   /// u -= (Q(u)/Q(n)) n: the velocity's net normal flux removed (volume_correction).

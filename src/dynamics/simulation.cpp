@@ -46,6 +46,7 @@ ModelParameters model_parameters(const config::SceneConfig& s, stokes::Symmetry 
   p.bie.preconditioner_refresh = s.numerics.preconditioner_refresh;
   p.hinge_penalty = {s.numerics.hinge_penalty, s.numerics.hinge_from_rest};
   p.volume_correction = s.numerics.volume_correction;
+  p.follow_centroid = s.flow.follow_centroid && p.symmetry.trivial();
   return p;
 }
 
