@@ -21,10 +21,60 @@ int regular_order(const geometry::SurfaceMesh& mesh, const BieOptions& o) {
 
 constexpr int kMaxNb = kMaxPoints;  // line buffers: N_B <= kMaxPoints and K <= 3
 
-/// Contract the fixed direction of a line: G(k, m) = Σ_l hf_l F(k, m + N_B l). fe is the
-/// element's column-major [K, N_B^2] block, node i + N_B j for eta-fixed lines (m = i, l = j)
-/// and the node-transposed copy (node j + N_B i) for xi-fixed lines; g [N_B][K].
-void line_contract(const double* hf, const double* fe, int nb, int k, double* g) {
+#if defined(__AVX512F__)
+/// line_contract (below) with the row of N_B K values of G held in V vectors of registers (a
+/// loop over the row keeps G in memory, a store-to-load chain per l), and with D = 2 also G'
+/// from dhf (one load of F for both). The products and the order of the sums are those of the
+/// scalar loop.
+template <int V, int D>
+void line_contract_v(const double* hf, const double* dhf, const double* fe, int nb, int k,
+                     double* g, double* dg) {
+  const int row = nb * k;
+  const __mmask8 last = tail_mask(row, 8 * (V - 1));
+  __m512d acc[D][V];
+#pragma GCC unroll 6
+  for (int v = 0; v < V; ++v) {
+    const __m512d f = _mm512_maskz_loadu_pd(v == V - 1 ? last : 0xFF, fe + 8 * v);
+    acc[0][v] = _mm512_mul_pd(_mm512_set1_pd(hf[0]), f);
+    if constexpr (D == 2) acc[1][v] = _mm512_mul_pd(_mm512_set1_pd(dhf[0]), f);
+  }
+  for (int l = 1; l < nb; ++l) {
+    const __m512d h = _mm512_set1_pd(hf[l]);
+    const __m512d dh = D == 2 ? _mm512_set1_pd(dhf[l]) : h;
+#pragma GCC unroll 6
+    for (int v = 0; v < V; ++v) {
+      const __m512d f = _mm512_maskz_loadu_pd(v == V - 1 ? last : 0xFF, fe + l * row + 8 * v);
+      acc[0][v] = _mm512_fmadd_pd(h, f, acc[0][v]);
+      if constexpr (D == 2) acc[1][v] = _mm512_fmadd_pd(dh, f, acc[1][v]);
+    }
+  }
+#pragma GCC unroll 6
+  for (int v = 0; v < V; ++v) {
+    _mm512_mask_storeu_pd(g + 8 * v, v == V - 1 ? last : 0xFF, acc[0][v]);
+    if constexpr (D == 2) _mm512_mask_storeu_pd(dg + 8 * v, v == V - 1 ? last : 0xFF, acc[1][v]);
+  }
+}
+
+template <int D>
+void line_contract_d(const double* hf, const double* dhf, const double* fe, int nb, int k,
+                     double* g, double* dg) {
+  switch ((nb * k + 7) / 8) {  // N_B K <= 48
+    case 1:
+      return line_contract_v<1, D>(hf, dhf, fe, nb, k, g, dg);
+    case 2:
+      return line_contract_v<2, D>(hf, dhf, fe, nb, k, g, dg);
+    case 3:
+      return line_contract_v<3, D>(hf, dhf, fe, nb, k, g, dg);
+    case 4:
+      return line_contract_v<4, D>(hf, dhf, fe, nb, k, g, dg);
+    case 5:
+      return line_contract_v<5, D>(hf, dhf, fe, nb, k, g, dg);
+    default:
+      return line_contract_v<6, D>(hf, dhf, fe, nb, k, g, dg);
+  }
+}
+#else
+void line_contract_scalar(const double* hf, const double* fe, int nb, int k, double* g) {
   const int row = nb * k;
 #pragma omp simd
   for (int q = 0; q < row; ++q) g[q] = hf[0] * fe[q];
@@ -35,21 +85,153 @@ void line_contract(const double* hf, const double* fe, int nb, int k, double* g)
     for (int q = 0; q < row; ++q) g[q] += h * f[q];
   }
 }
+#endif
+
+/// Contract the fixed direction of a line: G(k, m) = Σ_l hf_l F(k, m + N_B l). fe is the
+/// element's column-major [K, N_B^2] block, node i + N_B j for eta-fixed lines (m = i, l = j)
+/// and the node-transposed copy (node j + N_B i) for xi-fixed lines; g [N_B][K].
+void line_contract(const double* hf, const double* fe, int nb, int k, double* g) {
+#if defined(__AVX512F__)
+  line_contract_d<1>(hf, nullptr, fe, nb, k, g, nullptr);
+#else
+  line_contract_scalar(hf, fe, nb, k, g);
+#endif
+}
+
+/// line_contract with hf and dhf at once: G into g, G' into dg.
+void line_contract(const double* hf, const double* dhf, const double* fe, int nb, int k, double* g,
+                   double* dg) {
+#if defined(__AVX512F__)
+  line_contract_d<2>(hf, dhf, fe, nb, k, g, dg);
+#else
+  line_contract_scalar(hf, fe, nb, k, g);
+  line_contract_scalar(dhf, fe, nb, k, dg);
+#endif
+}
+
+#if defined(__AVX512F__)
+/// Points [p, p + 8 B) of a line, B <= 4 chunks of 8: out[c * stride + q] = Σ_m ht[m * rows + q]
+/// g(c, m) with the B K sums in registers, so that their FMA chains over m overlap (a single
+/// chunk's K chains wait on the FMA latency). Each sum runs over m in order, as one chunk would.
+template <int K, int B>
+void line_chunks(const double* ht, Eigen::Index rows, Eigen::Index len, Eigen::Index p,
+                 const double* g, int nb, double* out, Eigen::Index stride) {
+  __mmask8 mask[B];
+  __m512d acc[B][K];
+#pragma GCC unroll 4
+  for (int b = 0; b < B; ++b) {
+    mask[b] = tail_mask(len, p + 8 * b);
+    const __m512d h = _mm512_maskz_loadu_pd(mask[b], ht + p + 8 * b);
+#pragma GCC unroll 3
+    for (int c = 0; c < K; ++c) acc[b][c] = _mm512_mul_pd(h, _mm512_set1_pd(g[c]));
+  }
+  for (int m = 1; m < nb; ++m) {
+    __m512d gm[K];
+#pragma GCC unroll 3
+    for (int c = 0; c < K; ++c) gm[c] = _mm512_set1_pd(g[m * K + c]);
+#pragma GCC unroll 4
+    for (int b = 0; b < B; ++b) {
+      const __m512d h = _mm512_maskz_loadu_pd(mask[b], ht + m * rows + p + 8 * b);
+#pragma GCC unroll 3
+      for (int c = 0; c < K; ++c) acc[b][c] = _mm512_fmadd_pd(h, gm[c], acc[b][c]);
+    }
+  }
+#pragma GCC unroll 4
+  for (int b = 0; b < B; ++b)
+#pragma GCC unroll 3
+    for (int c = 0; c < K; ++c)
+      _mm512_mask_storeu_pd(out + c * stride + p + 8 * b, mask[b], acc[b][c]);
+}
+
+template <int K>
+void line_points_k(const double* ht, Eigen::Index rows, Eigen::Index len, const double* g, int nb,
+                   double* out, Eigen::Index stride) {
+  for (Eigen::Index p = 0; p < len;) {
+    switch (std::min<Eigen::Index>((len - p + 7) / 8, 4)) {
+      case 4:
+        line_chunks<K, 4>(ht, rows, len, p, g, nb, out, stride);
+        p += 32;
+        break;
+      case 3:
+        line_chunks<K, 3>(ht, rows, len, p, g, nb, out, stride);
+        p += 24;
+        break;
+      case 2:
+        line_chunks<K, 2>(ht, rows, len, p, g, nb, out, stride);
+        p += 16;
+        break;
+      default:
+        line_chunks<K, 1>(ht, rows, len, p, g, nb, out, stride);
+        p += 8;
+        break;
+    }
+  }
+}
+
+/// Points [p, p + 8 B) of a line of len points, B <= 2: x = Σ_m h_m G_m, along = Σ_m h_m' G_m,
+/// across = Σ_m h_m G_m' (3 components each, as line_geometry) with the 9 B sums in registers;
+/// h, dh: [N_B, len] row-major; g, dg: [N_B][3]. The sums of line_points.
+template <int B>
+void geometry_chunks(const double* h, const double* dh, Eigen::Index len, Eigen::Index p,
+                     const double* g, const double* dg, int nb, double* x, Eigen::Index x_stride,
+                     double* along, double* across, Eigen::Index t_stride) {
+  __mmask8 mask[B];
+  __m512d ax[B][3], al[B][3], ac[B][3];
+#pragma GCC unroll 2
+  for (int b = 0; b < B; ++b) {
+    mask[b] = tail_mask(len, p + 8 * b);
+    const __m512d hv = _mm512_maskz_loadu_pd(mask[b], h + p + 8 * b);
+    const __m512d dv = _mm512_maskz_loadu_pd(mask[b], dh + p + 8 * b);
+#pragma GCC unroll 3
+    for (int c = 0; c < 3; ++c) {
+      ax[b][c] = _mm512_mul_pd(hv, _mm512_set1_pd(g[c]));
+      al[b][c] = _mm512_mul_pd(dv, _mm512_set1_pd(g[c]));
+      ac[b][c] = _mm512_mul_pd(hv, _mm512_set1_pd(dg[c]));
+    }
+  }
+  for (int m = 1; m < nb; ++m) {
+    __m512d gm[3], dgm[3];
+#pragma GCC unroll 3
+    for (int c = 0; c < 3; ++c) {
+      gm[c] = _mm512_set1_pd(g[3 * m + c]);
+      dgm[c] = _mm512_set1_pd(dg[3 * m + c]);
+    }
+#pragma GCC unroll 2
+    for (int b = 0; b < B; ++b) {
+      const __m512d hv = _mm512_maskz_loadu_pd(mask[b], h + m * len + p + 8 * b);
+      const __m512d dv = _mm512_maskz_loadu_pd(mask[b], dh + m * len + p + 8 * b);
+#pragma GCC unroll 3
+      for (int c = 0; c < 3; ++c) {
+        ax[b][c] = _mm512_fmadd_pd(hv, gm[c], ax[b][c]);
+        al[b][c] = _mm512_fmadd_pd(dv, gm[c], al[b][c]);
+        ac[b][c] = _mm512_fmadd_pd(hv, dgm[c], ac[b][c]);
+      }
+    }
+  }
+#pragma GCC unroll 2
+  for (int b = 0; b < B; ++b)
+#pragma GCC unroll 3
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::Index q = p + 8 * b;
+      _mm512_mask_storeu_pd(x + c * x_stride + q, mask[b], ax[b][c]);
+      _mm512_mask_storeu_pd(along + c * t_stride + q, mask[b], al[b][c]);
+      _mm512_mask_storeu_pd(across + c * t_stride + q, mask[b], ac[b][c]);
+    }
+}
+#endif
 
 /// out[c * stride + p] = Σ_m ht[m * rows + p] g(c, m) for the points p in [0, len) of a line;
-/// ht points at the line's first column of a row-major [N_B, rows] table.
+/// ht: a row-major [N_B, rows] table whose row m holds h_m at the line's points.
 void line_points(const double* ht, Eigen::Index rows, Eigen::Index len, const double* g, int nb,
                  int k, double* out, Eigen::Index stride) {
 #if defined(__AVX512F__)
-  for (Eigen::Index p = 0; p < len; p += 8) {  // 8 points x K components in registers
-    const __mmask8 mask = tail_mask(len, p);
-    __m512d acc[3];
-    for (int c = 0; c < k; ++c) acc[c] = _mm512_setzero_pd();
-    for (int m = 0; m < nb; ++m) {
-      const __m512d h = _mm512_maskz_loadu_pd(mask, ht + m * rows + p);
-      for (int c = 0; c < k; ++c) acc[c] = _mm512_fmadd_pd(h, _mm512_set1_pd(g[m * k + c]), acc[c]);
-    }
-    for (int c = 0; c < k; ++c) _mm512_mask_storeu_pd(out + c * stride + p, mask, acc[c]);
+  switch (k) {
+    case 1:
+      return line_points_k<1>(ht, rows, len, g, nb, out, stride);
+    case 2:
+      return line_points_k<2>(ht, rows, len, g, nb, out, stride);
+    default:
+      return line_points_k<3>(ht, rows, len, g, nb, out, stride);
   }
 #else
   for (int c = 0; c < k; ++c) {
@@ -62,6 +244,29 @@ void line_points(const double* ht, Eigen::Index rows, Eigen::Index len, const do
       for (Eigen::Index p = 0; p < len; ++p) o[p] += h[p] * gm;
     }
   }
+#endif
+}
+
+/// x, the derivative along and the derivative across a line at its len points, from the line's
+/// G (g) and G' (dg), [N_B][3], and its tables h, dh [N_B, len]: line_points of (h, g), (dh, g)
+/// and (h, dg); component c of x at x[c * x_stride], of the derivatives at [c * t_stride].
+void line_geometry(const double* h, const double* dh, Eigen::Index len, const double* g,
+                   const double* dg, int nb, double* x, Eigen::Index x_stride, double* along,
+                   double* across, Eigen::Index t_stride) {
+#if defined(__AVX512F__)
+  for (Eigen::Index p = 0; p < len;) {
+    if (len - p > 8) {
+      geometry_chunks<2>(h, dh, len, p, g, dg, nb, x, x_stride, along, across, t_stride);
+      p += 16;
+    } else {
+      geometry_chunks<1>(h, dh, len, p, g, dg, nb, x, x_stride, along, across, t_stride);
+      p += 8;
+    }
+  }
+#else
+  line_points(h, len, len, g, nb, 3, x, x_stride);
+  line_points(dh, len, len, g, nb, 3, along, t_stride);
+  line_points(h, len, len, dg, nb, 3, across, t_stride);
 #endif
 }
 
@@ -128,9 +333,20 @@ QuadratureTables::QuadratureTables(const geometry::SurfaceMesh& mesh, const BieO
   }
   line_h_ = basis.interpolation_matrix(fixed);
   line_dh_ = basis.derivative_matrix(fixed);
-  point_h_ = basis.interpolation_matrix(varying).transpose();
-  point_dh_ = basis.derivative_matrix(varying).transpose();
   point_h_t_ = basis.interpolation_matrix(varying);
+  const RowMatrix point_dh = basis.derivative_matrix(varying);
+  line_point_h_.resize(nb * rows);
+  line_point_dh_.resize(nb * rows);
+  for (const RuleLine& l : lines_) {
+    const Eigen::Index n = l.end - l.begin;
+    double* h = line_point_h_.data() + nb * l.begin;
+    double* dh = line_point_dh_.data() + nb * l.begin;
+    for (int m = 0; m < nb; ++m)
+      for (Eigen::Index p = 0; p < n; ++p) {
+        h[m * n + p] = point_h_t_(l.begin + p, m);
+        dh[m * n + p] = point_dh(l.begin + p, m);
+      }
+  }
   regular_h_ = regular_.interpolation();
   for (int c = 0; c < nn; ++c) max_rule_ = std::max(max_rule_, duffy_size(c));
 }
@@ -138,36 +354,37 @@ QuadratureTables::QuadratureTables(const geometry::SurfaceMesh& mesh, const BieO
 void QuadratureTables::interpolate(int c, const double* fe, const double* fe_t, int k, double* out,
                                    Eigen::Index stride) const {
   const int nb = mesh_->n_b();
-  const Eigen::Index rows = duffy_rows(), r0 = duffy_offset(c);
+  const Eigen::Index r0 = duffy_offset(c);
   double g[kMaxNb * 3];
   for (size_t l = line_offset_[static_cast<size_t>(c)];
        l < line_offset_[static_cast<size_t>(c) + 1]; ++l) {
     const RuleLine& line = lines_[l];
     line_contract(line_h_.row(static_cast<Eigen::Index>(l)).data(), line.eta_fixed ? fe : fe_t, nb,
                   k, g);
-    line_points(point_h_.data() + line.begin, rows, line.end - line.begin, g, nb, k,
-                out + (line.begin - r0), stride);
+    const Eigen::Index len = line.end - line.begin;
+    line_points(line_point_h_.data() + nb * line.begin, len, len, g, nb, k, out + (line.begin - r0),
+                stride);
   }
 }
 
-void QuadratureTables::interpolate_geometry(int c, const double* xe, const double* xe_t,
-                                            double* out, Eigen::Index stride) const {
+void QuadratureTables::interpolate_geometry(int c, const double* xe, const double* xe_t, double* x,
+                                            Eigen::Index x_stride, double* tangents,
+                                            Eigen::Index t_stride) const {
   const int nb = mesh_->n_b();
-  const Eigen::Index rows = duffy_rows(), r0 = duffy_offset(c);
+  const Eigen::Index r0 = duffy_offset(c);
   double g[kMaxNb * 3], dg[kMaxNb * 3];
   for (size_t l = line_offset_[static_cast<size_t>(c)];
        l < line_offset_[static_cast<size_t>(c) + 1]; ++l) {
     const RuleLine& line = lines_[l];
     const Eigen::Index li = static_cast<Eigen::Index>(l), len = line.end - line.begin;
-    line_contract(line_h_.row(li).data(), line.eta_fixed ? xe : xe_t, nb, 3, g);
-    line_contract(line_dh_.row(li).data(), line.eta_fixed ? xe : xe_t, nb, 3, dg);
-    double* o = out + (line.begin - r0);
+    line_contract(line_h_.row(li).data(), line_dh_.row(li).data(), line.eta_fixed ? xe : xe_t, nb,
+                  3, g, dg);
     // along the line: d/d(varying) = h'(varying)·G; across: d/d(fixed) = h(varying)·G'
-    double* along = o + (line.eta_fixed ? 3 : 6) * stride;
-    double* across = o + (line.eta_fixed ? 6 : 3) * stride;
-    line_points(point_h_.data() + line.begin, rows, len, g, nb, 3, o, stride);
-    line_points(point_dh_.data() + line.begin, rows, len, g, nb, 3, along, stride);
-    line_points(point_h_.data() + line.begin, rows, len, dg, nb, 3, across, stride);
+    double* t = tangents + (line.begin - r0);
+    double* along = t + (line.eta_fixed ? 0 : 3) * t_stride;
+    double* across = t + (line.eta_fixed ? 3 : 0) * t_stride;
+    line_geometry(line_point_h_.data() + nb * line.begin, line_point_dh_.data() + nb * line.begin,
+                  len, g, dg, nb, x + (line.begin - r0), x_stride, along, across, t_stride);
   }
 }
 
@@ -293,31 +510,32 @@ void LayerPotentials::reset(const Eigen::Matrix3Xd& x, bool store_duffy_geometry
   const int n_used = static_cast<int>(used_instances_.size());
 #pragma omp parallel
   {
-    RowMatrix& buf = thread_buffer(9);
-    const Eigen::Index len = buf.cols();
-#pragma omp for schedule(static)
+    RowMatrix& buf = thread_buffer(6);  // the tangents
+#pragma omp for schedule(dynamic, 8)
     for (int k = 0; k < n_used; ++k) {
       const int task = used_instances_[static_cast<size_t>(k)];
-      const int c = task / n_elements_, e = task % n_elements_;
-      const Eigen::Index q0 = inst_store_[static_cast<size_t>(task)], n = tables_->duffy_size(c);
-      duffy_geometry(c, e, buf.data(), len);
-      for (int r = 0; r < 7; ++r) std::copy_n(buf.row(r).data(), n, xd_.data() + r * stride + q0);
+      duffy_geometry(task / n_elements_, task % n_elements_,
+                     xd_.data() + inst_store_[static_cast<size_t>(task)], stride, buf.data(),
+                     buf.cols());
     }
   }
 }
 
-void LayerPotentials::duffy_geometry(int c, int e, double* buf, Eigen::Index stride) const {
+void LayerPotentials::duffy_geometry(int c, int e, double* out, Eigen::Index stride,
+                                     double* scratch, Eigen::Index scratch_stride) const {
   const int nn = tables_->mesh().nodes_per_element();
   tables_->interpolate_geometry(c, x_->col(Eigen::Index{e} * nn).data(),
-                                x_t_.col(Eigen::Index{e} * nn).data(), buf, stride);
+                                x_t_.col(Eigen::Index{e} * nn).data(), out, stride, scratch,
+                                scratch_stride);
   const Eigen::Index n = tables_->duffy_size(c);
   const double* w = tables_->duffy_weights().data() + tables_->duffy_offset(c);
-  double* b = buf;
-  const Eigen::Index s = stride;
+  double* b = out;
+  const double* t = scratch;
+  const Eigen::Index s = stride, ts = scratch_stride;
 #pragma omp simd
   for (Eigen::Index q = 0; q < n; ++q) {  // n dS = (x_xi × x_eta) w, dS = |x_xi × x_eta| w
-    const double ax = b[3 * s + q], ay = b[4 * s + q], az = b[5 * s + q];
-    const double bx = b[6 * s + q], by = b[7 * s + q], bz = b[8 * s + q];
+    const double ax = t[q], ay = t[ts + q], az = t[2 * ts + q];
+    const double bx = t[3 * ts + q], by = t[4 * ts + q], bz = t[5 * ts + q];
     const double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
     b[3 * s + q] = cx * w[q];
     b[4 * s + q] = cy * w[q];
@@ -438,9 +656,10 @@ void LayerPotentials::single_layer(const Eigen::Matrix3Xd& f,
   const int n_used = static_cast<int>(used_instances_.size());
 #pragma omp parallel
   {
-    RowMatrix& buf = thread_buffer(12);  // x, n dS, dS (rows 0-6, scratch to 8), Δf dS (9-11)
+    // x, n dS, dS (rows 0-6), the tangents (7-12, scratch of duffy_geometry), then Δf dS (7-9)
+    RowMatrix& buf = thread_buffer(13);
     const Eigen::Index len = buf.cols();
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 8)
     for (int k = 0; k < n_used; ++k) {
       const int task = used_instances_[static_cast<size_t>(k)];
       const int c = task / n_elements_, e = task % n_elements_;
@@ -452,18 +671,18 @@ void LayerPotentials::single_layer(const Eigen::Matrix3Xd& f,
         xs = {{xd, xd + stride, xd + 2 * stride}};
         ds = xd + 6 * stride;
       } else {
-        duffy_geometry(c, e, buf.data(), len);
+        duffy_geometry(c, e, buf.data(), len, buf.row(7).data(), len);
         xs = soa(buf, 0);
         ds = buf.row(6).data();
       }
       tables_->interpolate(c, f.col(Eigen::Index{e} * nn).data(),
-                           field_t_.col(Eigen::Index{e} * nn).data(), 3, buf.row(9).data(), len);
-      for (int r = 9; r < 12; ++r) {
+                           field_t_.col(Eigen::Index{e} * nn).data(), 3, buf.row(7).data(), len);
+      for (int r = 7; r < 10; ++r) {
         double* g = buf.row(r).data();
 #pragma omp simd
         for (Eigen::Index q = 0; q < m; ++q) g[q] *= ds[q];
       }
-      const Soa3 gs{{buf.row(9).data(), buf.row(10).data(), buf.row(11).data()}};
+      const Soa3 gs{{buf.row(7).data(), buf.row(8).data(), buf.row(9).data()}};
       for (int j = inst_begin_[static_cast<size_t>(task)];
            j < inst_begin_[static_cast<size_t>(task) + 1]; ++j) {
         const int pk = inst_pairs_[static_cast<size_t>(j)];
@@ -506,7 +725,7 @@ void LayerPotentials::double_layer(const Eigen::Matrix3Xd& u,
   {
     RowMatrix& buf = thread_buffer(3);  // u at the rule points
     const Eigen::Index len = buf.cols();
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 8)
     for (int k = 0; k < n_used; ++k) {
       const int task = used_instances_[static_cast<size_t>(k)];
       const int c = task / n_elements_, e = task % n_elements_;

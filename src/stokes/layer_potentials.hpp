@@ -57,10 +57,10 @@ class QuadratureTables {
   void interpolate(int c, const double* fe, const double* fe_t, int k, double* out,
                    Eigen::Index stride) const;
   /// x, x_xi, x_eta of one element at the points of the rule about centre c:
-  /// xe, xe_t column-major [3, N_B^2] (as fe, fe_t); component k of quantity d (0 x, 1 x_xi, 2
-  /// x_eta) at out[(3 d + k) * stride + p].
-  void interpolate_geometry(int c, const double* xe, const double* xe_t, double* out,
-                            Eigen::Index stride) const;
+  /// xe, xe_t column-major [3, N_B^2] (as fe, fe_t); component k of x at x[k * x_stride + p],
+  /// of x_xi at tangents[k * t_stride + p] and of x_eta at tangents[(3 + k) * t_stride + p].
+  void interpolate_geometry(int c, const double* xe, const double* xe_t, double* x,
+                            Eigen::Index x_stride, double* tangents, Eigen::Index t_stride) const;
   /// The adjoint of interpolate() for a symmetric 3x3 kernel: given s_p (6 components, xx xy xz
   /// yy yz zz, component k at s[k * stride + p]) at the points of the rule about c, adds
   /// Σ_p s_p h_i(xi_p) h_j(eta_p) to out[k N_B^2 + i + N_B j] (the element's nodes).
@@ -74,10 +74,13 @@ class QuadratureTables {
   std::vector<size_t> line_offset_;   // [N_B^2 + 1]: first line of the rule about centre c
   std::vector<RuleLine> lines_;       // rows are global table rows
   RowMatrix line_h_, line_dh_;        // [L, N_B]: h_m, h_m' at the fixed coordinate of each line
-  RowMatrix point_h_, point_dh_;      // [N_B, R]: h_m, h_m' at the varying coordinate of each point
-  RowMatrix point_h_t_;               // [R, N_B]: the same h_m, point by point (contract)
-  RowMatrix regular_h_;               // [M, N_B]: h_i at the regular rule's 1-D points
-  Eigen::VectorXd weight_;            // [R]
+  // h_m and h_m' at the varying coordinate of each point, line by line, so that a line's values
+  // are contiguous: for line [b, b + n), h_m(p) at line_point_h_[N_B b + m n + p - b], h_m'(p)
+  // likewise in line_point_dh_ ([N_B R] each).
+  Eigen::VectorXd line_point_h_, line_point_dh_;
+  RowMatrix point_h_t_;     // [R, N_B]: the same h_m, point by point (contract)
+  RowMatrix regular_h_;     // [M, N_B]: h_i at the regular rule's 1-D points
+  Eigen::VectorXd weight_;  // [R]
   Eigen::Index max_rule_ = 0;
 };
 
@@ -162,8 +165,9 @@ class LayerPotentials {
   void classify_targets();
   void index_instances();
   /// x (rows 0-2), n dS (rows 3-5) and dS (row 6) at the points of the rule about centre c of
-  /// element e, into buf [>= 7, stride] (buf needs 9 rows of scratch).
-  void duffy_geometry(int c, int e, double* buf, Eigen::Index stride) const;
+  /// element e, into out [7, stride]; scratch: [6, scratch_stride] for the tangents.
+  void duffy_geometry(int c, int e, double* out, Eigen::Index stride, double* scratch,
+                      Eigen::Index scratch_stride) const;
   /// Σ over the elements not near target t of element_sum(first quadrature point index).
   template <class ElementSum>
   Eigen::Vector3d sum_far_elements(int t, ElementSum&& element_sum) const;
