@@ -55,6 +55,9 @@ def cases():
     out = []
     for ca in (0.45, 1.0, 2.0, 3.0):
         out.append(("skalak_ext_ca%g" % ca, "skalak_extension.toml", {"capillary_number": ca}, {"t_end": 20}, {}))
+    # The shipped scene has carried [numerics] volume_correction = true since 2026-12-20 (its
+    # whole run completes with it); the session-4 table of docs/validation.md §J was made
+    # without it, so this case's volume no longer fails as that table shows.
     out.append(("skalak_stepping", "skalak_extension_stepping.toml", {}, {}, {}))
     for ca in (0.2, 0.3, 0.4, 0.425):
         out.append(("neo_ext_ca%g" % ca, "skalak_extension.toml", {"capillary_number": ca}, {"t_end": 40},
