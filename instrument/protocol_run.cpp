@@ -65,10 +65,14 @@ std::string toml_float(double v) {
 
 /// The scene of one case: an Evans-Fung cell, Skalak with [model] C (1: the dissertation's),
 /// tilted 20° in shear (§6.3), adaptive prestress of [model] prestress_form (its [prestress]
-/// table is written only for the non-default "tension"), stepped by `st` until its shape repeats
-/// over a period to half the tolerance.
-std::string case_scene(const Case& c, const ProtocolConfig& p, Resolution r, CaseStepping st,
-                       double t_max, const std::string& numerics) {
+/// table is written only for the non-default "tension"), stepped as stepping_for() says (or as
+/// `recorded`, a resumed case's own stepping) until its shape repeats over a period to half the
+/// tolerance.
+std::string case_scene(const Case& c, const ProtocolConfig& p, Resolution r, double t_max,
+                       const std::string& numerics,
+                       std::optional<CaseStepping> recorded = std::nullopt) {
+  const CaseStepping st =
+      recorded.value_or(stepping_for(p.accuracy.time_scheme, r, c.capillary_number));
   std::ostringstream os;
   os.precision(17);
   os << "# protocol " << p.name << ", case " << c.index << ": " << c.shear_stress_Pa
@@ -373,10 +377,7 @@ CaseResult run_attempt(const Case& c, const ProtocolConfig& p, const ProtocolRun
   r.mesh_reason = mesh_reason;
   r.run_file = case_file(opt.output_path, c.index);
   const std::string text =
-      case_scene(c, p, r.resolution,
-                 recorded_stepping(r.run_file)
-                     .value_or(stepping_for(p.accuracy.time_scheme, res, c.capillary_number)),
-                 opt.t_max, opt.case_numerics);
+      case_scene(c, p, r.resolution, opt.t_max, opt.case_numerics, recorded_stepping(r.run_file));
   const config::SceneConfig scene = config::parse_scene(text, r.run_file + ":/scene/text");
   if (finished(r.run_file, scene, &r.steady)) {
     r.status = CaseStatus::reused;
@@ -480,11 +481,8 @@ CaseResult run_case(const Case& c, const ProtocolConfig& p, const ProtocolRunOpt
       // By the displacement, not the shape: the shape would carry the coarse mesh's interpolant
       // of the rest shape, a strain against the finer rest shape that the coarse run never had.
       const config::CellConfig cell =
-          config::parse_scene(
-              case_scene(c, p, finer,
-                         stepping_for(p.accuracy.time_scheme, finer, c.capillary_number), opt.t_max,
-                         opt.case_numerics),
-              file + ":/scene/text")
+          config::parse_scene(case_scene(c, p, finer, opt.t_max, opt.case_numerics),
+                              file + ":/scene/text")
               .cell;
       char at[64];
       std::snprintf(at, sizeof at, "refined from %s at t = %.4g", mesh_text(res).c_str(), f.t);
@@ -727,11 +725,8 @@ std::vector<CaseResult> run_protocol(const ProtocolConfig& p, const ProtocolRunO
       const Resolution r = case_mesh(p, own[k], nullptr).first;
       analysis::SteadyState unused;
       finished(own[k],
-               config::parse_scene(
-                   case_scene(cases[k], p, r,
-                              stepping_for(p.accuracy.time_scheme, r, cases[k].capillary_number),
-                              opt.t_max, opt.case_numerics),
-                   own[k] + ":/scene/text"),
+               config::parse_scene(case_scene(cases[k], p, r, opt.t_max, opt.case_numerics),
+                                   own[k] + ":/scene/text"),
                &unused);
     }
     mpi->barrier();
