@@ -220,7 +220,6 @@ SteadyState analyse_steady_state(const ShapeSeries& s, double tolerance, SteadyT
   const double L_scale = *std::max_element(s.L.begin(), s.L.end());
   const std::vector<double> peaks = oscillation_maxima(s.t, s.L, kMinOscillation * L_scale);
   const size_t n = peaks.size();
-  const bool tracked = s.marker_angle.size() == s.t.size();
   if (!wraps.empty() && wraps.back() >= 0.5 * (s.t.front() + t_end)) {
     // Turn-overs, the latest in the later half of the record, too few or too long ago to be a
     // cycle: a tumbling or intermittent cell whose cycle is not yet resolved, or one that has
@@ -233,42 +232,70 @@ SteadyState analyse_steady_state(const ShapeSeries& s, double tolerance, SteadyT
     return r;
   }
   if (n < (test == SteadyTest::section ? 2u : 3u)) return r;  // not yet a whole period (two)
-  r.periods = static_cast<int>(n - 1);
-  r.period = peaks[n - 1] - peaks[n - 2];
-  fill_window_means(s, peaks[n - 2], peaks[n - 1], r);
-  r.regime =
-      r.phi_amplitude_deg >= kSwingingAmplitudeDeg ? Regime::swinging : Regime::tank_treading;
+  // The state at the maxima of L, and its largest change between the maxima a and b: the
+  // Poincaré map at the maxima of L (L, W, S, D_xy, Φ in radians).
+  const double to_rad = std::numbers::pi / 180.0;
+  const auto section_change = [&](double a, double b) {
+    double change = 0.0;
+    for (const auto* y : {&s.L, &s.W, &s.S, &s.D_xy})
+      change = std::max(change, std::abs(interp(s.t, *y, b) - interp(s.t, *y, a)));
+    return std::max(change,
+                    to_rad * std::abs(interp(s.t, s.phi_deg, b) - interp(s.t, s.phi_deg, a)));
+  };
   // A tank-treading cell's shape repeats every half turn of its membrane (its shape memory is
   // symmetric under a half turn): Π ω_tt = π, to 1e-3 in the converged runs. A shorter
   // oscillation (a fast mode after a stress step, 0.19 against 2.3 at Ca = 35) is a transient.
-  const double half_turns = r.period * r.tank_treading_frequency / std::numbers::pi;
+  // The half turn usually holds one maximum of L; a swinging cell at low Ca can pass through two
+  // unequal ones (the normal cell with bending at Ca 0.2: L 1.1993 and 1.1896, 2.8 and 6.5
+  // apart, docs/validation.md). With a tracked material point the period is therefore the
+  // smallest number m <= kMaxMaximaPerPeriod of successive maxima that spans a half turn (to 2 %),
+  // taking m > 1 only when successive maxima differ (their section change exceeds the
+  // tolerance), so that m equal maxima of a fast mode are not joined into one period.
+  constexpr size_t kMaxMaximaPerPeriod = 3;
+  const bool tracked = s.marker_angle.size() == s.t.size();
+  const auto half_turns = [&](size_t m) {
+    SteadyState w;
+    fill_window_means(s, peaks[n - 1 - m], peaks[n - 1], w);
+    return (peaks[n - 1] - peaks[n - 1 - m]) * w.tank_treading_frequency / std::numbers::pi;
+  };
+  size_t m = 1;
+  if (tracked && std::abs(half_turns(1) - 1.0) > 0.02 &&
+      section_change(peaks[n - 2], peaks[n - 1]) > tolerance) {
+    for (size_t k = 2; k <= kMaxMaximaPerPeriod; ++k) {
+      if (n < (test == SteadyTest::section ? k + 1 : 2 * k + 1)) break;  // too few maxima
+      if (std::abs(half_turns(k) - 1.0) <= 0.02) {
+        m = k;
+        break;
+      }
+    }
+  }
+  r.periods = static_cast<int>((n - 1) / m);
+  r.period = peaks[n - 1] - peaks[n - 1 - m];
+  fill_window_means(s, peaks[n - 1 - m], peaks[n - 1], r);
+  r.regime =
+      r.phi_amplitude_deg >= kSwingingAmplitudeDeg ? Regime::swinging : Regime::tank_treading;
+  const double turns = r.period * r.tank_treading_frequency / std::numbers::pi;
   const bool periods_agree =
-      n >= 3 && std::abs(r.period - (peaks[n - 2] - peaks[n - 3])) <= 0.1 * r.period;
+      n >= 2 * m + 1 &&
+      std::abs(r.period - (peaks[n - 1 - m] - peaks[n - 1 - 2 * m])) <= 0.1 * r.period;
   if (test == SteadyTest::section) {
-    // The Poincaré map at the maxima of L: a settled orbit returns to the same shape.
-    double change = 0.0;
-    const double to_rad = std::numbers::pi / 180.0;
-    for (const auto* y : {&s.L, &s.W, &s.S, &s.D_xy})
-      change =
-          std::max(change, std::abs(interp(s.t, *y, peaks[n - 1]) - interp(s.t, *y, peaks[n - 2])));
-    change = std::max(change, to_rad * std::abs(interp(s.t, s.phi_deg, peaks[n - 1]) -
-                                                interp(s.t, s.phi_deg, peaks[n - 2])));
-    r.mean_change = change;
+    // A settled orbit returns to the same shape.
+    r.mean_change = section_change(peaks[n - 1 - m], peaks[n - 1]);
     r.converged =
-        change <= tolerance && (tracked ? std::abs(half_turns - 1.0) <= 0.02 : periods_agree);
+        r.mean_change <= tolerance && (tracked ? std::abs(turns - 1.0) <= 0.02 : periods_agree);
   } else {
-    const double prev = time_average(s.t, s.D_xy, peaks[n - 3], peaks[n - 2]);
+    const double prev = time_average(s.t, s.D_xy, peaks[n - 1 - 2 * m], peaks[n - 1 - m]);
     r.mean_change = std::abs(r.D_xy_mean - prev);
     // Converged: the last two period means agree, and so do the periods (to 10 %), so that a
     // transient whose maxima happen to give close means does not pass.
-    r.converged = r.mean_change <= tolerance && periods_agree &&
-                  (!tracked || std::abs(half_turns - 1.0) <= 0.2);
+    r.converged =
+        r.mean_change <= tolerance && periods_agree && (!tracked || std::abs(turns - 1.0) <= 0.2);
   }
   // Phase lag: from the last complete period's L maximum to the next maximum of Φ.
   const std::vector<double> phi_peaks = local_maxima(s.t, s.phi_deg);
   for (double tp : phi_peaks)
-    if (tp >= peaks[n - 2]) {
-      r.phase_lag = std::fmod(tp - peaks[n - 2], r.period) / r.period;
+    if (tp >= peaks[n - 1 - m]) {
+      r.phase_lag = std::fmod(tp - peaks[n - 1 - m], r.period) / r.period;
       break;
     }
   return r;

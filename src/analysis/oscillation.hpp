@@ -66,7 +66,8 @@ struct SteadyState {
   bool converged = false;  // two successive whole-period means agree to tolerance
   double t_start = 0.0;    // start of the averaging window
   int periods = 0;         // whole periods found
-  double period = 0.0;     // Π: between successive maxima of L (tumbling: of a half turn)
+  double period = 0.0;     // Π: between maxima of L a half membrane turn apart, usually
+                           // successive ones (tumbling: a half turn of the long axis)
   double phase_lag = 0.0;  // time from a maximum of L to the next maximum of Φ, / Π
   double L_mean = 0, W_mean = 0, S_mean = 0, D_mean = 0, phi_mean_deg = 0, phi_amplitude_deg = 0;
   double D_xy_mean = 0, D_xy_min = 0, D_xy_max = 0, D_xy_range = 0;
@@ -105,9 +106,10 @@ inline constexpr SteadyField kSteadyFields[] = {
 
 /// Whole-period analysis of the latest part of `s`; the averages are over the last whole
 /// period. `tolerance` is absolute: with SteadyTest::section, on the change of the section
-/// state (L, W, S in the report unit, D_xy, Φ in radians) from one maximum of L to the next,
-/// and the period must be half a membrane turn (Π ω_tt / π within 2 % of 1) when a material
-/// point is tracked, or else agree with the previous period to 10 %; with SteadyTest::means, on
+/// state (L, W, S in the report unit, D_xy, Φ in radians) from one maximum of L to the one a
+/// period later, and the period must be half a membrane turn (Π ω_tt / π within 2 % of 1) when a
+/// material point is tracked (a period then spans up to 3 successive maxima of L, if they
+/// differ), or else agree with the previous period to 10 %; with SteadyTest::means, on
 /// the D_xy means of the last two periods, whose lengths must agree to 10 % (and Π ω_tt / π
 /// within 20 % of 1). A signal whose L varies less than `flat_amplitude` over the last window is
 /// treated as steady (no oscillation), with period 0, converged when the means of the last two

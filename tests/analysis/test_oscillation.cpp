@@ -299,3 +299,36 @@ TEST(SteadyState, SectionTestWaitsForASlowTransient) {
   const double t = first_converged(s, 1e-3, vekta::analysis::SteadyTest::section);
   EXPECT_GT(t, 30.0);
 }
+
+TEST(SteadyState, TwoUnequalMaximaOfLInAHalfTurnAreOnePeriod) {
+  // A swinging cell whose half membrane turn P holds two unequal maxima of L (1.25 and 1.23),
+  // as the normal cell with bending at Ca 0.2 does: one period of P, not two of about P/2.
+  // A fast mode whose whole state repeats every P/2 is still not a period (a transient).
+  const double P = 9.27;
+  for (const bool fast : {false, true}) {
+    ShapeSeries s;
+    for (double t = 0.0; t <= 60.0; t += 0.01) {
+      const double ph = 2.0 * kPi * t / P * (fast ? 2.0 : 1.0), tr = std::exp(-t);
+      s.t.push_back(t);
+      s.L.push_back(1.2 + 0.04 * std::cos(2.0 * ph) + 0.01 * std::cos(ph) + 0.3 * tr);
+      s.W.push_back(0.9 - 0.03 * std::cos(2.0 * ph));
+      s.S.push_back(0.3);
+      s.D.push_back(0.5);
+      s.D_xy.push_back(0.15 + 0.14 * std::sin(ph) + 0.1 * tr);
+      s.phi_deg.push_back(30.0 + 7.0 * std::sin(ph - 0.5));
+      s.marker_angle.push_back(std::remainder(-kPi / P * t, 2.0 * kPi));
+    }
+    const auto r = analyse_steady_state(s, 1e-3);
+    if (!fast) {
+      EXPECT_TRUE(r.converged);
+      EXPECT_NEAR(r.period, P, vekta::tol::kRefinedPeriod);
+      EXPECT_EQ(r.regime, vekta::analysis::Regime::swinging);
+      EXPECT_NEAR(r.D_xy_mean, 0.15, vekta::tol::kWindowMean);
+      EXPECT_NEAR(r.tank_treading_frequency, kPi / P, vekta::tol::kTankTreadingFrequency);
+      EXPECT_GE(r.periods, 5);
+    } else {
+      EXPECT_FALSE(r.converged);
+      EXPECT_LT(r.period, 0.5 * P + 0.1);  // the fast mode's own period between two maxima
+    }
+  }
+}
