@@ -42,7 +42,8 @@ struct SweepConfig {
 };
 
 /// How the cases are stepped ([accuracy] time_scheme): "auto" by each case's mesh and Ca (the
-/// explicit 3(2) pair on N_B <= 6 at Ca >= 1, Runge-Kutta-Chebyshev otherwise: stepping_for,
+/// explicit 3(2) pair for the normal cell on N_B <= 5 at Ca >= 0.6 and on N_B = 6 at Ca >= 1,
+/// Runge-Kutta-Chebyshev otherwise: stepping_for,
 /// docs/performance.md, "Time stepping"), or one scheme for every case.
 enum class CaseTimeScheme { automatic, adaptive, rkc };
 inline constexpr auto kCaseTimeSchemeNames =

@@ -39,13 +39,18 @@ namespace {
 /// (10,8) and to 2e-5 at Ca 1.5, 3.48 and 11 on (10,6) (docs/performance.md, "Time stepping").
 constexpr double kRkcTolerance = 1e-4, kPairTolerance = 1e-5;
 
-/// Where "auto" steps a case with the 3(2) pair: N_B at most 6 and Ca at least 1. Its step is
-/// held by the stability guard dt <= 0.5 Ca dx_min, so it loses at small Ca and on fine meshes.
-/// Velocity evaluations, pair over RKC, normal cell, lambda = 0.1, to the steady state
-/// (docs/performance.md, "Time stepping"): on (10,6) 1.34 at Ca 0.35, 1.07 at 0.6, 0.80 at 1.1,
-/// 0.79 at 1.5, 0.75 at 3.48, 0.74 at 11 and 0.68 at 34.8; on (10,8) 1.30 at Ca 1.5.
+/// Where "auto" steps a case with the 3(2) pair: the normal cell, on N_B <= 5 from Ca 0.6 and on
+/// N_B = 6 from Ca 1. Its step is held by the stability guard dt <= 0.5 Ca dx_min, so it loses at
+/// small Ca and on fine meshes. Velocity evaluations, pair over RKC, lambda = 0.1, to the steady
+/// state (docs/performance.md, "Time stepping"): normal cell on (10,5) 0.77 at Ca 0.6 and 0.64
+/// at 1.1; on (10,6) 1.34 at Ca 0.35, 1.07 at 0.6, 0.80 at 1.1, 0.79 at 1.5, 0.75 at 3.48, 0.74
+/// at 11 and 0.68 at 34.8; on (10,8) 2.05 at 0.6, 1.49 at 1.1, 1.30 at 1.5, 0.90 at 3.48 and
+/// 0.86 at 11 (but CPU 0.94 and 1.02: each of the pair's evaluations needs more GMRES
+/// iterations); the swollen cell on (10,6) 1.21 at Ca 1.1 and 1.10 at 3.48. N_B = 4 is not
+/// measured and follows N_B = 5.
 constexpr int kPairMaxPoints = 6;
-constexpr double kPairMinCa = 1.0;
+constexpr double kPairMinCa = 1.0;        // on N_B = kPairMaxPoints
+constexpr double kPairMinCaCoarse = 0.6;  // on N_B < kPairMaxPoints
 
 /// Shape frames every this much time (units of 1/G): about 35 per period at Ca 1.5-3.5 serve
 /// the diffraction EI and the case images. The rheoscope's distribution is its frames' own
@@ -72,7 +77,7 @@ std::string case_scene(const Case& c, const ProtocolConfig& p, Resolution r, dou
                        const std::string& numerics,
                        std::optional<CaseStepping> recorded = std::nullopt) {
   const CaseStepping st =
-      recorded.value_or(stepping_for(p.accuracy.time_scheme, r, c.capillary_number));
+      recorded.value_or(stepping_for(p.accuracy.time_scheme, r, c.capillary_number, c.geometry));
   std::ostringstream os;
   os.precision(17);
   os << "# protocol " << p.name << ", case " << c.index << ": " << c.shear_stress_Pa
@@ -662,10 +667,12 @@ Resolution resolution_for(double tol, bool images) {
   return r;
 }
 
-CaseStepping stepping_for(CaseTimeScheme choice, Resolution r, double capillary_number) {
+CaseStepping stepping_for(CaseTimeScheme choice, Resolution r, double capillary_number,
+                          CellGeometry geometry) {
+  const double min_ca = r.points < kPairMaxPoints ? kPairMinCaCoarse : kPairMinCa;
   const bool pair = choice == CaseTimeScheme::adaptive ||
-                    (choice == CaseTimeScheme::automatic && r.points <= kPairMaxPoints &&
-                     capillary_number >= kPairMinCa);
+                    (choice == CaseTimeScheme::automatic && geometry == CellGeometry::normal &&
+                     r.points <= kPairMaxPoints && capillary_number >= min_ca);
   return pair ? CaseStepping{config::TimeScheme::adaptive, kPairTolerance}
               : CaseStepping{config::TimeScheme::rkc, kRkcTolerance};
 }

@@ -52,12 +52,13 @@ struct CaseStepping {
   config::TimeScheme scheme;
   double tolerance;
 };
-/// The stepping of a case at `capillary_number` on mesh `r` under the protocol's `[accuracy]
-/// time_scheme`. Under "auto": the explicit 3(2) pair at 1e-5 on N_B <= 6 at Ca >= 1, where its
-/// stability-bound step is large enough, and Runge-Kutta-Chebyshev at 1e-4 on finer meshes and
-/// at smaller Ca, where the membrane's stiffness bounds the explicit step (docs/performance.md,
-/// "Time stepping").
-CaseStepping stepping_for(CaseTimeScheme choice, Resolution r, double capillary_number);
+/// The stepping of a case of `geometry` at `capillary_number` on mesh `r` under the protocol's
+/// `[accuracy] time_scheme`. Under "auto": the explicit 3(2) pair at 1e-5 for the normal cell on
+/// N_B <= 5 at Ca >= 0.6 and on N_B = 6 at Ca >= 1, where its stability-bound step is large
+/// enough, and Runge-Kutta-Chebyshev at 1e-4 on finer meshes, at smaller Ca and for the swollen
+/// cell, where RKC needs fewer evaluations (docs/performance.md, "Time stepping").
+CaseStepping stepping_for(CaseTimeScheme choice, Resolution r, double capillary_number,
+                          CellGeometry geometry);
 
 /// Where a case of a sweep stands: not run (yet), run to its end (complete), taken from an
 /// earlier invocation's finished case file (reused), stopped by a numerical failure, or

@@ -57,24 +57,32 @@ std::vector<double> D_xy(const instrument::CaseResult& r) {
 
 TEST(ProtocolStepping, AutoStepsWithThePairOnlyOnCoarseMeshesAtLargerCa) {
   using instrument::CaseTimeScheme;
+  using instrument::CellGeometry;
   using vekta::config::TimeScheme;
-  for (int points : {4, 5, 6})
-    for (double Ca : {1.0, 3.48, 170.0}) {
-      const instrument::CaseStepping s =
-          instrument::stepping_for(CaseTimeScheme::automatic, {10, points}, Ca);
-      EXPECT_EQ(s.scheme, TimeScheme::adaptive) << points << " " << Ca;
-      EXPECT_EQ(s.tolerance, 1e-5);
-    }
-  const auto rkc = [](int points, double Ca) {
+  const auto step = [](CaseTimeScheme choice, int points, double Ca, CellGeometry g) {
+    return instrument::stepping_for(choice, {10, points}, Ca, g);
+  };
+  const auto pair = [&](int points, double Ca) {
     const instrument::CaseStepping s =
-        instrument::stepping_for(CaseTimeScheme::automatic, {10, points}, Ca);
+        step(CaseTimeScheme::automatic, points, Ca, CellGeometry::normal);
+    EXPECT_EQ(s.scheme, TimeScheme::adaptive) << points << " " << Ca;
+    EXPECT_EQ(s.tolerance, 1e-5);
+  };
+  const auto rkc = [&](int points, double Ca, CellGeometry g) {
+    const instrument::CaseStepping s = step(CaseTimeScheme::automatic, points, Ca, g);
     EXPECT_EQ(s.scheme, TimeScheme::rkc) << points << " " << Ca;
     EXPECT_EQ(s.tolerance, 1e-4);
   };
-  for (int points : {8, 10, 12}) rkc(points, 1.5);
-  for (double Ca : {0.2, 0.6, 0.99}) rkc(6, Ca);
-  EXPECT_EQ(instrument::stepping_for(CaseTimeScheme::rkc, {10, 6}, 3.48).scheme, TimeScheme::rkc);
-  EXPECT_EQ(instrument::stepping_for(CaseTimeScheme::adaptive, {10, 12}, 0.2).scheme,
+  for (int points : {4, 5, 6})
+    for (double Ca : {1.0, 3.48, 170.0}) pair(points, Ca);
+  for (int points : {4, 5}) pair(points, 0.6);
+  for (int points : {4, 5}) rkc(points, 0.59, CellGeometry::normal);
+  for (int points : {8, 10, 12}) rkc(points, 1.5, CellGeometry::normal);
+  for (double Ca : {0.2, 0.6, 0.99}) rkc(6, Ca, CellGeometry::normal);
+  for (int points : {5, 6})
+    for (double Ca : {1.1, 3.48}) rkc(points, Ca, CellGeometry::swollen);  // RKC wins there
+  EXPECT_EQ(step(CaseTimeScheme::rkc, 6, 3.48, CellGeometry::normal).scheme, TimeScheme::rkc);
+  EXPECT_EQ(step(CaseTimeScheme::adaptive, 12, 0.2, CellGeometry::swollen).scheme,
             TimeScheme::adaptive);
 }
 
