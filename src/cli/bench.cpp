@@ -55,9 +55,9 @@ struct BenchConfig {
 
 Setting read_setting(io::TableReader r, const std::string& fallback_label, bool allow_subset) {
   Setting s;
-  s.elements = r.integer("elements", s.elements, 6, 14);
-  if (s.elements != 6 && s.elements != 10 && s.elements != 14)
-    r.fail("elements", std::to_string(s.elements), "expected 6, 10 or 14");
+  s.elements = r.integer("elements", s.elements, 6, 18);
+  if (s.elements != 6 && s.elements != 10 && s.elements != 14 && s.elements != 18)
+    r.fail("elements", std::to_string(s.elements), "expected 6, 10, 14 or 18");
   s.points = r.integer("points", s.points, 4, stokes::kMaxPoints);
   s.scheme = r.choice("scheme", s.scheme, config::kTimeSchemeNames);
   s.dt = r.positive("dt", s.dt, 1.0);

@@ -68,9 +68,9 @@ FlowConfig read_flow(io::TableReader r) {
 
 MeshConfig read_mesh(io::TableReader r) {
   MeshConfig m;
-  m.elements = r.integer("elements", m.elements, 6, 14);
-  if (m.elements != 6 && m.elements != 10 && m.elements != 14)
-    r.fail("elements", std::to_string(m.elements), "must be 6, 10 or 14");
+  m.elements = r.integer("elements", m.elements, 6, 18);
+  if (m.elements != 6 && m.elements != 10 && m.elements != 14 && m.elements != 18)
+    r.fail("elements", std::to_string(m.elements), "must be 6, 10, 14 or 18");
   m.points = r.integer("points", m.points, 4, stokes::kMaxPoints);
   r.finish();
   return m;

@@ -99,7 +99,7 @@ struct PrestressConfig {
 };
 
 struct MeshConfig {
-  int elements = 10;  // N_E: 6, 10 or 14
+  int elements = 10;  // N_E: 6, 10, 14 or 18
   int points = 12;    // N_B: GLL points per direction
 };
 

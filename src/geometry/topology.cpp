@@ -52,8 +52,11 @@ Topology Topology::with_elements(int n_elements) {
     case 14:
       topo.split_around_axis(1, 3);
       break;
+    case 18:
+      topo.split_around_axis(1, 4);
+      break;
     default:
-      throw std::invalid_argument("Topology: N_E must be 6, 10 or 14, got " +
+      throw std::invalid_argument("Topology: N_E must be 6, 10, 14 or 18, got " +
                                   std::to_string(n_elements));
   }
   return topo;

@@ -20,8 +20,10 @@ class Topology {
  public:
   /// N_E = 6: the equiangular cube-sphere.
   static Topology cube_sphere();
-  /// N_E = 6, 10 or 14: the cube-sphere, split around the y axis (vorticity) into `rows` rows
-  /// of four elements (rows = 1, 2, 3), plus the two caps at ±y.
+  /// N_E = 6, 10, 14 or 18: the cube-sphere, split around the y axis (vorticity) into `rows`
+  /// rows of four elements (rows = 1, 2, 3, 4), plus the two caps at ±y. An even number of rows
+  /// (N_E = 10, 18) puts element edges on the plane y = 0, where the ridge of a capsule in
+  /// planar extension forms (docs/validation.md §J″).
   static Topology with_elements(int n_elements);
 
   /// Split element k into `parts` equal pieces along parametric direction `dir` (0: xi, 1: eta).

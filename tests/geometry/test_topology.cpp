@@ -76,7 +76,7 @@ TEST_P(TopologyByElements, AveragingCoincidentNodesRemovesSeededMismatch) {
   EXPECT_LT(mesh.coincident_mismatch(x), 1e-15);
 }
 
-INSTANTIATE_TEST_SUITE_P(NE, TopologyByElements, ::testing::Values(6, 10, 14));
+INSTANTIATE_TEST_SUITE_P(NE, TopologyByElements, ::testing::Values(6, 10, 14, 18));
 
 TEST(Topology, TenElementsHaveTwoRowsOfFourAroundVorticity) {
   // N_E = 10: eight elements whose centres lie in the two half-spaces y > 0 and y < 0 at the

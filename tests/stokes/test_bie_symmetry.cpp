@@ -58,7 +58,7 @@ stokes::NearField expanded_near_field(const stokes::Symmetry& sym, const stokes:
 }  // namespace
 
 TEST(Symmetry, ShearOfATiltedCellHasFourElementsOnEveryTopology) {
-  for (const int ne : {6, 10, 14}) {
+  for (const int ne : {6, 10, 14, 18}) {
     const geometry::SurfaceMesh mesh(geometry::Topology::with_elements(ne), 6);
     const stokes::Symmetry s =
         stokes::Symmetry::detect(mesh, erythrocyte(mesh, 20.0), stokes_test::shear_flow().grad);
@@ -147,7 +147,7 @@ double symmetric_against_full(int ne, int nb, const Eigen::Matrix3Xd& x,
 
 TEST(Symmetry, ReducedSolveEqualsFullSolve) {
   const stokes::LinearFlow shear = stokes_test::shear_flow(), ext = stokes_test::extension_flow();
-  for (const int ne : {6, 10, 14}) {
+  for (const int ne : {6, 10, 14, 18}) {
     const geometry::SurfaceMesh mesh(geometry::Topology::with_elements(ne), 6);
     const Eigen::Matrix3Xd cell = erythrocyte(mesh, 20.0);
     const Eigen::Matrix3Xd ellipsoid = geometry::place_shape(
