@@ -4,12 +4,18 @@
 // "rest") the compressed membrane folded at them and an element collapsed at t = 5.18, which
 // failed the protocol; the default ("flat") converges at t ≈ 34 with D_xy mean 0.0357 (docs/
 // validation.md §E). About 80 s on one core. Run with scripts/validate.sh -R LowCa.
+// With bending (the dissertation's E_B) the normal cell at Ca 0.2 on (10,8) swings through a
+// large angle with two unequal maxima of L per half membrane turn, a period that the section test
+// must join (docs/validation.md, "Finer meshes with bending"). 141 s on one idle core (14.7 min
+// wall with 2 threads on a machine loaded with a sanitizer run).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
+#include <string>
 
 #include "run_vekta.hpp"
 #include "tolerances.hpp"
@@ -39,5 +45,43 @@ TEST(LowCa, NormalCellAtTheLorcaScansLowestStressConvergesFromRest) {
               j["final"]["t"].get<double>());
   // The (10,6) value of docs/validation.md §I (0.0358) within the protocol's D_xy tolerance.
   EXPECT_NEAR(j["steady"]["D_xy_mean"].get<double>(), 0.0358, vekta::tol::kProtocolDxyTolerance);
+  fs::remove_all(dir);
+}
+
+TEST(LowCa, SwingingCellWithBendingAtCa0_2ConvergesWithItsHalfTurnPeriod) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("vekta_low_ca_bending_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "ca0.2.toml")
+      << "[cell]\nshape = \"biconcave\"\nlaw = \"skalak\"\nC = 1.0\nbending_modulus = 9.3e-3\n"
+         "tilt_deg = 20.0\n"
+         "[flow]\ntype = \"shear\"\ncapillary_number = 0.2\nviscosity_ratio = 0.1\n"
+         "[mesh]\nelements = 10\npoints = 8\n"
+         "[time]\nt_end = 60\nscheme = \"rkc\"\ntolerance = 1e-4\n"
+         "until = \"steady\"\nsteady_tolerance = 1e-3\n"
+         "[output]\nframe_interval = 0.25\ncheckpoint_interval = 2.0\n";
+  const vekta::testing::RunResult r =
+      vekta::testing::run_vekta("simulate " + (dir / "ca0.2.toml").string() + " -o " +
+                                    (dir / "run.h5").string() + " --json --quiet",
+                                dir, "OMP_NUM_THREADS=2 ");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json& st = j["steady"];
+  std::printf(
+      "Ca 0.2, bending 9.3e-3, (10,8): %s, period %.4f, D_xy mean %.5f, range %.5f, "
+      "steady at t = %.2f\n",
+      st["regime"].get<std::string>().c_str(), st["period"].get<double>(),
+      st["D_xy_mean"].get<double>(), st["D_xy_range"].get<double>(), j["final"]["t"].get<double>());
+  ASSERT_TRUE(st["converged"].get<bool>());
+  EXPECT_EQ(st["regime"].get<std::string>(), "swinging");
+  // The half membrane turn, two maxima of L apart (9.270 measured; successive maxima are 2.8
+  // and 6.5 apart); the orbit's D_xy mean (0.0847) within the protocols' D_xy tolerance and its
+  // range (0.294; its maximum varied by 3e-3 over the first six periods) within 0.01.
+  EXPECT_NEAR(
+      st["period"].get<double>() * st["tank_treading_frequency"].get<double>() / std::numbers::pi,
+      1.0, 0.02);
+  EXPECT_GT(st["period"].get<double>(), 8.0);
+  EXPECT_NEAR(st["D_xy_mean"].get<double>(), 0.0847, vekta::tol::kProtocolDxyTolerance);
+  EXPECT_NEAR(st["D_xy_range"].get<double>(), 0.294, 5.0 * vekta::tol::kProtocolDxyTolerance);
   fs::remove_all(dir);
 }
