@@ -6,8 +6,7 @@
 // validation.md §E). About 80 s on one core. Run with scripts/validate.sh -R LowCa.
 // With bending (the dissertation's E_B) the normal cell at Ca 0.2 on (10,8) swings through a
 // large angle with two unequal maxima of L per half membrane turn, a period that the section test
-// must join (docs/validation.md, "Finer meshes with bending"). 141 s on one idle core (14.7 min
-// wall with 2 threads on a machine loaded with a sanitizer run).
+// must join (docs/validation.md, "Finer meshes with bending"). 79 s on 2 idle threads.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -22,23 +21,42 @@
 
 namespace fs = std::filesystem;
 
+namespace {
+/// `vekta simulate` of the scene `text` (written to dir/name.toml) on 2 threads: its exit code,
+/// stderr and parsed --json summary.
+struct Simulated {
+  int code;
+  std::string err;
+  nlohmann::json summary;
+};
+Simulated simulate(const fs::path& dir, const std::string& name, const std::string& text) {
+  std::ofstream(dir / (name + ".toml")) << text;
+  const vekta::testing::RunResult r =
+      vekta::testing::run_vekta("simulate " + (dir / (name + ".toml")).string() + " -o " +
+                                    (dir / (name + ".h5")).string() + " --json --quiet",
+                                dir, "OMP_NUM_THREADS=2 ");
+  return {r.code, r.err, r.code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json()};
+}
+/// The normal cell (Skalak C = 1, tilted 20°, l = a_eq) in shear at λ = 0.1 from rest on (10, N_B),
+/// RKC at 1e-4 until its section repeats to 1e-3 (at most t_end); `bending`: κ, or 0 for none.
+std::string shear_scene(const std::string& capillary_number, int points, int t_end,
+                        const std::string& bending) {
+  return "[cell]\nshape = \"biconcave\"\nlaw = \"skalak\"\nC = 1.0\ntilt_deg = 20.0\n"
+         "length_unit = \"a_eq\"\nbending_modulus = " +
+         bending + "\n[flow]\ntype = \"shear\"\ncapillary_number = " + capillary_number +
+         "\nviscosity_ratio = 0.1\n[mesh]\nelements = 10\npoints = " + std::to_string(points) +
+         "\n[time]\nt_end = " + std::to_string(t_end) +
+         "\nscheme = \"rkc\"\ntolerance = 0.0001\nuntil = \"steady\"\nsteady_tolerance = 0.001\n"
+         "[output]\nframe_interval = 0.25\ncheckpoint_interval = 2.0\n";
+}
+}  // namespace
+
 TEST(LowCa, NormalCellAtTheLorcaScansLowestStressConvergesFromRest) {
   const fs::path dir = fs::temp_directory_path() / ("vekta_low_ca_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  std::ofstream(dir / "ca0.35.toml")
-      << "[cell]\nshape = \"biconcave\"\nlaw = \"skalak\"\nC = 1.0\ntilt_deg = 20.0\n"
-         "length_unit = \"a_eq\"\n"
-         "[flow]\ntype = \"shear\"\ncapillary_number = 0.34833857541359015\n"
-         "viscosity_ratio = 0.1\n[mesh]\nelements = 10\npoints = 6\n"
-         "[time]\nt_end = 200\nscheme = \"rkc\"\ntolerance = 0.0001\n"
-         "until = \"steady\"\nsteady_tolerance = 0.001\n"
-         "[output]\nframe_interval = 0.25\ncheckpoint_interval = 2.0\n";
-  const vekta::testing::RunResult r =
-      vekta::testing::run_vekta("simulate " + (dir / "ca0.35.toml").string() + " -o " +
-                                    (dir / "run.h5").string() + " --json --quiet",
-                                dir, "OMP_NUM_THREADS=2 ");
+  const Simulated r = simulate(dir, "ca0.35", shear_scene("0.34833857541359015", 6, 200, "0.0"));
   ASSERT_EQ(r.code, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json& j = r.summary;
   ASSERT_TRUE(j["steady"]["converged"].get<bool>());
   std::printf("Ca 0.348, (10,6), from rest: D_xy mean %.5f, range %.5f, steady at t = %.2f\n",
               j["steady"]["D_xy_mean"].get<double>(), j["steady"]["D_xy_range"].get<double>(),
@@ -52,20 +70,9 @@ TEST(LowCa, SwingingCellWithBendingAtCa0_2ConvergesWithItsHalfTurnPeriod) {
   const fs::path dir =
       fs::temp_directory_path() / ("vekta_low_ca_bending_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  std::ofstream(dir / "ca0.2.toml")
-      << "[cell]\nshape = \"biconcave\"\nlaw = \"skalak\"\nC = 1.0\nbending_modulus = 9.3e-3\n"
-         "tilt_deg = 20.0\n"
-         "[flow]\ntype = \"shear\"\ncapillary_number = 0.2\nviscosity_ratio = 0.1\n"
-         "[mesh]\nelements = 10\npoints = 8\n"
-         "[time]\nt_end = 60\nscheme = \"rkc\"\ntolerance = 1e-4\n"
-         "until = \"steady\"\nsteady_tolerance = 1e-3\n"
-         "[output]\nframe_interval = 0.25\ncheckpoint_interval = 2.0\n";
-  const vekta::testing::RunResult r =
-      vekta::testing::run_vekta("simulate " + (dir / "ca0.2.toml").string() + " -o " +
-                                    (dir / "run.h5").string() + " --json --quiet",
-                                dir, "OMP_NUM_THREADS=2 ");
+  const Simulated r = simulate(dir, "ca0.2", shear_scene("0.2", 8, 60, "9.3e-3"));
   ASSERT_EQ(r.code, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json& j = r.summary;
   const nlohmann::json& st = j["steady"];
   std::printf(
       "Ca 0.2, bending 9.3e-3, (10,8): %s, period %.4f, D_xy mean %.5f, range %.5f, "
