@@ -83,6 +83,23 @@ bool swings_back(const std::vector<double>& t, const std::vector<double>& theta,
   return false;
 }
 
+/// The tracked material point's angle, unwrapped (continuous); empty if not tracked.
+std::vector<double> unwrapped_marker(const ShapeSeries& s) {
+  if (s.marker_angle.size() != s.t.size()) return {};
+  std::vector<double> ang = s.marker_angle;
+  for (size_t k = 1; k < ang.size(); ++k) {
+    double d = ang[k] - ang[k - 1];
+    d -= 2.0 * std::numbers::pi * std::round(d / (2.0 * std::numbers::pi));
+    ang[k] = ang[k - 1] + d;
+  }
+  return ang;
+}
+
+/// The mean angular speed of the material point over [a, b] (marker: unwrapped_marker(s)).
+double marker_rate(const ShapeSeries& s, const std::vector<double>& marker, double a, double b) {
+  return std::abs(interp(s.t, marker, b) - interp(s.t, marker, a)) / (b - a);
+}
+
 void fill_window_means(const ShapeSeries& s, double a, double b, SteadyState& r) {
   r.L_mean = time_average(s.t, s.L, a, b);
   r.W_mean = time_average(s.t, s.W, a, b);
@@ -99,16 +116,8 @@ void fill_window_means(const ShapeSeries& s, double a, double b, SteadyState& r)
   const WindowStats phi = window_stats(s.t, s.phi_deg, a, b);
   r.phi_amplitude_deg = 0.5 * (phi.max - phi.min);
   r.t_start = a;
-  if (s.marker_angle.size() == s.t.size()) {
-    // Unwrapped angle of the material point; its mean rate over the window.
-    std::vector<double> ang = s.marker_angle;
-    for (size_t k = 1; k < ang.size(); ++k) {
-      double d = ang[k] - ang[k - 1];
-      d -= 2.0 * std::numbers::pi * std::round(d / (2.0 * std::numbers::pi));
-      ang[k] = ang[k - 1] + d;
-    }
-    r.tank_treading_frequency = std::abs(interp(s.t, ang, b) - interp(s.t, ang, a)) / (b - a);
-  }
+  if (s.marker_angle.size() == s.t.size())
+    r.tank_treading_frequency = marker_rate(s, unwrapped_marker(s), a, b);
 }
 
 }  // namespace
@@ -253,10 +262,10 @@ SteadyState analyse_steady_state(const ShapeSeries& s, double tolerance, SteadyT
   // tolerance), so that m equal maxima of a fast mode are not joined into one period.
   constexpr size_t kMaxMaximaPerPeriod = 3;
   const bool tracked = s.marker_angle.size() == s.t.size();
-  const auto half_turns = [&](size_t m) {
-    SteadyState w;
-    fill_window_means(s, peaks[n - 1 - m], peaks[n - 1], w);
-    return (peaks[n - 1] - peaks[n - 1 - m]) * w.tank_treading_frequency / std::numbers::pi;
+  const std::vector<double> marker = unwrapped_marker(s);
+  const auto half_turns = [&](size_t m) {  // Π ω_tt / π over the last m maxima
+    const double a = peaks[n - 1 - m], b = peaks[n - 1];
+    return (b - a) * marker_rate(s, marker, a, b) / std::numbers::pi;
   };
   size_t m = 1;
   if (tracked && std::abs(half_turns(1) - 1.0) > 0.02 &&

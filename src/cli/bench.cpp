@@ -18,6 +18,7 @@
 #include "config/scene_config.hpp"
 #include "core/errors.hpp"
 #include "dynamics/simulation.hpp"
+#include "geometry/topology.hpp"
 #include "io/toml_reader.hpp"
 #include "stokes/options.hpp"
 
@@ -55,9 +56,11 @@ struct BenchConfig {
 
 Setting read_setting(io::TableReader r, const std::string& fallback_label, bool allow_subset) {
   Setting s;
-  s.elements = r.integer("elements", s.elements, 6, 18);
-  if (s.elements != 6 && s.elements != 10 && s.elements != 14 && s.elements != 18)
-    r.fail("elements", std::to_string(s.elements), "expected 6, 10, 14 or 18");
+  s.elements = r.integer("elements", s.elements, geometry::Topology::kMinElements,
+                         geometry::Topology::kMaxElements);
+  if (!geometry::Topology::supported(s.elements))
+    r.fail("elements", std::to_string(s.elements),
+           std::string("expected ") + geometry::Topology::kElementCounts);
   s.points = r.integer("points", s.points, 4, stokes::kMaxPoints);
   s.scheme = r.choice("scheme", s.scheme, config::kTimeSchemeNames);
   s.dt = r.positive("dt", s.dt, 1.0);

@@ -3,6 +3,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "geometry/topology.hpp"
 #include "io/toml_reader.hpp"
 #include "stokes/options.hpp"
 
@@ -68,9 +69,11 @@ FlowConfig read_flow(io::TableReader r) {
 
 MeshConfig read_mesh(io::TableReader r) {
   MeshConfig m;
-  m.elements = r.integer("elements", m.elements, 6, 18);
-  if (m.elements != 6 && m.elements != 10 && m.elements != 14 && m.elements != 18)
-    r.fail("elements", std::to_string(m.elements), "must be 6, 10, 14 or 18");
+  m.elements = r.integer("elements", m.elements, geometry::Topology::kMinElements,
+                         geometry::Topology::kMaxElements);
+  if (!geometry::Topology::supported(m.elements))
+    r.fail("elements", std::to_string(m.elements),
+           std::string("must be ") + geometry::Topology::kElementCounts);
   m.points = r.integer("points", m.points, 4, stokes::kMaxPoints);
   r.finish();
   return m;

@@ -41,24 +41,17 @@ Topology Topology::cube_sphere() {
   return topo;
 }
 
+bool Topology::supported(int n_elements) {
+  return n_elements >= kMinElements && n_elements <= kMaxElements && (n_elements - 6) % 4 == 0;
+}
+
 Topology Topology::with_elements(int n_elements) {
+  if (!supported(n_elements))
+    throw std::invalid_argument(std::string("Topology: N_E must be ") + kElementCounts + ", got " +
+                                std::to_string(n_elements));
   Topology topo = cube_sphere();
-  switch (n_elements) {
-    case 6:
-      break;
-    case 10:
-      topo.split_around_axis(1, 2);
-      break;
-    case 14:
-      topo.split_around_axis(1, 3);
-      break;
-    case 18:
-      topo.split_around_axis(1, 4);
-      break;
-    default:
-      throw std::invalid_argument("Topology: N_E must be 6, 10, 14 or 18, got " +
-                                  std::to_string(n_elements));
-  }
+  const int rows = 1 + (n_elements - 6) / 4;
+  if (rows > 1) topo.split_around_axis(1, rows);
   return topo;
 }
 

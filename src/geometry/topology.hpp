@@ -25,6 +25,12 @@ class Topology {
   /// (N_E = 10, 18) puts element edges on the plane y = 0, where the ridge of a capsule in
   /// planar extension forms (docs/validation.md §J″).
   static Topology with_elements(int n_elements);
+  /// Whether with_elements() builds N_E = n_elements: 6 + 4 (rows - 1) for rows = 1..kMaxRows.
+  static bool supported(int n_elements);
+  static constexpr int kMaxRows = 4;
+  static constexpr int kMinElements = 6, kMaxElements = 6 + 4 * (kMaxRows - 1);
+  /// The supported N_E, for messages.
+  static constexpr const char* kElementCounts = "6, 10, 14 or 18";
 
   /// Split element k into `parts` equal pieces along parametric direction `dir` (0: xi, 1: eta).
   void split(int k, int dir, int parts);

@@ -12,7 +12,12 @@ TEST(Topology, ElementCounts) {
   EXPECT_EQ(Topology::with_elements(6).size(), 6);
   EXPECT_EQ(Topology::with_elements(10).size(), 10);
   EXPECT_EQ(Topology::with_elements(14).size(), 14);
-  EXPECT_THROW(Topology::with_elements(8), std::invalid_argument);
+  EXPECT_EQ(Topology::with_elements(18).size(), 18);
+  for (int n : {6, 10, 14, 18}) EXPECT_TRUE(Topology::supported(n)) << n;
+  for (int n : {2, 5, 8, 12, 22}) {
+    EXPECT_FALSE(Topology::supported(n)) << n;
+    EXPECT_THROW(Topology::with_elements(n), std::invalid_argument) << n;
+  }
 }
 
 TEST(Topology, GeneralSplitKeepsTheSurface) {
