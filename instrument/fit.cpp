@@ -1,5 +1,6 @@
 #include "instrument/fit.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <boost/math/distributions/normal.hpp>
 #include <cmath>
@@ -18,8 +19,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// Fritsch-Butland slopes (as boost::math::interpolators::pchip): weighted harmonic mean of
 /// neighbouring secants, zero at extrema; one-sided secants at the ends. Monotone data give a
-/// monotone interpolant (Fritsch & Carlson 1980).
-std::vector<double> monotone_slopes(const std::vector<double>& x, const std::vector<double>& y) {
+/// monotone interpolant (Fritsch & Carlson 1980); second order in the node spacing.
+std::vector<double> fritsch_butland_slopes(const std::vector<double>& x,
+                                           const std::vector<double>& y) {
   const std::size_t n = x.size();
   std::vector<double> s(n);
   s[0] = (y[1] - y[0]) / (x[1] - x[0]);
@@ -33,8 +35,69 @@ std::vector<double> monotone_slopes(const std::vector<double>& x, const std::vec
   return s;
 }
 
+/// The node slopes of the C² cubic spline with not-a-knot ends (de Boor 1978, ch. IV): the
+/// tridiagonal system h_k m_{k-1} + 2 (h_{k-1} + h_k) m_k + h_{k-1} m_{k+1} =
+/// 3 (h_k δ_{k-1} + h_{k-1} δ_k), closed by a continuous third derivative at x_1 and x_{n-2}.
+/// Two points give the secant, three the parabola through them. Fourth order in the spacing.
+std::vector<double> not_a_knot_slopes(const std::vector<double>& x, const std::vector<double>& y) {
+  const Eigen::Index n = static_cast<Eigen::Index>(x.size());
+  const auto at = [](const std::vector<double>& v, Eigen::Index k) {
+    return v[static_cast<std::size_t>(k)];
+  };
+  const auto h = [&](Eigen::Index k) { return at(x, k + 1) - at(x, k); };
+  const auto delta = [&](Eigen::Index k) { return (at(y, k + 1) - at(y, k)) / h(k); };
+  if (n == 2) return {delta(0), delta(0)};
+  if (n == 3) {  // the parabola's slopes
+    const double h0 = h(0), h1 = h(1), d0 = delta(0), d1 = delta(1);
+    const double c = (d1 - d0) / (h0 + h1);  // its second derivative / 2
+    return {d0 - c * h0, d0 + c * h0, d1 + c * h1};
+  }
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd b(n);
+  for (Eigen::Index k = 1; k + 1 < n; ++k) {
+    A(k, k - 1) = h(k);
+    A(k, k) = 2.0 * (h(k - 1) + h(k));
+    A(k, k + 1) = h(k - 1);
+    b(k) = 3.0 * (h(k) * delta(k - 1) + h(k - 1) * delta(k));
+  }
+  const double d = h(0) + h(1);
+  A(0, 0) = h(1);
+  A(0, 1) = d;
+  b(0) = ((h(0) + 2.0 * d) * h(1) * delta(0) + h(0) * h(0) * delta(1)) / d;
+  const double e = h(n - 3) + h(n - 2);
+  A(n - 1, n - 2) = e;
+  A(n - 1, n - 1) = h(n - 3);
+  b(n - 1) =
+      (h(n - 2) * h(n - 2) * delta(n - 3) + (2.0 * e + h(n - 2)) * h(n - 3) * delta(n - 2)) / e;
+  const Eigen::VectorXd m = A.partialPivLu().solve(b);
+  return {m.data(), m.data() + n};
+}
+
+/// Hyman's filter (Hyman 1983): each slope is clipped into the Fritsch-Carlson box
+/// 0 <= m_k / δ <= 3 of both neighbouring secants δ, and set to zero where the secants change
+/// sign. The cubic is then monotone on every interval where the data are; where the slopes
+/// already lie in the box (smooth monotone data, finely enough sampled) it is left unchanged.
+void hyman_filter(const std::vector<double>& x, const std::vector<double>& y,
+                  std::vector<double>& m) {
+  const std::size_t n = x.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const double left = k > 0 ? (y[k] - y[k - 1]) / (x[k] - x[k - 1]) : 0.0;
+    const double right = k + 1 < n ? (y[k + 1] - y[k]) / (x[k + 1] - x[k]) : 0.0;
+    const double secant = k == 0 ? right : (k + 1 == n ? left : 0.0);
+    double sign = 0.0, limit = 0.0;
+    if (k == 0 || k + 1 == n) {
+      sign = (secant > 0.0) - (secant < 0.0);
+      limit = 3.0 * std::abs(secant);
+    } else if (left * right > 0.0) {
+      sign = left > 0.0 ? 1.0 : -1.0;
+      limit = 3.0 * std::min(std::abs(left), std::abs(right));
+    }
+    m[k] = sign * std::clamp(sign * m[k], 0.0, limit);
+  }
+}
+
 boost::math::interpolators::cubic_hermite<std::vector<double>> make_spline(
-    const std::vector<double>& ca, const std::vector<double>& d) {
+    const std::vector<double>& ca, const std::vector<double>& d, ModelInterpolant interpolant) {
   if (ca.size() < 2 || ca.size() != d.size())
     throw std::invalid_argument("model curve: need at least 2 (Ca, D_xy) points of equal count");
   std::vector<double> x(ca.size());
@@ -43,7 +106,13 @@ boost::math::interpolators::cubic_hermite<std::vector<double>> make_spline(
       throw std::invalid_argument("model curve: Ca must be > 0 and strictly ascending, D finite");
     x[k] = std::log(ca[k]);
   }
-  std::vector<double> s = monotone_slopes(x, d);
+  std::vector<double> s;
+  if (interpolant == ModelInterpolant::spline) {
+    s = not_a_knot_slopes(x, d);
+    hyman_filter(x, d, s);
+  } else {
+    s = fritsch_butland_slopes(x, d);
+  }
   std::vector<double> y = d;
   return {std::move(x), std::move(y), std::move(s)};
 }
@@ -57,11 +126,12 @@ std::string number_text(double v) {
 }  // namespace
 
 ModelCurve::ModelCurve(std::vector<double> capillary_number, std::vector<double> D_xy,
-                       std::string source)
+                       std::string source, ModelInterpolant interpolant)
     : ca_(std::move(capillary_number)),
       d_(std::move(D_xy)),
       source_(std::move(source)),
-      spline_(make_spline(ca_, d_)) {
+      interpolant_(interpolant),
+      spline_(make_spline(ca_, d_, interpolant)) {
   increasing_ = std::adjacent_find(d_.begin(), d_.end(), std::greater_equal<>()) == d_.end();
 }
 

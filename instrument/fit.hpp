@@ -10,15 +10,25 @@
 
 namespace vekta::instrument {
 
-/// D_xy(Ca) through the points (Ca_k, D_k) of a sweep: a monotone piecewise cubic in log Ca
-/// (Fritsch & Carlson 1980 with the Fritsch-Butland slopes of Boost's pchip, evaluated by
-/// Boost.Math's cubic_hermite; pchip itself needs 4 points, a quick sweep may have 2 or 3).
+/// How the model curve's node slopes are chosen (docs/method.md §9).
+enum class ModelInterpolant {
+  /// The not-a-knot cubic spline's slopes, clipped by Hyman's filter where monotonicity needs
+  /// it: fourth order in the spacing of smooth monotone data (the default).
+  spline,
+  /// Fritsch-Butland slopes (Boost's pchip, one-sided secants at the ends): second order. The
+  /// interpolant of every fit before 2026-12-24, kept to compare against.
+  pchip,
+};
+
+/// D_xy(Ca) through the points (Ca_k, D_k) of a sweep: a piecewise cubic Hermite interpolant in
+/// log Ca, evaluated by Boost.Math's cubic_hermite, monotone wherever the data are (Fritsch &
+/// Carlson 1980). A quick sweep may have 2 points (the line) or 3 (the parabola, filtered).
 class ModelCurve {
  public:
   /// Ca strictly ascending and > 0, at least 2 points; `source` names the model in messages.
   /// Throws std::invalid_argument on a bad table.
   ModelCurve(std::vector<double> capillary_number, std::vector<double> D_xy,
-             std::string source = "model");
+             std::string source = "model", ModelInterpolant interpolant = ModelInterpolant::spline);
   /// D_xy at Ca in [Ca_min, Ca_max]; throws std::domain_error outside.
   double operator()(double capillary_number) const;
   double Ca_min() const { return ca_.front(); }
@@ -29,12 +39,14 @@ class ModelCurve {
   /// Throws std::logic_error if the curve is not increasing.
   std::optional<double> inverse(double D_xy) const;
   const std::string& source() const { return source_; }
+  ModelInterpolant interpolant() const { return interpolant_; }
   const std::vector<double>& capillary_numbers() const { return ca_; }
   const std::vector<double>& D_xy_values() const { return d_; }
 
  private:
   std::vector<double> ca_, d_;
   std::string source_;
+  ModelInterpolant interpolant_;
   bool increasing_ = false;
   boost::math::interpolators::cubic_hermite<std::vector<double>> spline_;  // D(log Ca)
 };

@@ -89,12 +89,15 @@ void add_shear_modulus_fit(nlohmann::json& j, const FitOptions& opt,
   for (const auto& p : all.points)
     if (!in_window(p, opt.stress_min_Pa, opt.stress_max_Pa))
       excluded.push_back({{"line", p.line}, {"shear_stress_Pa", p.shear_stress_Pa}, {"EI", p.EI}});
-  const ModelFromFile model = read_model_curve(model_path);
+  const ModelFromFile model = read_model_curve(
+      model_path, opt.interpolant == "pchip" ? instrument::ModelInterpolant::pchip
+                                             : instrument::ModelInterpolant::spline);
   const instrument::FitResult f = instrument::fit_shear_modulus(data, model.curve, model.length_um);
   std::vector<double> stresses;
   for (const auto& p : data.points) stresses.push_back(p.shear_stress_Pa);
   const auto fitted = instrument::fitted_curve(f, model.curve, model.length_um, stresses);
   j["model"] = model.file;
+  j["interpolant"] = opt.interpolant;
   j["G_s_uN_per_m"] = f.G_s_uN_per_m;
   j["ci95_uN_per_m"] = {f.ci_low_uN_per_m, f.ci_high_uN_per_m};
   j["ci_at_range_end"] = {f.ci_low_at_range_end, f.ci_high_at_range_end};
@@ -172,6 +175,8 @@ nlohmann::json model_lorca_parameters(const std::string& curve_path) {
 nlohmann::json fit_summary(const FitOptions& opt) {
   if (opt.geometry != "normal" && opt.geometry != "swollen")
     throw InputError("command line", "--geometry", opt.geometry, "expected normal or swollen");
+  if (opt.interpolant != "spline" && opt.interpolant != "pchip")
+    throw InputError("command line", "--interpolant", opt.interpolant, "expected spline or pchip");
   const instrument::MeasuredCurve all = instrument::read_curve_csv(opt.csv_path);
   nlohmann::json j{{"status", "complete"}, {"data", opt.csv_path}};
   // Without --model: the shipped master curve of --geometry and --viscosity-ratio.

@@ -14,6 +14,8 @@ struct FitOptions {
   /// Fit only the points with stress in [stress_min, stress_max] (Pa); the others are listed
   /// as excluded. 0 and +inf: every point.
   double stress_min_Pa = 0.0, stress_max_Pa = 1e300;
+  /// The model curve's interpolant in log Ca: "spline" (not-a-knot, Hyman-filtered) or "pchip".
+  std::string interpolant = "spline";
   bool per_point = false;
   bool lb = false;  // EI_max and SS½ (Lineweaver-Burk) in the text output
   bool json = false;

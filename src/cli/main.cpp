@@ -88,6 +88,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   fit_cmd->add_flag("--lb", fit.lb,
                     "EI_max and SS½ (Lineweaver-Burk, linear and non-linear), 95 % intervals");
+  fit_cmd
+      ->add_option("--interpolant", fit.interpolant,
+                   "The model curve in log Ca: spline (not-a-knot, monotone by Hyman's filter) "
+                   "or pchip (Fritsch-Butland, the interpolant before 2026-12-24)")
+      ->capture_default_str();
   fit_cmd->add_flag("--per-point", fit.per_point, "Also invert each point: G_s against stress");
   add_stress_range(fit_cmd, fit.stress_min_Pa, fit.stress_max_Pa);
   fit_cmd->add_flag("--json", fit.json, "Print a JSON summary on stdout");

@@ -40,7 +40,7 @@ std::string master_curve_path(const std::string& geometry, double lambda, const 
                        "); give --model with a protocol or a curve file");
 }
 
-ModelFromFile read_model_curve(const std::string& path) {
+ModelFromFile read_model_curve(const std::string& path, instrument::ModelInterpolant interpolant) {
   const io::H5File h5(path, io::H5File::Mode::read_only);
   if (!h5.exists("/curve/capillary_number"))
     throw InputError(path, "/curve", "", "not a curve file written by vekta protocol");
@@ -68,7 +68,7 @@ ModelFromFile read_model_curve(const std::string& path) {
   }
   const auto geometry =
       swollen != 0.0 ? instrument::CellGeometry::swollen : instrument::CellGeometry::normal;
-  return {instrument::ModelCurve(x, y, path),
+  return {instrument::ModelCurve(x, y, path, interpolant),
           instrument::length_unit_um(geometry, p.model.length_unit), path};
 }
 

@@ -14,8 +14,10 @@ struct ModelFromFile {
   std::string file;  // the curve file it was read from
 };
 
-/// The converged cases of the curve file (one geometry); InputError if fewer than two.
-ModelFromFile read_model_curve(const std::string& path);
+/// The converged cases of the curve file (one geometry), interpolated as `interpolant` says;
+/// InputError if fewer than two.
+ModelFromFile read_model_curve(const std::string& path, instrument::ModelInterpolant interpolant =
+                                                            instrument::ModelInterpolant::spline);
 
 /// The project's data folder: $VEKTA_DATA_DIR when set, else the source tree's data/.
 std::string data_dir();

@@ -24,26 +24,31 @@ Result run(const std::string& args, const fs::path& dir, const std::string& laun
   return vekta::testing::run_vekta(args, dir, launcher);
 }
 
+/// A curve file of `vekta protocol`'s layout with model_D at `intervals` + 1 log-spaced Ca over
+/// [0.1, 100], every case converged, the normal cell; the protocol text gives the defaults.
+void write_model(const fs::path& path, int intervals) {
+  vekta::io::H5File h5(path.string(), vekta::io::H5File::Mode::create);
+  h5.write_string("/protocol/text", "[protocol]\nname = \"synthetic\"\n");  // a_eq, normal
+  std::vector<double> ca, d, one, zero;
+  for (int k = 0; k <= intervals; ++k) {
+    ca.push_back(std::pow(10.0, -1.0 + 3.0 * k / intervals));
+    d.push_back(model_D(ca.back()));
+    one.push_back(1.0);
+    zero.push_back(0.0);
+  }
+  const std::vector<hsize_t> n{ca.size()};
+  h5.write_doubles("/curve/capillary_number", ca.data(), n);
+  h5.write_doubles("/curve/D_xy_mean", d.data(), n);
+  h5.write_doubles("/curve/converged", one.data(), n);
+  h5.write_doubles("/curve/swollen", zero.data(), n);
+}
+
 class FitCli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() / ("vekta_fit_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
-    vekta::io::H5File h5((dir_ / "model.h5").string(), vekta::io::H5File::Mode::create);
-    h5.write_string("/protocol/text",
-                    "[protocol]\nname = \"synthetic\"\n");  // defaults: a_eq, normal
-    std::vector<double> ca, d, one, zero;
-    for (int k = 0; k <= 30; ++k) {
-      ca.push_back(std::pow(10.0, -1.0 + 3.0 * k / 30.0));
-      d.push_back(model_D(ca.back()));
-      one.push_back(1.0);
-      zero.push_back(0.0);
-    }
-    const std::vector<hsize_t> n{ca.size()};
-    h5.write_doubles("/curve/capillary_number", ca.data(), n);
-    h5.write_doubles("/curve/D_xy_mean", d.data(), n);
-    h5.write_doubles("/curve/converged", one.data(), n);
-    h5.write_doubles("/curve/swollen", zero.data(), n);
+    write_model(dir_ / "model.h5", 30);
   }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;
@@ -100,6 +105,38 @@ TEST_F(FitCli, StressRangeFitsOnlyTheWindowAndListsTheRest) {
   const Result reversed = run(base + " --stress-range 6 0.9", dir_);
   EXPECT_EQ(reversed.code, 2);
   EXPECT_NE(reversed.err.find("--stress-range"), std::string::npos) << reversed.err;
+}
+
+TEST_F(FitCli, InterpolantIsChosenAndRecorded) {
+  // A model of 9 cases 2.4x apart in Ca (a quick sweep), noise-free data at G_s = 3: both
+  // interpolants fit it back, differently, and the JSON says which one was used. (Which one is
+  // more accurate is ModelCurve's unit tests' business: in a fit, signed interpolation errors
+  // partly cancel, so a fitted G_s does not rank them.)
+  write_model(dir_ / "coarse.h5", 8);
+  const double G_s = 3.0, a_eq = 2.82154;
+  std::ofstream csv(dir_ / "data.csv");
+  csv << "shear_stress_Pa,EI,EI_sd\n";
+  for (double s : {0.3, 0.53, 0.95, 1.69, 3.0, 5.33, 9.49, 16.87, 30.0})
+    csv << s << "," << model_D(a_eq * s / G_s) << ",0.005\n";
+  csv.close();
+  const std::string base =
+      "fit " + (dir_ / "data.csv").string() + " --model " + (dir_ / "coarse.h5").string();
+  const auto fitted = [&](const std::string& interpolant) {
+    const Result r =
+        run(base + " --json" + (interpolant.empty() ? "" : " --interpolant " + interpolant), dir_);
+    EXPECT_EQ(r.code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["interpolant"], interpolant.empty() ? "spline" : interpolant);
+    return j["G_s_uN_per_m"].get<double>();
+  };
+  const double spline = fitted(""), pchip = fitted("pchip");
+  EXPECT_NEAR(spline, G_s, vekta::tol::kFitCliGs * G_s);
+  EXPECT_NEAR(pchip, G_s, vekta::tol::kFitCliGs * G_s);
+  EXPECT_NE(spline, pchip);
+  const Result bad = run(base + " --interpolant akima", dir_);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--interpolant"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("akima"), std::string::npos) << bad.err;
 }
 
 TEST_F(FitCli, CsvWithoutEiColumnExitsWithCodeTwoNamingTheLine) {

@@ -44,12 +44,19 @@ inline constexpr double kModelInverse = 1e-12;
 /// The model's monotone cubic against the smooth D(Ca) it samples over 3 decades: measured
 /// 5.5e-4 at worst with 16 points, 1.4e-4 with 30 (6.8e-6 at 3 Pa).
 inline constexpr double kModelInterpolation = 1e-3;
+/// The not-a-knot spline through samples of a cubic (or 3 of a quadratic) in log Ca: exact but
+/// for round-off in the slope solve and the Hermite evaluation (measured 2.2e-16).
+inline constexpr double kModelCubicExact = 1e-13;
+/// Error ratio on halving the spacing of a smooth curve: fourth order gives about 16, second
+/// order about 4; 10 separates them (measured: spline 20.7, pchip 4.2, 16 against 31 points over Ca
+/// 0.2-170).
+inline constexpr double kSplineOrderRatio = 10.0;
 /// G_s of noise-free data, relative: Brent's method (40 bits) in log G_s locates a quadratic
 /// minimum to ~sqrt(eps) = 1.5e-8 (measured 2.2e-16; the objective is 0 at the true G_s).
 inline constexpr double kNoiseFreeFit = 1e-7;
 /// Ca = l σ / G_s at the fitted G_s: 3.48 × kNoiseFreeFit = 3.5e-7 (measured 4.4e-16).
 inline constexpr double kFittedCa = 1e-6;
-/// Reduced χ² of the seed-7 noisy fit against 8.634 / 8, χ² measured and quoted to 3 decimals
+/// Reduced χ² of the seed-7 noisy fit against 8.624 / 8, χ² measured and quoted to 3 decimals
 /// (6e-5 in χ²/8; measured 3.7e-5).
 inline constexpr double kQuotedChi2 = 1e-3;
 /// G_s of that noisy fit, relative: its 95 % half-width is 3.1 % (SD 1.6 %), so 3.2 SD

@@ -28,13 +28,26 @@ double regression_D(double ca) {
 
 /// The model sampled at `n` log-spaced Ca in [lo, hi], as a sweep would give it.
 template <class F>
-ModelCurve sampled_model(F D, double lo, double hi, int n) {
+ModelCurve sampled_model(F D, double lo, double hi, int n,
+                         ModelInterpolant interpolant = ModelInterpolant::spline) {
   std::vector<double> ca(n), d(n);
   for (int k = 0; k < n; ++k) {
     ca[k] = lo * std::pow(hi / lo, static_cast<double>(k) / (n - 1));
     d[k] = D(ca[k]);
   }
-  return ModelCurve(ca, d, "synthetic");
+  return ModelCurve(ca, d, "synthetic", interpolant);
+}
+
+/// max |model - D| over 2001 log-spaced Ca in the model's range.
+template <class F>
+double interpolation_error(F D, const ModelCurve& m) {
+  double worst = 0.0;
+  for (int k = 0; k <= 2000; ++k) {
+    const double ca =
+        std::min(m.Ca_max(), m.Ca_min() * std::pow(m.Ca_max() / m.Ca_min(), k / 2000.0));
+    worst = std::max(worst, std::abs(m(ca) - D(ca)));
+  }
+  return worst;
 }
 
 /// Synthetic measurements EI_i = D(l σ_i/G_s) + N(0, sd²) at the LORCA stresses.
@@ -82,11 +95,74 @@ TEST(ModelCurve, InterpolatesMonotonicallyInLogCa) {
 }
 
 TEST(ModelCurve, ReproducesTheLogLinearRegressionExactly) {
-  // Fritsch-Butland slopes of data linear in log Ca are the common secant: the cubic is exact.
-  const ModelCurve m = sampled_model(regression_D, 1.25, 2.25, 3);
-  for (const double ca : {1.3, 1.6, 2.2}) EXPECT_NEAR(m(ca), regression_D(ca), tol::kModelExact);
-  EXPECT_NEAR(*m.inverse(regression_D(1.9)), 1.9, tol::kModelInverse);
-  EXPECT_FALSE(m.inverse(0.0).has_value());
+  // Both interpolants' slopes of data linear in log Ca are the common secant: the cubic is exact.
+  for (const ModelInterpolant kind : {ModelInterpolant::spline, ModelInterpolant::pchip}) {
+    for (const int n : {2, 3, 5}) {
+      const ModelCurve m = sampled_model(regression_D, 1.25, 2.25, n, kind);
+      for (const double ca : {1.3, 1.6, 2.2})
+        EXPECT_NEAR(m(ca), regression_D(ca), tol::kModelExact) << n << " points";
+      EXPECT_NEAR(*m.inverse(regression_D(1.9)), 1.9, tol::kModelInverse);
+      EXPECT_FALSE(m.inverse(0.0).has_value());
+    }
+  }
+}
+
+TEST(ModelCurve, SplineIsExactForACubicInLogCaWithUnequalSpacing) {
+  // The not-a-knot spline reproduces cubics; the end rows' third-derivative closure included.
+  const auto cubic = [](double ca) {
+    const double x = std::log(ca);
+    return 0.2 + 0.15 * x + 0.03 * x * x - 0.004 * x * x * x;
+  };
+  const std::vector<double> ca{0.3, 0.5, 0.6, 1.1, 2.0, 2.3, 4.1, 9.0};
+  std::vector<double> d;
+  for (const double c : ca) d.push_back(cubic(c));
+  const ModelCurve m(ca, d, "cubic");
+  EXPECT_LT(interpolation_error(cubic, m), tol::kModelCubicExact);
+  // Three points: the parabola through them, exact for a quadratic in log Ca.
+  const auto quadratic = [](double c) {
+    return 0.1 + 0.2 * std::log(c) + 0.05 * std::pow(std::log(c), 2);
+  };
+  const ModelCurve p({1.0, 1.7, 4.0}, {quadratic(1.0), quadratic(1.7), quadratic(4.0)});
+  EXPECT_LT(interpolation_error(quadratic, p), tol::kModelCubicExact);
+}
+
+TEST(ModelCurve, SplineConvergesAtFourthOrderAndPchipAtSecond) {
+  // Doubling the points of a smooth curve divides the spline's error by about 2^4 and pchip's
+  // (Fritsch-Butland slopes, one-sided at the ends) by about 2^2-2^3.
+  const auto error = [](ModelInterpolant kind, int n) {
+    return interpolation_error(saturating_D, sampled_model(saturating_D, 0.2, 170.0, n, kind));
+  };
+  const double spline_ratio =
+      error(ModelInterpolant::spline, 16) / error(ModelInterpolant::spline, 31);
+  const double pchip_ratio =
+      error(ModelInterpolant::pchip, 16) / error(ModelInterpolant::pchip, 31);
+  std::printf(
+      "error ratio on halving the spacing: spline %.1f, pchip %.1f; at 16 points: %.2e, %.2e\n",
+      spline_ratio, pchip_ratio, error(ModelInterpolant::spline, 16),
+      error(ModelInterpolant::pchip, 16));
+  EXPECT_GT(spline_ratio, tol::kSplineOrderRatio);
+  EXPECT_LT(pchip_ratio, tol::kSplineOrderRatio);
+  // At the master curve's spacing (about 4.5 points a decade) the spline is ten times closer.
+  EXPECT_LT(error(ModelInterpolant::spline, 16), 0.1 * error(ModelInterpolant::pchip, 16));
+}
+
+TEST(ModelCurve, SplineStaysMonotoneAcrossASteepStep) {
+  // A step in D that the unfiltered spline would overshoot: Hyman's filter keeps each interval
+  // monotone, and the interpolant still passes through the data.
+  const std::vector<double> ca{0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0};
+  const std::vector<double> d{0.01, 0.011, 0.012, 0.30, 0.301, 0.302, 0.303};
+  const ModelCurve m(ca, d, "step");
+  ASSERT_TRUE(m.increasing());
+  double previous = -1.0;
+  for (int k = 0; k <= 3000; ++k) {
+    const double c = std::min(6.0, 0.5 * std::pow(12.0, k / 3000.0));
+    const double v = m(c);
+    EXPECT_GE(v, previous) << "Ca " << c;
+    EXPECT_GE(v, d.front());
+    EXPECT_LE(v, d.back());
+    previous = v;
+  }
+  for (size_t k = 0; k < ca.size(); ++k) EXPECT_NEAR(m(ca[k]), d[k], tol::kModelExact);
 }
 
 TEST(ModelCurve, RejectsBadTables) {
@@ -116,7 +192,8 @@ TEST(Fit, NoisyCurveIsFittedBackWithinItsInterval) {
   const FitResult fit =
       fit_shear_modulus(synthetic_curve(saturating_D, 0.005, true, rng), model, kLength_um);
   EXPECT_TRUE(fit.weighted);
-  EXPECT_NEAR(fit.reduced_chi2, 8.634 / 8, tol::kQuotedChi2);  // measured χ² = 8.634 for this seed
+  // Measured χ² = 8.624 for this seed (8.634 with the pchip interpolant of the model).
+  EXPECT_NEAR(fit.reduced_chi2, 8.624 / 8, tol::kQuotedChi2);
   EXPECT_LE(fit.ci_low_uN_per_m, kTrueGs);
   EXPECT_GE(fit.ci_high_uN_per_m, kTrueGs);
   EXPECT_NEAR(fit.G_s_uN_per_m / kTrueGs, 1.0, tol::kNoisyFitGs);
