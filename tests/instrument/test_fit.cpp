@@ -142,7 +142,7 @@ TEST(ModelCurve, SplineConvergesAtFourthOrderAndPchipAtSecond) {
       error(ModelInterpolant::pchip, 16));
   EXPECT_GT(spline_ratio, tol::kSplineOrderRatio);
   EXPECT_LT(pchip_ratio, tol::kSplineOrderRatio);
-  // At the master curve's spacing (about 4.5 points a decade) the spline is ten times closer.
+  // At 16 points (5.5 a decade, about the master curve's spacing) the spline is ten times closer.
   EXPECT_LT(error(ModelInterpolant::spline, 16), 0.1 * error(ModelInterpolant::pchip, 16));
 }
 
