@@ -83,9 +83,9 @@ void hyman_filter(const std::vector<double>& x, const std::vector<double>& y,
   for (std::size_t k = 0; k < n; ++k) {
     const double left = k > 0 ? (y[k] - y[k - 1]) / (x[k] - x[k - 1]) : 0.0;
     const double right = k + 1 < n ? (y[k + 1] - y[k]) / (x[k + 1] - x[k]) : 0.0;
-    const double secant = k == 0 ? right : (k + 1 == n ? left : 0.0);
     double sign = 0.0, limit = 0.0;
-    if (k == 0 || k + 1 == n) {
+    if (k == 0 || k + 1 == n) {  // an end: its one secant
+      const double secant = k == 0 ? right : left;
       sign = (secant > 0.0) - (secant < 0.0);
       limit = 3.0 * std::abs(secant);
     } else if (left * right > 0.0) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/names.hpp"
 #include "instrument/curve_csv.hpp"
 
 namespace vekta::instrument {
@@ -19,6 +20,9 @@ enum class ModelInterpolant {
   /// interpolant of every fit before 2026-12-24, kept to compare against.
   pchip,
 };
+/// Their names on the command line and in the fit's JSON (`vekta fit --interpolant`).
+inline constexpr auto kModelInterpolantNames = names::table<ModelInterpolant>(
+    {{ModelInterpolant::spline, "spline"}, {ModelInterpolant::pchip, "pchip"}});
 
 /// D_xy(Ca) through the points (Ca_k, D_k) of a sweep: a piecewise cubic Hermite interpolant in
 /// log Ca, evaluated by Boost.Math's cubic_hermite, monotone wherever the data are (Fritsch &

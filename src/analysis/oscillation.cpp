@@ -261,8 +261,8 @@ SteadyState analyse_steady_state(const ShapeSeries& s, double tolerance, SteadyT
   // taking m > 1 only when successive maxima differ (their section change exceeds the
   // tolerance), so that m equal maxima of a fast mode are not joined into one period.
   constexpr size_t kMaxMaximaPerPeriod = 3;
-  const bool tracked = s.marker_angle.size() == s.t.size();
   const std::vector<double> marker = unwrapped_marker(s);
+  const bool tracked = !marker.empty();
   const auto half_turns = [&](size_t m) {  // Π ω_tt / π over the last m maxima
     const double a = peaks[n - 1 - m], b = peaks[n - 1];
     return (b - a) * marker_rate(s, marker, a, b) / std::numbers::pi;

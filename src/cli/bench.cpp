@@ -60,7 +60,7 @@ Setting read_setting(io::TableReader r, const std::string& fallback_label, bool 
                          geometry::Topology::kMaxElements);
   if (!geometry::Topology::supported(s.elements))
     r.fail("elements", std::to_string(s.elements),
-           std::string("expected ") + geometry::Topology::kElementCounts);
+           "expected " + geometry::Topology::element_counts());
   s.points = r.integer("points", s.points, 4, stokes::kMaxPoints);
   s.scheme = r.choice("scheme", s.scheme, config::kTimeSchemeNames);
   s.dt = r.positive("dt", s.dt, 1.0);

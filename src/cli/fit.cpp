@@ -81,7 +81,8 @@ nlohmann::json lorca_json(const instrument::MeasuredCurve& curve) {
 
 /// The G_s fit of the points in the window, with everything `vekta fit --json` lists for it.
 void add_shear_modulus_fit(nlohmann::json& j, const FitOptions& opt,
-                           const instrument::MeasuredCurve& all, const std::string& model_path) {
+                           const instrument::MeasuredCurve& all, const std::string& model_path,
+                           instrument::ModelInterpolant interpolant) {
   const instrument::MeasuredCurve data =
       fitting_window(all, opt.stress_min_Pa, opt.stress_max_Pa, opt.csv_path);
   nlohmann::json excluded =
@@ -89,15 +90,14 @@ void add_shear_modulus_fit(nlohmann::json& j, const FitOptions& opt,
   for (const auto& p : all.points)
     if (!in_window(p, opt.stress_min_Pa, opt.stress_max_Pa))
       excluded.push_back({{"line", p.line}, {"shear_stress_Pa", p.shear_stress_Pa}, {"EI", p.EI}});
-  const ModelFromFile model = read_model_curve(
-      model_path, opt.interpolant == "pchip" ? instrument::ModelInterpolant::pchip
-                                             : instrument::ModelInterpolant::spline);
+  const ModelFromFile model = read_model_curve(model_path, interpolant);
   const instrument::FitResult f = instrument::fit_shear_modulus(data, model.curve, model.length_um);
   std::vector<double> stresses;
   for (const auto& p : data.points) stresses.push_back(p.shear_stress_Pa);
   const auto fitted = instrument::fitted_curve(f, model.curve, model.length_um, stresses);
   j["model"] = model.file;
-  j["interpolant"] = opt.interpolant;
+  j["interpolant"] =
+      std::string(names::name_of(instrument::kModelInterpolantNames, model.curve.interpolant()));
   j["G_s_uN_per_m"] = f.G_s_uN_per_m;
   j["ci95_uN_per_m"] = {f.ci_low_uN_per_m, f.ci_high_uN_per_m};
   j["ci_at_range_end"] = {f.ci_low_at_range_end, f.ci_high_at_range_end};
@@ -175,8 +175,8 @@ nlohmann::json model_lorca_parameters(const std::string& curve_path) {
 nlohmann::json fit_summary(const FitOptions& opt) {
   if (opt.geometry != "normal" && opt.geometry != "swollen")
     throw InputError("command line", "--geometry", opt.geometry, "expected normal or swollen");
-  if (opt.interpolant != "spline" && opt.interpolant != "pchip")
-    throw InputError("command line", "--interpolant", opt.interpolant, "expected spline or pchip");
+  const instrument::ModelInterpolant interpolant = names::value_of(
+      instrument::kModelInterpolantNames, opt.interpolant, "command line", "--interpolant");
   const instrument::MeasuredCurve all = instrument::read_curve_csv(opt.csv_path);
   nlohmann::json j{{"status", "complete"}, {"data", opt.csv_path}};
   // Without --model: the shipped master curve of --geometry and --viscosity-ratio.
@@ -184,7 +184,7 @@ nlohmann::json fit_summary(const FitOptions& opt) {
   const std::string model =
       master ? master_curve_path(opt.geometry, opt.viscosity_ratio, "--viscosity-ratio")
              : model_file(opt);
-  add_shear_modulus_fit(j, opt, all, model);
+  add_shear_modulus_fit(j, opt, all, model, interpolant);
   j["model_kind"] = master ? "master curve" : "curve file";
   // The instrument's parameters are of the whole scan: every point, whatever --stress-range.
   j["lorca_parameters"] = {{"confidence", 0.95}, {"data", lorca_json(all)}};

@@ -73,7 +73,7 @@ MeshConfig read_mesh(io::TableReader r) {
                          geometry::Topology::kMaxElements);
   if (!geometry::Topology::supported(m.elements))
     r.fail("elements", std::to_string(m.elements),
-           std::string("must be ") + geometry::Topology::kElementCounts);
+           "must be " + geometry::Topology::element_counts());
   m.points = r.integer("points", m.points, 4, stokes::kMaxPoints);
   r.finish();
   return m;

@@ -41,13 +41,20 @@ Topology Topology::cube_sphere() {
   return topo;
 }
 
+std::string Topology::element_counts() {
+  std::string out;
+  for (int rows = 1; rows <= kMaxRows; ++rows)
+    out += (rows == 1 ? "" : rows == kMaxRows ? " or " : ", ") + std::to_string(6 + 4 * (rows - 1));
+  return out;
+}
+
 bool Topology::supported(int n_elements) {
   return n_elements >= kMinElements && n_elements <= kMaxElements && (n_elements - 6) % 4 == 0;
 }
 
 Topology Topology::with_elements(int n_elements) {
   if (!supported(n_elements))
-    throw std::invalid_argument(std::string("Topology: N_E must be ") + kElementCounts + ", got " +
+    throw std::invalid_argument("Topology: N_E must be " + element_counts() + ", got " +
                                 std::to_string(n_elements));
   Topology topo = cube_sphere();
   const int rows = 1 + (n_elements - 6) / 4;

@@ -1,6 +1,7 @@
 #pragma once
 // Block-structured element topologies on the unit sphere (dissertation §3.2, Fig. 3.1).
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 namespace vekta::geometry {
@@ -29,8 +30,8 @@ class Topology {
   static bool supported(int n_elements);
   static constexpr int kMaxRows = 4;
   static constexpr int kMinElements = 6, kMaxElements = 6 + 4 * (kMaxRows - 1);
-  /// The supported N_E, for messages.
-  static constexpr const char* kElementCounts = "6, 10, 14 or 18";
+  /// The supported N_E, for messages: "6, 10, 14 or 18".
+  static std::string element_counts();
 
   /// Split element k into `parts` equal pieces along parametric direction `dir` (0: xi, 1: eta).
   void split(int k, int dir, int parts);

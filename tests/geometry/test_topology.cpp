@@ -14,6 +14,7 @@ TEST(Topology, ElementCounts) {
   EXPECT_EQ(Topology::with_elements(14).size(), 14);
   EXPECT_EQ(Topology::with_elements(18).size(), 18);
   for (int n : {6, 10, 14, 18}) EXPECT_TRUE(Topology::supported(n)) << n;
+  EXPECT_EQ(Topology::element_counts(), "6, 10, 14 or 18");
   for (int n : {2, 5, 8, 12, 22}) {
     EXPECT_FALSE(Topology::supported(n)) << n;
     EXPECT_THROW(Topology::with_elements(n), std::invalid_argument) << n;
