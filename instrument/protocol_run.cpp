@@ -521,6 +521,7 @@ CaseResult run_case(const Case& c, const ProtocolConfig& p, const ProtocolRunOpt
 void write_curve(const std::string& path, const ProtocolConfig& p,
                  const std::vector<CaseResult>& rs) {
   io::H5File h5(path, io::H5File::Mode::create);
+  io::stamp_provenance(h5);
   h5.write_string("/protocol/text", p.text);
   std::vector<CurveRow> rows;
   for (const CaseResult& r : rs) rows.push_back(curve_row(r));

@@ -45,6 +45,18 @@ function(vekta_layer name dir)
 endfunction()
 
 vekta_layer(core      core)
+# The build's provenance (core/build_info.hpp): the version and the git commit, regenerated at
+# every build by cmake/BuildInfo.cmake and rewritten only when they change.
+set(VEKTA_BUILD_INFO_CPP ${PROJECT_BINARY_DIR}/generated/build_info_values.cpp)
+add_custom_target(vekta_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DIN=${PROJECT_SOURCE_DIR}/cmake/build_info_values.cpp.in -DOUT=${VEKTA_BUILD_INFO_CPP}
+          -P ${PROJECT_SOURCE_DIR}/cmake/BuildInfo.cmake
+  BYPRODUCTS ${VEKTA_BUILD_INFO_CPP}
+  COMMENT "vekta build info (version, git commit)"
+  VERBATIM)
+target_sources(vekta_core PRIVATE ${VEKTA_BUILD_INFO_CPP})
+add_dependencies(vekta_core vekta_build_info)
 vekta_layer(spectral  spectral)
 vekta_layer(geometry  geometry  DEPS spectral core)
 vekta_layer(mechanics mechanics DEPS geometry spectral core)

@@ -9,6 +9,7 @@ function(vekta_test name label)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     VEKTA_BINARY="$<TARGET_FILE:vekta>" VEKTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    VEKTA_PROJECT_VERSION="${PROJECT_VERSION}"
     # Debian's interpreter, where scripts/setup.sh installs python3-h5py and python3-meshio.
     VEKTA_PYTHON="/usr/bin/python3"
     # Open MPI's launcher (FindMPI), for the protocol sweeps under mpirun.

@@ -12,6 +12,7 @@
 #include "cli/protocol.hpp"
 #include "cli/report.hpp"
 #include "cli/simulate.hpp"
+#include "core/build_info.hpp"
 #include "core/errors.hpp"
 #ifdef VEKTA_HAVE_RENDER
 #include "render/render_command.hpp"
@@ -37,6 +38,8 @@ extern "C" void on_sigint(int) {
 int main(int argc, char** argv) {
   using namespace vekta;
   CLI::App app{"vekta: a virtual ektacytometer (Spectral Boundary Element method)"};
+  app.set_version_flag("--version", build_info::describe(),
+                       "Print the version and the git commit of this build, and exit");
   app.require_subcommand(1);
 
   cli::SimulateOptions sim;
@@ -154,6 +157,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);

@@ -20,6 +20,7 @@ void write_run_header(io::H5File& h5, const config::SceneConfig& scene,
                       const geometry::SurfaceMesh& mesh, const units::LengthScales& scales,
                       const Eigen::Matrix3Xd& x_ref, const stokes::Symmetry* symmetry) {
   h5.write_string("/scene/text", scene.text);
+  io::stamp_provenance(h5);
   h5.set_attribute("/", "symmetry", symmetry ? symmetry->name() : "none");
   h5.write_string("/scene/resolved", config::to_json(scene).dump(2));
   h5.write_scalar("/mesh/n_elements", mesh.n_elements());

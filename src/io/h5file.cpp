@@ -1,5 +1,7 @@
 #include "io/h5file.hpp"
 
+#include "core/build_info.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -320,6 +322,11 @@ std::string H5File::attribute(const std::string& object, const std::string& name
   H5Aclose(attr);
   if (st < 0) h5_fail("cannot read attribute " + name, path_);
   return out;
+}
+
+void stamp_provenance(H5File& h5) {
+  h5.set_attribute("/", "vekta_version", build_info::version());
+  h5.set_attribute("/", "vekta_commit", build_info::commit());
 }
 
 }  // namespace vekta::io

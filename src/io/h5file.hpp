@@ -69,4 +69,8 @@ class H5File {
   hid_t file_ = -1;
 };
 
+/// Writes the root attributes `vekta_version` and `vekta_commit` (core/build_info.hpp): which
+/// build wrote the file. Every run, case and curve file carries them.
+void stamp_provenance(H5File& h5);
+
 }  // namespace vekta::io

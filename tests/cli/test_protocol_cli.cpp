@@ -61,6 +61,10 @@ TEST(ProtocolCli, DemoSweepWritesCurveAndReusesFinishedCases) {
     EXPECT_EQ(shape, (std::vector<hsize_t>{3}));
     EXPECT_DOUBLE_EQ(s[0], 0.95);
     EXPECT_EQ(h5.read_doubles("/curve/D_xy_mean").size(), 3u);
+    EXPECT_EQ(h5.attribute("/", "vekta_version"), VEKTA_PROJECT_VERSION);  // which build wrote it
+    vekta::io::H5File case0((dir / "demo.h5.cases" / "case_000.h5").string(),
+                            vekta::io::H5File::Mode::read_only);
+    EXPECT_EQ(case0.attribute("/", "vekta_commit"), h5.attribute("/", "vekta_commit"));
   }
   const Result second = run(args, dir);
   ASSERT_EQ(second.code, 0) << second.err;

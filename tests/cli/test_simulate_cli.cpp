@@ -6,8 +6,10 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 
+#include "core/build_info.hpp"
 #include "io/h5file.hpp"
 #include "tolerances.hpp"
 
@@ -113,6 +115,30 @@ TEST_F(SimulateCli, StaticErythrocyteGivesJsonSummaryAndHdf5) {
   EXPECT_NEAR(f.read_doubles("/diagnostics/initial/D_xy")[0], init["D_xy"].get<double>(),
               vekta::tol::kSameValueTwoOutputs);
   EXPECT_NEAR(f.read_doubles("/units/a_eq_um")[0], 2.82154, vekta::tol::kOneUnitIn5Decimals);
+}
+
+// `vekta --version` names the project version and the commit; every results file carries both.
+TEST_F(SimulateCli, VersionFlagAndResultsFilesNameTheBuild) {
+  const RunResult v = run("--version");
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  EXPECT_EQ(v.out, vekta::build_info::describe() + "\n");
+  EXPECT_EQ(std::string(vekta::build_info::version()), VEKTA_PROJECT_VERSION);
+  // A commit id as `git describe --always --dirty` writes it (no tags in this repository), or
+  // "unknown" from a tree that is not a git checkout.
+  const std::regex commit("[0-9a-f]{7,40}(-dirty)?|unknown");
+  EXPECT_TRUE(std::regex_match(vekta::build_info::commit(), commit)) << vekta::build_info::commit();
+  const bool git_checkout = fs::exists(fs::path(VEKTA_SOURCE_DIR) / ".git") &&
+                            std::system("git --version >/dev/null 2>&1") == 0;
+  if (git_checkout) {
+    EXPECT_NE(std::string(vekta::build_info::commit()), "unknown");
+  }
+
+  const fs::path scene = write("rbc.toml", kScene);
+  const fs::path h5 = dir_ / "rbc.h5";
+  ASSERT_EQ(run("simulate " + scene.string() + " -o " + h5.string() + " --quiet").exit_code, 0);
+  vekta::io::H5File f(h5.string(), vekta::io::H5File::Mode::read_only);
+  EXPECT_EQ(f.attribute("/", "vekta_version"), VEKTA_PROJECT_VERSION);
+  EXPECT_EQ(f.attribute("/", "vekta_commit"), vekta::build_info::commit());
 }
 
 TEST_F(SimulateCli, BadScenesExitWithCodeTwoNamingTheKey) {
