@@ -127,8 +127,10 @@ TEST_F(SimulateCli, VersionFlagAndResultsFilesNameTheBuild) {
   // "unknown" from a tree that is not a git checkout.
   const std::regex commit("[0-9a-f]{7,40}(-dirty)?|unknown");
   EXPECT_TRUE(std::regex_match(vekta::build_info::commit(), commit)) << vekta::build_info::commit();
-  const bool git_checkout = fs::exists(fs::path(VEKTA_SOURCE_DIR) / ".git") &&
-                            std::system("git --version >/dev/null 2>&1") == 0;
+  // Where git can read the source tree now, it could at build time (the same tree and user).
+  const bool git_checkout =
+      std::system(("git -C " + std::string(VEKTA_SOURCE_DIR) + " rev-parse HEAD >/dev/null 2>&1")
+                      .c_str()) == 0;
   if (git_checkout) {
     EXPECT_NE(std::string(vekta::build_info::commit()), "unknown");
   }
