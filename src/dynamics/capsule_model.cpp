@@ -1,6 +1,7 @@
 #include "dynamics/capsule_model.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -86,6 +87,12 @@ CapsuleModel::Evaluation CapsuleModel::evaluate_constrained(
   ev.membrane = membrane_state(x, alpha_guess);
   const mechanics::MembraneState shifted = membrane_state(x, alpha_guess + kAlphaStep);
   Eigen::Matrix3Xd dload = (shifted.load - ev.membrane.load) / kAlphaStep;
+  // The quotient's round-off is that of the two loads over the step: at high tension (|f| ~ 10³
+  // G_s/l) it exceeds 1e-6 of |dload| though the shape is symmetric to round-off, so its
+  // symmetry is judged at the loads' scale.
+  const double dload_scale =
+      2.0 * std::max(ev.membrane.load.cwiseAbs().maxCoeff(), shifted.load.cwiseAbs().maxCoeff()) /
+      kAlphaStep;
   if (params_.smoothing) {
     smoother_.smooth_load(x, ev.membrane.load);
     smoother_.smooth_load(x, dload);
@@ -95,7 +102,7 @@ CapsuleModel::Evaluation CapsuleModel::evaluate_constrained(
   stokes::BiePair pair;
   try {
     pair = bie_.solve_with_response(x, ev.membrane.load, dload, flow, params_.viscosity_ratio, ca,
-                                    guess, dguess, near);
+                                    guess, dguess, near, dload_scale);
   } catch (const stokes::SymmetryBroken& e) {
     throw_symmetry_broken(t, e);
   }

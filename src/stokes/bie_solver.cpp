@@ -72,7 +72,7 @@ void BoundaryIntegralSolver::factor(double lambda, const Eigen::Matrix3Xd& v_tar
 
 void BoundaryIntegralSolver::check(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& load,
                                    const LinearFlow& flow, double lambda, double capillary_number,
-                                   const Eigen::Matrix3Xd* guess) const {
+                                   const Eigen::Matrix3Xd* guess, double load_scale) const {
   if (!(lambda > 0)) throw std::invalid_argument("BoundaryIntegralSolver: lambda must be > 0");
   if (!(capillary_number > 0))
     throw std::invalid_argument("BoundaryIntegralSolver: Ca must be > 0");
@@ -88,7 +88,8 @@ void BoundaryIntegralSolver::check(const Eigen::Matrix3Xd& x, const Eigen::Matri
     // the round-off of a difference quotient (the area constraint's ∂f/∂α, ~1e-16 |f| / 1e-6):
     // the solve then uses its invariant part (symmetric_load).
     constexpr double kInvariantLoad = 1e-6;
-    const double xs = x.cwiseAbs().maxCoeff(), fs = load.cwiseAbs().maxCoeff();
+    const double xs = x.cwiseAbs().maxCoeff(),
+                 fs = std::max(load.cwiseAbs().maxCoeff(), load_scale);
     const double ax = symmetry_.asymmetry(x) / xs,
                  af = symmetry_.asymmetry(load) / std::max(fs, 1.0);
     if (ax > kInvariant || af > kInvariantLoad) {
@@ -243,9 +244,9 @@ BieResult BoundaryIntegralSolver::solve(const Eigen::Matrix3Xd& x, const Eigen::
 BiePair BoundaryIntegralSolver::solve_with_response(
     const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& load, const Eigen::Matrix3Xd& dload,
     const LinearFlow& flow, double lambda, double capillary_number, const Eigen::Matrix3Xd* guess,
-    const Eigen::Matrix3Xd* dguess, const NearField* near) {
+    const Eigen::Matrix3Xd* dguess, const NearField* near, double dload_scale) {
   check(x, load, flow, lambda, capillary_number, guess);
-  check(x, dload, flow, lambda, capillary_number, dguess);
+  check(x, dload, flow, lambda, capillary_number, dguess, dload_scale);
   prepare(x, lambda, near);
   BiePair out;
   right_hand_side(x, load, &flow, capillary_number);

@@ -90,10 +90,14 @@ class BoundaryIntegralSolver {
   /// The solution for `load` and the response du to `dload` alone (no flow), on the same
   /// geometry, operator and near field: by linearity the solution for load + s dload is
   /// u + s du. dguess warm-starts du. Used for the area constraint (dynamics/capsule_model.hpp).
+  /// `dload_scale` is the magnitude dload's round-off is relative to: for a difference quotient
+  /// (f(α + h) − f(α)) / h it is 2 max|f| / h, since each of the two loads may carry the
+  /// asymmetry a single load is allowed; 0 judges dload against its own magnitude.
   BiePair solve_with_response(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& load,
                               const Eigen::Matrix3Xd& dload, const LinearFlow& flow, double lambda,
                               double capillary_number, const Eigen::Matrix3Xd* guess,
-                              const Eigen::Matrix3Xd* dguess, const NearField* near = nullptr);
+                              const Eigen::Matrix3Xd* dguess, const NearField* near = nullptr,
+                              double dload_scale = 0.0);
 
   /// The near-field classification of geometry x [3, N] at the solver's targets.
   NearField near_field(const Eigen::Matrix3Xd& x);
@@ -107,8 +111,11 @@ class BoundaryIntegralSolver {
  private:
   /// Assemble (1+λ) I - b D + the deflation term at the current geometry and factor it.
   void factor(double lambda, const Eigen::Matrix3Xd& v_targets, double v_flux);
+  /// With a symmetry: x invariant to 1e-8 of its size, the load to 1e-6 of max(max|load|,
+  /// load_scale, 1) (SymmetryBroken otherwise).
   void check(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& load, const LinearFlow& flow,
-             double lambda, double capillary_number, const Eigen::Matrix3Xd* guess) const;
+             double lambda, double capillary_number, const Eigen::Matrix3Xd* guess,
+             double load_scale = 0.0) const;
   /// Geometry of a solve: layer potentials at x and the deflation vector.
   void prepare(const Eigen::Matrix3Xd& x, double lambda, const NearField* near);
   /// rhs_ = 2 u∞ (if flow) - S[load] / (4π Ca) at the targets.

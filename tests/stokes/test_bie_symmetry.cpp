@@ -116,6 +116,38 @@ TEST(Symmetry, SolverRejectsAFieldThatBreaksIt) {
   EXPECT_THROW(solver.solve(x, 0.0 * load, xy_shear, 0.1, 1.0, nullptr), std::invalid_argument);
 }
 
+// The area constraint's response load is a difference quotient (f(α + h) − f(α)) / h, whose
+// round-off is that of the loads over h: judged against its own size it would fail the symmetry
+// check at high tension (the tension-form prestress at Ca 110 did, at t = 0.0005, with the shape
+// symmetric to 1e-23). At the loads' scale the same field passes; the load itself is still judged
+// at its own.
+TEST(Symmetry, ResponseLoadIsJudgedAtTheScaleOfTheLoadsItIsAQuotientOf) {
+  const geometry::SurfaceMesh mesh(geometry::Topology::with_elements(10), 6);
+  const Eigen::Matrix3Xd x = erythrocyte(mesh, 20.0);
+  const stokes::Symmetry s = stokes::Symmetry::detect(mesh, x, stokes_test::shear_flow().grad);
+  ASSERT_FALSE(s.trivial());
+  stokes::BoundaryIntegralSolver solver(mesh, {}, &s);
+  const Eigen::Matrix3Xd load = 1000.0 * x;  // invariant, as the shape is
+  Eigen::Matrix3Xd dload = x;
+  dload(1, 0) += 1e-4;  // round-off of 1000 |x| / 1e-6 in size, far above 1e-6 of |dload|
+  const stokes::LinearFlow flow = stokes_test::shear_flow();
+  constexpr double kStep = 1e-6;
+  const double scale = 2.0 * load.cwiseAbs().maxCoeff() / kStep;
+  EXPECT_THROW(solver.solve_with_response(x, load, dload, flow, 0.1, 1.0, nullptr, nullptr),
+               stokes::SymmetryBroken);
+  stokes::BiePair pair;
+  EXPECT_NO_THROW(pair = solver.solve_with_response(x, load, dload, flow, 0.1, 1.0, nullptr,
+                                                    nullptr, nullptr, scale));
+  EXPECT_TRUE(pair.u.converged);
+  EXPECT_TRUE(pair.du.converged);
+  // The scale is the response's only: the same defect in the load itself still fails.
+  Eigen::Matrix3Xd broken = load;
+  broken(1, 0) += 1.0;
+  EXPECT_THROW(
+      solver.solve_with_response(x, broken, x, flow, 0.1, 1.0, nullptr, nullptr, nullptr, scale),
+      stokes::SymmetryBroken);
+}
+
 namespace {
 
 /// The symmetric and the full solve of one scene, with the same (expanded) near field and a
