@@ -85,8 +85,9 @@ void BoundaryIntegralSolver::check(const Eigen::Matrix3Xd& x, const Eigen::Matri
       throw std::invalid_argument("BoundaryIntegralSolver: the flow breaks the solver's symmetry");
     // Loads relative to at least a unit traction (G_s/l): a load that is round-off everywhere
     // (a resting, unstressed capsule) has no meaningful symmetry of its own. A load is allowed
-    // the round-off of a difference quotient (the area constraint's ∂f/∂α, ~1e-16 |f| / 1e-6):
-    // the solve then uses its invariant part (symmetric_load).
+    // 1e-6 of its size, or of load_scale where the caller formed it as a difference quotient
+    // (the area constraint's ∂f/∂α, whose round-off is that of the loads it differences over
+    // the step, solve_with_response): the solve then uses its invariant part (symmetric_load).
     constexpr double kInvariantLoad = 1e-6;
     const double xs = x.cwiseAbs().maxCoeff(),
                  fs = std::max(load.cwiseAbs().maxCoeff(), load_scale);
