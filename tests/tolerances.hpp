@@ -236,6 +236,15 @@ inline constexpr double kSymmetrySolve = 1e-12;
 inline constexpr double kGmresFullCycle = 1e-11;
 inline constexpr double kGmresExactPreconditioner = 1e-13;
 inline constexpr double kGmresRestarted = 1e-9;
+/// A paired evaluation (two densities at once) against two single ones where the same products
+/// are summed in the same order, off the AVX-512 path (the compiler's own vectorisation of each
+/// loop may differ): a few ulps of the largest value.
+inline constexpr double kPairedRoundOff = 1e-13;
+/// The fused response solve against the sequential one a step later, where the pair refreshes
+/// its preconditioner on the larger count of the pair before and the sequential solves on the
+/// second's: two GMRES solutions of the same system to the default relative tolerance 1e-9,
+/// relative to max |u|.
+inline constexpr double kFusedAfterRefresh = 1e-8;
 }  // namespace vekta::tol
 
 // ---- singular quadrature (stokes/duffy_rule.hpp; issue 12) ----

@@ -42,6 +42,7 @@ struct Setting {
   // Levers of the solver and of the time stepping; absent: the scene's.
   std::optional<config::SymmetryMode> symmetry;
   std::optional<bool> preconditioner;  // lu
+  std::optional<stokes::ResponseSolve> response;
   std::optional<config::AreaControl> controller;
   std::optional<analysis::SteadyTest> steady_test;
   int fsal = -1;  // -1 the scene's, 0 off, 1 on
@@ -84,6 +85,7 @@ Setting read_setting(io::TableReader r, const std::string& fallback_label, bool 
   };
   lever("symmetry", s.symmetry, config::kSymmetryNames);
   lever("preconditioner", s.preconditioner, config::kPreconditionerNames);
+  lever("response", s.response, config::kResponseSolveNames);
   lever("controller", s.controller, config::kAreaControlNames);
   lever("steady_test", s.steady_test, analysis::kSteadyTestNames);
   if (r.has("fsal")) s.fsal = r.boolean("fsal", true) ? 1 : 0;
@@ -97,6 +99,7 @@ Setting read_setting(io::TableReader r, const std::string& fallback_label, bool 
   if (s.symmetry) label << " symmetry " << config::to_string(*s.symmetry);
   if (s.preconditioner)
     label << " preconditioner " << names::name_of(config::kPreconditionerNames, *s.preconditioner);
+  if (s.response) label << " response " << names::name_of(config::kResponseSolveNames, *s.response);
   if (s.controller) label << " " << config::to_string(*s.controller);
   if (s.fsal >= 0) label << (s.fsal ? " fsal" : " no-fsal");
   if (s.steady_test) label << " " << analysis::to_string(*s.steady_test);
@@ -168,6 +171,7 @@ Row run_setting(const BenchConfig& b, const Setting& s, const fs::path& dir, boo
   }
   if (s.symmetry) scene.solver.symmetry = *s.symmetry;
   if (s.preconditioner) scene.solver.precondition = *s.preconditioner;
+  if (s.response) scene.solver.response = *s.response;
   if (s.controller) scene.prestress.controller = *s.controller;
   if (s.fsal >= 0) scene.time.fsal = s.fsal == 1;
   if (s.steady_test) scene.time.steady_test = *s.steady_test;
@@ -193,6 +197,7 @@ Row run_setting(const BenchConfig& b, const Setting& s, const fs::path& dir, boo
        << "; [solver] symmetry = " << config::to_string(scene.solver.symmetry)
        << ", preconditioner = "
        << names::name_of(config::kPreconditionerNames, scene.solver.precondition)
+       << ", response = " << names::name_of(config::kResponseSolveNames, scene.solver.response)
        << "; [prestress] controller = " << config::to_string(scene.prestress.controller)
        << "; [time] fsal = " << (scene.time.fsal ? "true" : "false") << "\n";
   scene.text = note.str();

@@ -119,6 +119,7 @@ SolverConfig read_solver(io::TableReader r) {
   s.gmres_tolerance = r.number("gmres_tolerance", s.gmres_tolerance, 1e-15, 1e-2);
   s.symmetry = r.choice("symmetry", s.symmetry, kSymmetryNames);
   s.precondition = r.choice("preconditioner", s.precondition, kPreconditionerNames);
+  s.response = r.choice("response", s.response, kResponseSolveNames);
   r.finish();
   return s;
 }
@@ -233,7 +234,8 @@ nlohmann::json to_json(const SceneConfig& s) {
   j["solver"] = {
       {"gmres_tolerance", s.solver.gmres_tolerance},
       {"symmetry", to_string(s.solver.symmetry)},
-      {"preconditioner", std::string(names::name_of(kPreconditionerNames, s.solver.precondition))}};
+      {"preconditioner", std::string(names::name_of(kPreconditionerNames, s.solver.precondition))},
+      {"response", std::string(names::name_of(kResponseSolveNames, s.solver.response))}};
   const NumericsConfig& n = s.numerics;
   j["numerics"] = {
       {"stability", n.stability},

@@ -152,6 +152,9 @@ inline std::string to_string(SymmetryMode m) {
 }
 /// [solver] preconditioner: "lu" (true) or "none" (false), SolverConfig::precondition.
 inline constexpr auto kPreconditionerNames = names::table<bool>({{true, "lu"}, {false, "none"}});
+/// [solver] response: how the area constraint's two solves run (stokes::ResponseSolve).
+inline constexpr auto kResponseSolveNames = names::table<stokes::ResponseSolve>(
+    {{stokes::ResponseSolve::fused, "fused"}, {stokes::ResponseSolve::sequential, "sequential"}});
 /// [numerics] hinge_reference: "rest" (true) or "flat" (false), NumericsConfig::hinge_from_rest.
 inline constexpr auto kHingeReferenceNames = names::table<bool>({{true, "rest"}, {false, "flat"}});
 
@@ -161,6 +164,7 @@ struct SolverConfig {
   SymmetryMode symmetry = SymmetryMode::automatic;
   bool precondition =
       stokes::BieOptions{}.preconditioner == stokes::Preconditioner::lu;  // "lu" or "none"
+  stokes::ResponseSolve response = stokes::BieOptions{}.response;
 };
 
 /// [numerics]: the expert knobs, in one table (docs/usage.md, "The [numerics] table"). Each

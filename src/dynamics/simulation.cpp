@@ -44,6 +44,7 @@ ModelParameters model_parameters(const config::SceneConfig& s, stokes::Symmetry 
   p.bie.preconditioner =
       s.solver.precondition ? stokes::Preconditioner::lu : stokes::Preconditioner::none;
   p.bie.preconditioner_refresh = s.numerics.preconditioner_refresh;
+  p.bie.response = s.solver.response;
   p.hinge_penalty = {s.numerics.hinge_penalty, s.numerics.hinge_from_rest};
   p.volume_correction = s.numerics.volume_correction;
   p.follow_centroid = s.flow.follow_centroid && p.symmetry.trivial();

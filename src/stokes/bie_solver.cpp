@@ -148,88 +148,232 @@ void BoundaryIntegralSolver::right_hand_side(const Eigen::Matrix3Xd& x,
   }
 }
 
-BieResult BoundaryIntegralSolver::solve_prepared(const Eigen::Matrix3Xd& x, const LinearFlow* flow,
-                                                 double lambda, const Eigen::Matrix3Xd* guess) {
-  const Eigen::Index n = mesh_->n_nodes();
+void BoundaryIntegralSolver::right_hand_side_pair(const Eigen::Matrix3Xd& x,
+                                                  const Eigen::Matrix3Xd& load,
+                                                  const Eigen::Matrix3Xd& dload,
+                                                  const LinearFlow& flow,
+                                                  double capillary_number) {
+  // right_hand_side(load, flow) into rhs_ and right_hand_side(dload, no flow) into rhs2_, with
+  // the two single layers evaluated as one pair.
+  if (load.isZero(0.0) || dload.isZero(0.0)) {
+    right_hand_side(x, dload, nullptr, capillary_number);
+    rhs2_ = rhs_;
+    right_hand_side(x, load, &flow, capillary_number);
+    return;
+  }
   const int nt = layers_.n_targets();
   const std::vector<int>& targets = layers_.targets();
-  BieResult result;
-  sol_.resize(3, nt);
-  if (lambda == 1.0) {
-    sol_ = 0.5 * rhs_;
-  } else {
-    // (1+λ) u - ((1-λ)/(4π)) PV∮ u·T·n dS = rhs
-    // Wielandt deflation [Pozrikidis1992 §4.7]: with K = (1/4π) PV∮ ·T·n dS, the flux
-    // functional ⟨n, u⟩ = ∮ u·n dS is a left eigenvector of K with eigenvalue 1, so the
-    // operator has the eigenvalue 2λ (singular as λ → 0), which slows GMRES at λ < 1. With
-    // K' = K − v ⟨n, ·⟩ / ⟨n, v⟩ (v the node normals) that eigenvalue becomes 1 + λ and the rest
-    // of the spectrum is unchanged. The exact solution has zero flux (incompressible interior),
-    // so it solves both forms; the discrete flux error is divided by 1 + λ instead of 2λ.
-    const double a = 1.0 + lambda, b = (1.0 - lambda) / (4.0 * std::numbers::pi);
-    u_full_.resize(3, n);
-    out_t_.resize(3, nt);
-    const auto op = [&](const Eigen::VectorXd& w, Eigen::VectorXd& y) {
-      const Eigen::Map<const Eigen::Matrix3Xd> v(w.data(), 3, nt);
-      if (symmetry_.trivial()) {
-        u_full_ = v;
-      } else {
-        symmetry_.expand(v, u_full_);
-      }
-      layers_.double_layer(u_full_, out_t_);
-      Eigen::Map<Eigen::Matrix3Xd> out(y.data(), 3, nt);
-      out = a * v - b * out_t_;
-      if (v_flux_ != 0.0)
-        out += ((1.0 - lambda) * layers_.normal_flux(u_full_) / v_flux_) * v_targets_;
-    };
-    const bool precondition = tables_.options().preconditioner == Preconditioner::lu;
-    if (precondition && (!factored_ || factored_lambda_ != lambda ||
-                         last_iterations_ > tables_.options().preconditioner_refresh)) {
-      factor(lambda, v_targets_, v_flux_);
-      result.refactored = true;
-    }
-    const auto apply_lu = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) {
-      z.noalias() = lu_.solve(r);
-    };
-    const VectorMap lu_map(apply_lu);
-    // With the LU preconditioner GMRES starts from zero: its first iterate is already the
-    // preconditioned solution, and a warm start's residual would cost one more application
-    // than it saves (measured: 3.25 against 3.19 iterations per solve, Ca = 1.5, (10,8)).
-    if (precondition) {
-      sol_.setZero();
-    } else if (guess) {
-      symmetry_.restrict_to(*guess, sol_);
-    } else if (flow) {
-      for (int t = 0; t < nt; ++t)
-        sol_.col(t) = flow->grad * x.col(targets[static_cast<size_t>(t)]) + flow->U;
-    } else {
-      sol_ = rhs_ / a;
-    }
-    gmres_x_ = Eigen::Map<const Eigen::VectorXd>(sol_.data(), 3 * nt);
-    rhs_vector_ = Eigen::Map<const Eigen::VectorXd>(rhs_.data(), 3 * nt);
-    const GmresReport rep =
-        gmres(op, precondition ? &lu_map : nullptr, rhs_vector_, gmres_x_,
-              tables_.options().gmres_tolerance, tables_.options().gmres_restart,
-              tables_.options().gmres_max_iterations, gmres_);
-    Eigen::Map<Eigen::VectorXd>(sol_.data(), 3 * nt) = gmres_x_;
-    result.iterations = rep.iterations;
-    result.applications = rep.applications;
-    result.residual = rep.residual;
-    result.converged = rep.converged;
-    last_iterations_ = rep.iterations;
-    ++counters_.histogram[static_cast<size_t>(
-        std::min<int>(rep.iterations, static_cast<int>(counters_.histogram.size()) - 1))];
-  }
-  result.u.resize(3, n);
+  rhs_.resize(3, nt);
+  rhs2_.resize(3, nt);
+  for (int t = 0; t < nt; ++t)
+    rhs_.col(t) = 2.0 * (flow.grad * x.col(targets[static_cast<size_t>(t)]) + flow.U);
+  rhs2_.setZero();
+  out_t_.resize(3, nt);
+  out_t2_.resize(3, nt);
   if (symmetry_.trivial()) {
-    result.u = sol_;
+    layers_.single_layer_pair(load, dload, out_t_, out_t2_);
   } else {
-    symmetry_.expand(sol_, result.u);
+    load_t_.resize(3, nt);
+    load_full_.resize(3, load.cols());
+    load_full2_.resize(3, load.cols());
+    symmetry_.restrict_to(load, load_t_);
+    symmetry_.expand(load_t_, load_full_);
+    symmetry_.restrict_to(dload, load_t_);
+    symmetry_.expand(load_t_, load_full2_);
+    layers_.single_layer_pair(load_full_, load_full2_, out_t_, out_t2_);
+  }
+  rhs_ -= out_t_ / (4.0 * std::numbers::pi * capillary_number);
+  rhs2_ -= out_t2_ / (4.0 * std::numbers::pi * capillary_number);
+}
+
+void BoundaryIntegralSolver::operator_values(const Eigen::Matrix3Xd& u_full,
+                                             const Eigen::Matrix3Xd& v,
+                                             const Eigen::Matrix3Xd& layer, double lambda,
+                                             Eigen::VectorXd& y) const {
+  // (1+λ) u - ((1-λ)/(4π)) PV∮ u·T·n dS = rhs
+  // Wielandt deflation [Pozrikidis1992 §4.7]: with K = (1/4π) PV∮ ·T·n dS, the flux
+  // functional ⟨n, u⟩ = ∮ u·n dS is a left eigenvector of K with eigenvalue 1, so the
+  // operator has the eigenvalue 2λ (singular as λ → 0), which slows GMRES at λ < 1. With
+  // K' = K − v ⟨n, ·⟩ / ⟨n, v⟩ (v the node normals) that eigenvalue becomes 1 + λ and the rest
+  // of the spectrum is unchanged. The exact solution has zero flux (incompressible interior),
+  // so it solves both forms; the discrete flux error is divided by 1 + λ instead of 2λ.
+  const double a = 1.0 + lambda, b = (1.0 - lambda) / (4.0 * std::numbers::pi);
+  Eigen::Map<Eigen::Matrix3Xd> out(y.data(), 3, v.cols());
+  out = a * v - b * layer;
+  if (v_flux_ != 0.0)
+    out += ((1.0 - lambda) * layers_.normal_flux(u_full) / v_flux_) * v_targets_;
+}
+
+void BoundaryIntegralSolver::refresh_preconditioner(double lambda, BieResult& result) {
+  if (tables_.options().preconditioner == Preconditioner::lu &&
+      (!factored_ || factored_lambda_ != lambda ||
+       last_iterations_ > tables_.options().preconditioner_refresh)) {
+    factor(lambda, v_targets_, v_flux_);
+    result.refactored = true;
+  }
+}
+
+void BoundaryIntegralSolver::start_value(const Eigen::Matrix3Xd& x, const LinearFlow* flow,
+                                         double lambda, const Eigen::Matrix3Xd* guess,
+                                         const Eigen::Matrix3Xd& rhs, Eigen::VectorXd& start) {
+  const int nt = layers_.n_targets();
+  const std::vector<int>& targets = layers_.targets();
+  sol_.resize(3, nt);
+  // With the LU preconditioner GMRES starts from zero: its first iterate is already the
+  // preconditioned solution, and a warm start's residual would cost one more application
+  // than it saves (measured: 3.25 against 3.19 iterations per solve, Ca = 1.5, (10,8)).
+  if (tables_.options().preconditioner == Preconditioner::lu) {
+    sol_.setZero();
+  } else if (guess) {
+    symmetry_.restrict_to(*guess, sol_);
+  } else if (flow) {
+    for (int t = 0; t < nt; ++t)
+      sol_.col(t) = flow->grad * x.col(targets[static_cast<size_t>(t)]) + flow->U;
+  } else {
+    sol_ = rhs / (1.0 + lambda);
+  }
+  start = Eigen::Map<const Eigen::VectorXd>(sol_.data(), 3 * nt);
+}
+
+void BoundaryIntegralSolver::record(const GmresReport& rep, BieResult& result) {
+  result.iterations = rep.iterations;
+  result.applications = rep.applications;
+  result.residual = rep.residual;
+  result.converged = rep.converged;
+  ++counters_.histogram[static_cast<size_t>(
+      std::min<int>(rep.iterations, static_cast<int>(counters_.histogram.size()) - 1))];
+}
+
+void BoundaryIntegralSolver::finish(const Eigen::Matrix3Xd& sol, BieResult& result) {
+  result.u.resize(3, mesh_->n_nodes());
+  if (symmetry_.trivial()) {
+    result.u = sol;
+  } else {
+    symmetry_.expand(sol, result.u);
   }
   mesh_->average_coincident(result.u);
   ++counters_.solves;
   counters_.iterations += result.iterations;
   counters_.applications += result.applications;
+}
+
+BieResult BoundaryIntegralSolver::solve_prepared(const Eigen::Matrix3Xd& x, const LinearFlow* flow,
+                                                 double lambda, const Eigen::Matrix3Xd* guess) {
+  const int nt = layers_.n_targets();
+  BieResult result;
+  if (lambda == 1.0) {
+    sol_ = 0.5 * rhs_;
+    finish(sol_, result);
+    return result;
+  }
+  u_full_.resize(3, mesh_->n_nodes());
+  out_t_.resize(3, nt);
+  const auto op = [&](const Eigen::VectorXd& w, Eigen::VectorXd& y) {
+    const Eigen::Map<const Eigen::Matrix3Xd> v(w.data(), 3, nt);
+    if (symmetry_.trivial()) {
+      u_full_ = v;
+    } else {
+      symmetry_.expand(v, u_full_);
+    }
+    layers_.double_layer(u_full_, out_t_);
+    operator_values(u_full_, v, out_t_, lambda, y);
+  };
+  refresh_preconditioner(lambda, result);
+  const auto apply_lu = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) {
+    z.noalias() = lu_.solve(r);
+  };
+  const VectorMap lu_map(apply_lu);
+  const bool precondition = tables_.options().preconditioner == Preconditioner::lu;
+  start_value(x, flow, lambda, guess, rhs_, gmres_x_);
+  rhs_vector_ = Eigen::Map<const Eigen::VectorXd>(rhs_.data(), 3 * nt);
+  const GmresReport rep = gmres(op, precondition ? &lu_map : nullptr, rhs_vector_, gmres_x_,
+                                tables_.options().gmres_tolerance,
+                                tables_.options().gmres_restart,
+                                tables_.options().gmres_max_iterations, gmres_);
+  sol_ = Eigen::Map<const Eigen::Matrix3Xd>(gmres_x_.data(), 3, nt);
+  record(rep, result);
+  last_iterations_ = rep.iterations;
+  finish(sol_, result);
   return result;
+}
+
+BiePair BoundaryIntegralSolver::solve_prepared_pair(const Eigen::Matrix3Xd& x,
+                                                    const LinearFlow* flow, double lambda,
+                                                    const Eigen::Matrix3Xd* guess,
+                                                    const Eigen::Matrix3Xd* dguess) {
+  // Two solves of one operator, by two GMRES runs in step: while both need the operator, it is
+  // applied to both directions at once (double_layer_pair), which reads the stored Duffy
+  // geometry once and shares the kernel's r-dependent part. Each run's arithmetic is that of
+  // solve_prepared; only the preconditioner's refresh is decided once for the pair, before it,
+  // from the larger iteration count of the pair before.
+  const int nt = layers_.n_targets();
+  BiePair out;
+  if (lambda == 1.0) {
+    sol_ = 0.5 * rhs_;
+    finish(sol_, out.u);
+    sol_ = 0.5 * rhs2_;
+    finish(sol_, out.du);
+    return out;
+  }
+  u_full_.resize(3, mesh_->n_nodes());
+  u_full2_.resize(3, mesh_->n_nodes());
+  out_t_.resize(3, nt);
+  out_t2_.resize(3, nt);
+  const auto expand = [&](const Eigen::VectorXd& w, Eigen::Matrix3Xd& full) {
+    const Eigen::Map<const Eigen::Matrix3Xd> v(w.data(), 3, nt);
+    if (symmetry_.trivial()) {
+      full = v;
+    } else {
+      symmetry_.expand(v, full);
+    }
+  };
+  refresh_preconditioner(lambda, out.u);
+  const auto apply_lu = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) {
+    z.noalias() = lu_.solve(r);
+  };
+  const VectorMap lu_map(apply_lu);
+  const bool precondition = tables_.options().preconditioner == Preconditioner::lu;
+  const BieOptions& o = tables_.options();
+  start_value(x, flow, lambda, guess, rhs_, gmres_x_);
+  start_value(x, nullptr, lambda, dguess, rhs2_, gmres_x2_);
+  rhs_vector_ = Eigen::Map<const Eigen::VectorXd>(rhs_.data(), 3 * nt);
+  rhs_vector2_ = Eigen::Map<const Eigen::VectorXd>(rhs2_.data(), 3 * nt);
+  GmresSolve s1(precondition ? &lu_map : nullptr, rhs_vector_, gmres_x_, o.gmres_tolerance,
+                o.gmres_restart, o.gmres_max_iterations, gmres_);
+  GmresSolve s2(precondition ? &lu_map : nullptr, rhs_vector2_, gmres_x2_, o.gmres_tolerance,
+                o.gmres_restart, o.gmres_max_iterations, gmres2_);
+  for (;;) {
+    const Eigen::VectorXd* v1 = s1.request();
+    const Eigen::VectorXd* v2 = s2.request();
+    if (!v1 && !v2) break;
+    if (v1 && v2) {
+      expand(*v1, u_full_);
+      expand(*v2, u_full2_);
+      layers_.double_layer_pair(u_full_, u_full2_, out_t_, out_t2_);
+      operator_values(u_full_, Eigen::Map<const Eigen::Matrix3Xd>(v1->data(), 3, nt), out_t_,
+                      lambda, s1.result());
+      operator_values(u_full2_, Eigen::Map<const Eigen::Matrix3Xd>(v2->data(), 3, nt), out_t2_,
+                      lambda, s2.result());
+      s1.deliver();
+      s2.deliver();
+    } else {
+      GmresSolve& s = v1 ? s1 : s2;
+      const Eigen::VectorXd* v = v1 ? v1 : v2;
+      expand(*v, u_full_);
+      layers_.double_layer(u_full_, out_t_);
+      operator_values(u_full_, Eigen::Map<const Eigen::Matrix3Xd>(v->data(), 3, nt), out_t_,
+                      lambda, s.result());
+      s.deliver();
+    }
+  }
+  record(s1.report(), out.u);
+  record(s2.report(), out.du);
+  last_iterations_ = std::max(s1.report().iterations, s2.report().iterations);
+  sol_ = Eigen::Map<const Eigen::Matrix3Xd>(gmres_x_.data(), 3, nt);
+  finish(sol_, out.u);
+  sol_ = Eigen::Map<const Eigen::Matrix3Xd>(gmres_x2_.data(), 3, nt);
+  finish(sol_, out.du);
+  return out;
 }
 
 BieResult BoundaryIntegralSolver::solve(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& load,
@@ -249,6 +393,10 @@ BiePair BoundaryIntegralSolver::solve_with_response(
   check(x, load, flow, lambda, capillary_number, guess);
   check(x, dload, flow, lambda, capillary_number, dguess, dload_scale);
   prepare(x, lambda, near);
+  if (tables_.options().response == ResponseSolve::fused) {
+    right_hand_side_pair(x, load, dload, flow, capillary_number);
+    return solve_prepared_pair(x, &flow, lambda, guess, dguess);
+  }
   BiePair out;
   right_hand_side(x, load, &flow, capillary_number);
   out.u = solve_prepared(x, &flow, lambda, guess);

@@ -121,18 +121,42 @@ class BoundaryIntegralSolver {
   /// rhs_ = 2 u∞ (if flow) - S[load] / (4π Ca) at the targets.
   void right_hand_side(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& load,
                        const LinearFlow* flow, double capillary_number);
+  /// right_hand_side for load (with the flow) into rhs_ and for dload (without) into rhs2_,
+  /// the two single layers as one pair.
+  void right_hand_side_pair(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& load,
+                            const Eigen::Matrix3Xd& dload, const LinearFlow& flow,
+                            double capillary_number);
   /// Solve for rhs_ on the prepared geometry; the start is guess, or u∞ (flow), or rhs/(1+λ).
   BieResult solve_prepared(const Eigen::Matrix3Xd& x, const LinearFlow* flow, double lambda,
                            const Eigen::Matrix3Xd* guess);
+  /// solve_prepared for rhs_ (flow, guess) and rhs2_ (no flow, dguess), the two GMRES runs in
+  /// step with their operator applications paired.
+  BiePair solve_prepared_pair(const Eigen::Matrix3Xd& x, const LinearFlow* flow, double lambda,
+                              const Eigen::Matrix3Xd* guess, const Eigen::Matrix3Xd* dguess);
+  /// y = the operator at the reduced unknowns v, given u_full = expand(v) and its double layer.
+  void operator_values(const Eigen::Matrix3Xd& u_full, const Eigen::Matrix3Xd& v,
+                       const Eigen::Matrix3Xd& layer, double lambda, Eigen::VectorXd& y) const;
+  /// Refactor the LU preconditioner if it is missing, of another λ, or has aged.
+  void refresh_preconditioner(double lambda, BieResult& result);
+  /// The GMRES start for right-hand side rhs (see solve_prepared) into start.
+  void start_value(const Eigen::Matrix3Xd& x, const LinearFlow* flow, double lambda,
+                   const Eigen::Matrix3Xd* guess, const Eigen::Matrix3Xd& rhs,
+                   Eigen::VectorXd& start);
+  /// The GMRES report into result and the iteration histogram.
+  void record(const GmresReport& rep, BieResult& result);
+  /// result.u = the averaged nodal field of the reduced solution sol; the solve counters.
+  void finish(const Eigen::Matrix3Xd& sol, BieResult& result);
 
   const geometry::SurfaceMesh* mesh_;
   QuadratureTables tables_;
   Symmetry symmetry_;
   LayerPotentials layers_;  // holds a pointer to symmetry_
-  GmresWorkspace gmres_;
-  // Scratch of a solve, [3, T] (targets) and [3, N] (nodes).
+  GmresWorkspace gmres_, gmres2_;  // the second: the response solve of a fused pair
+  // Scratch of a solve, [3, T] (targets) and [3, N] (nodes); the 2s: the fused pair's response.
   Eigen::Matrix3Xd rhs_, sol_, v_targets_, flux_w_, u_full_, out_t_, load_t_, load_full_;
-  Eigen::VectorXd gmres_x_, rhs_vector_;  // the GMRES unknown and right-hand side, [3T]
+  Eigen::Matrix3Xd rhs2_, u_full2_, out_t2_, load_full2_;
+  // The GMRES unknowns and right-hand sides, [3T].
+  Eigen::VectorXd gmres_x_, rhs_vector_, gmres_x2_, rhs_vector2_;
   double v_flux_ = 0.0;                   // ⟨n, v⟩ of the deflation vector (0: no deflation)
   Eigen::MatrixXd dense_;                 // the assembled operator before factoring, [3T, 3T]
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;

@@ -19,7 +19,8 @@ int regular_order(const geometry::SurfaceMesh& mesh, const BieOptions& o) {
   return o.far_order > 0 ? o.far_order : mesh.n_b();
 }
 
-constexpr int kMaxNb = kMaxPoints;  // line buffers: N_B <= kMaxPoints and K <= 3
+constexpr int kMaxNb = kMaxPoints;  // line buffers: N_B <= kMaxPoints and K <= kMaxK
+constexpr int kMaxK = 6;            // components interpolated at once: two 3-vector fields
 
 #if defined(__AVX512F__)
 /// line_contract (below) with the row of N_B K values of G held in V vectors of registers (a
@@ -32,7 +33,7 @@ void line_contract_v(const double* hf, const double* dhf, const double* fe, int 
   const int row = nb * k;
   const __mmask8 last = tail_mask(row, 8 * (V - 1));
   __m512d acc[D][V];
-#pragma GCC unroll 6
+#pragma GCC unroll 12
   for (int v = 0; v < V; ++v) {
     const __m512d f = _mm512_maskz_loadu_pd(v == V - 1 ? last : 0xFF, fe + 8 * v);
     acc[0][v] = _mm512_mul_pd(_mm512_set1_pd(hf[0]), f);
@@ -41,14 +42,14 @@ void line_contract_v(const double* hf, const double* dhf, const double* fe, int 
   for (int l = 1; l < nb; ++l) {
     const __m512d h = _mm512_set1_pd(hf[l]);
     const __m512d dh = D == 2 ? _mm512_set1_pd(dhf[l]) : h;
-#pragma GCC unroll 6
+#pragma GCC unroll 12
     for (int v = 0; v < V; ++v) {
       const __m512d f = _mm512_maskz_loadu_pd(v == V - 1 ? last : 0xFF, fe + l * row + 8 * v);
       acc[0][v] = _mm512_fmadd_pd(h, f, acc[0][v]);
       if constexpr (D == 2) acc[1][v] = _mm512_fmadd_pd(dh, f, acc[1][v]);
     }
   }
-#pragma GCC unroll 6
+#pragma GCC unroll 12
   for (int v = 0; v < V; ++v) {
     _mm512_mask_storeu_pd(g + 8 * v, v == V - 1 ? last : 0xFF, acc[0][v]);
     if constexpr (D == 2) _mm512_mask_storeu_pd(dg + 8 * v, v == V - 1 ? last : 0xFF, acc[1][v]);
@@ -58,7 +59,7 @@ void line_contract_v(const double* hf, const double* dhf, const double* fe, int 
 template <int D>
 void line_contract_d(const double* hf, const double* dhf, const double* fe, int nb, int k,
                      double* g, double* dg) {
-  switch ((nb * k + 7) / 8) {  // N_B K <= 48
+  switch ((nb * k + 7) / 8) {  // N_B K <= 96
     case 1:
       return line_contract_v<1, D>(hf, dhf, fe, nb, k, g, dg);
     case 2:
@@ -69,8 +70,20 @@ void line_contract_d(const double* hf, const double* dhf, const double* fe, int 
       return line_contract_v<4, D>(hf, dhf, fe, nb, k, g, dg);
     case 5:
       return line_contract_v<5, D>(hf, dhf, fe, nb, k, g, dg);
-    default:
+    case 6:
       return line_contract_v<6, D>(hf, dhf, fe, nb, k, g, dg);
+    case 7:
+      return line_contract_v<7, D>(hf, dhf, fe, nb, k, g, dg);
+    case 8:
+      return line_contract_v<8, D>(hf, dhf, fe, nb, k, g, dg);
+    case 9:
+      return line_contract_v<9, D>(hf, dhf, fe, nb, k, g, dg);
+    case 10:
+      return line_contract_v<10, D>(hf, dhf, fe, nb, k, g, dg);
+    case 11:
+      return line_contract_v<11, D>(hf, dhf, fe, nb, k, g, dg);
+    default:
+      return line_contract_v<12, D>(hf, dhf, fe, nb, k, g, dg);
   }
 }
 #else
@@ -122,23 +135,23 @@ void line_chunks(const double* ht, Eigen::Index rows, Eigen::Index len, Eigen::I
   for (int b = 0; b < B; ++b) {
     mask[b] = tail_mask(len, p + 8 * b);
     const __m512d h = _mm512_maskz_loadu_pd(mask[b], ht + p + 8 * b);
-#pragma GCC unroll 3
+#pragma GCC unroll 6
     for (int c = 0; c < K; ++c) acc[b][c] = _mm512_mul_pd(h, _mm512_set1_pd(g[c]));
   }
   for (int m = 1; m < nb; ++m) {
     __m512d gm[K];
-#pragma GCC unroll 3
+#pragma GCC unroll 6
     for (int c = 0; c < K; ++c) gm[c] = _mm512_set1_pd(g[m * K + c]);
 #pragma GCC unroll 4
     for (int b = 0; b < B; ++b) {
       const __m512d h = _mm512_maskz_loadu_pd(mask[b], ht + m * rows + p + 8 * b);
-#pragma GCC unroll 3
+#pragma GCC unroll 6
       for (int c = 0; c < K; ++c) acc[b][c] = _mm512_fmadd_pd(h, gm[c], acc[b][c]);
     }
   }
 #pragma GCC unroll 4
   for (int b = 0; b < B; ++b)
-#pragma GCC unroll 3
+#pragma GCC unroll 6
     for (int c = 0; c < K; ++c)
       _mm512_mask_storeu_pd(out + c * stride + p + 8 * b, mask[b], acc[b][c]);
 }
@@ -146,8 +159,9 @@ void line_chunks(const double* ht, Eigen::Index rows, Eigen::Index len, Eigen::I
 template <int K>
 void line_points_k(const double* ht, Eigen::Index rows, Eigen::Index len, const double* g, int nb,
                    double* out, Eigen::Index stride) {
+  constexpr Eigen::Index kMaxChunks = K > 3 ? 2 : 4;  // B K sums + K values of G in registers
   for (Eigen::Index p = 0; p < len;) {
-    switch (std::min<Eigen::Index>((len - p + 7) / 8, 4)) {
+    switch (std::min<Eigen::Index>((len - p + 7) / 8, kMaxChunks)) {
       case 4:
         line_chunks<K, 4>(ht, rows, len, p, g, nb, out, stride);
         p += 32;
@@ -230,8 +244,10 @@ void line_points(const double* ht, Eigen::Index rows, Eigen::Index len, const do
       return line_points_k<1>(ht, rows, len, g, nb, out, stride);
     case 2:
       return line_points_k<2>(ht, rows, len, g, nb, out, stride);
-    default:
+    case 3:
       return line_points_k<3>(ht, rows, len, g, nb, out, stride);
+    default:
+      return line_points_k<6>(ht, rows, len, g, nb, out, stride);
   }
 #else
   for (int c = 0; c < k; ++c) {
@@ -354,8 +370,10 @@ QuadratureTables::QuadratureTables(const geometry::SurfaceMesh& mesh, const BieO
 void QuadratureTables::interpolate(int c, const double* fe, const double* fe_t, int k, double* out,
                                    Eigen::Index stride) const {
   const int nb = mesh_->n_b();
+  if (k != 1 && k != 2 && k != 3 && k != kMaxK)
+    throw std::invalid_argument("QuadratureTables::interpolate: k must be 1, 2, 3 or 6");
   const Eigen::Index r0 = duffy_offset(c);
-  double g[kMaxNb * 3];
+  double g[kMaxNb * kMaxK];
   for (size_t l = line_offset_[static_cast<size_t>(c)];
        l < line_offset_[static_cast<size_t>(c) + 1]; ++l) {
     const RuleLine& line = lines_[l];
@@ -372,7 +390,7 @@ void QuadratureTables::interpolate_geometry(int c, const double* xe, const doubl
                                             Eigen::Index t_stride) const {
   const int nb = mesh_->n_b();
   const Eigen::Index r0 = duffy_offset(c);
-  double g[kMaxNb * 3], dg[kMaxNb * 3];
+  double g[kMaxNb * kMaxK], dg[kMaxNb * kMaxK];  // K = 3 used; sized as line_contract's bound
   for (size_t l = line_offset_[static_cast<size_t>(c)];
        l < line_offset_[static_cast<size_t>(c) + 1]; ++l) {
     const RuleLine& line = lines_[l];
@@ -610,54 +628,67 @@ std::vector<NearPair> LayerPotentials::near_pairs(int t) const {
           near_.pairs.begin() + near_.pair_begin[static_cast<size_t>(t) + 1]};
 }
 
-template <class ElementSum>
-Eigen::Vector3d LayerPotentials::sum_far_elements(int t, ElementSum&& element_sum) const {
-  // The near pairs of target t are sorted by element: skip those, sum the regular rule elsewhere.
-  Eigen::Vector3d acc = Eigen::Vector3d::Zero();
-  int k = near_.pair_begin[static_cast<size_t>(t)];
-  const int kend = near_.pair_begin[static_cast<size_t>(t) + 1];
-  for (int e = 0; e < n_elements_; ++e) {
-    if (k < kend && near_.pairs[static_cast<size_t>(k)].element == e) {
-      ++k;
-      continue;
+namespace {
+
+/// The D densities' rows of a stacked field at the points of one Duffy rule: density d's component
+/// k in row first + 3 d + k of buf.
+template <int D>
+void density_rows(const RowMatrix& buf, int first, Soa3 (&out)[D]) {
+  for (int d = 0; d < D; ++d)
+    out[d] = {{buf.row(first + 3 * d).data(), buf.row(first + 3 * d + 1).data(),
+               buf.row(first + 3 * d + 2).data()}};
+}
+
+}  // namespace
+
+template <int D>
+const double* LayerPotentials::stack(const Eigen::Matrix3Xd* const (&f)[D],
+                                     const double*& transposed) const {
+  // One density is interpolated from itself; two as one [6, N] field, whose line contractions
+  // and point sums are those of each density's own (QuadratureTables::interpolate).
+  const int nb = tables_->mesh().n_b();
+  if constexpr (D == 1) {
+    if (field_t_.cols() != f[0]->cols()) field_t_.resize(3, f[0]->cols());
+    transpose_nodes(*f[0], nb, field_t_);
+    transposed = field_t_.data();
+    return f[0]->data();
+  } else {
+    const Eigen::Index n = f[0]->cols();
+    if (stacked_.cols() != n) {
+      stacked_.resize(3 * D, n);
+      stacked_t_.resize(3 * D, n);
     }
-    acc += element_sum(Eigen::Index{e} * per_element_);
+    for (int d = 0; d < D; ++d) stacked_.middleRows(3 * d, 3) = *f[d];
+    transpose_nodes(stacked_, nb, stacked_t_);
+    transposed = stacked_t_.data();
+    return stacked_.data();
   }
-  return acc;
 }
 
-Eigen::Vector3d LayerPotentials::far_stokeslet(int t, const RowMatrix& g) const {
-  const Eigen::Vector3d x0 = x_->col(targets_[static_cast<size_t>(t)]);
-  return sum_far_elements(t, [&](Eigen::Index q0) {
-    return stokeslet_sum(soa(xq_, q0), soa(g, q0), per_element_, x0);
-  });
-}
-
-Eigen::Vector3d LayerPotentials::far_stresslet(int t, const RowMatrix& u,
-                                               const Eigen::Vector3d& u0) const {
-  const Eigen::Vector3d x0 = x_->col(targets_[static_cast<size_t>(t)]);
-  return sum_far_elements(t, [&](Eigen::Index q0) {
-    return stresslet_sum(soa(xq_, q0), soa(mq_, q0), soa(u, q0), per_element_, x0, u0);
-  });
-}
-
-void LayerPotentials::single_layer(const Eigen::Matrix3Xd& f,
-                                   Eigen::Ref<Eigen::Matrix3Xd> out) const {
+template <int D>
+void LayerPotentials::single_layers(const Eigen::Matrix3Xd* const (&f)[D],
+                                    Eigen::Ref<Eigen::Matrix3Xd>* const (&out)[D]) const {
   const Eigen::Index nq = tables_->regular().n_points();
-  if (field_q_.cols() != nq) field_q_.resize(3, nq);
-  tables_->regular().values_into(f, field_q_);
-  for (int k = 0; k < 3; ++k) field_q_.row(k) = field_q_.row(k).cwiseProduct(wq_.transpose());
+  for (int d = 0; d < D; ++d) {
+    RowMatrix& q = field_q_[static_cast<size_t>(d)];
+    if (q.cols() != nq) q.resize(3, nq);
+    tables_->regular().values_into(*f[d], q);
+    for (int k = 0; k < 3; ++k) q.row(k) = q.row(k).cwiseProduct(wq_.transpose());
+  }
   const int nn = tables_->mesh().nodes_per_element(), n = n_targets();
   const Eigen::Index npairs = static_cast<Eigen::Index>(near_.pairs.size());
-  if (near_sum_.cols() < npairs) near_sum_.resize(3, npairs + npairs / 4);
-  if (field_t_.cols() != f.cols()) field_t_.resize(3, f.cols());
-  transpose_nodes(f, tables_->mesh().n_b(), field_t_);
-  const Eigen::Index stride = xd_.cols();
+  for (int d = 0; d < D; ++d)
+    if (near_sum_[static_cast<size_t>(d)].cols() < npairs)
+      near_sum_[static_cast<size_t>(d)].resize(3, npairs + npairs / 4);
+  const double* fe_t = nullptr;
+  const double* fe = stack<D>(f, fe_t);
+  const Eigen::Index stride = xd_.cols(), element_block = Eigen::Index{3 * D} * nn;
   const int n_used = static_cast<int>(used_instances_.size());
 #pragma omp parallel
   {
-    // x, n dS, dS (rows 0-6), the tangents (7-12, scratch of duffy_geometry), then Δf dS (7-9)
-    RowMatrix& buf = thread_buffer(13);
+    // x, n dS, dS (rows 0-6), the tangents (7-12, scratch of duffy_geometry), then Δf dS of each
+    // density (7 .. 7 + 3D)
+    RowMatrix& buf = thread_buffer(7 + std::max(6, 3 * D));
     const Eigen::Index len = buf.cols();
 #pragma omp for schedule(dynamic, 8)
     for (int k = 0; k < n_used; ++k) {
@@ -675,31 +706,136 @@ void LayerPotentials::single_layer(const Eigen::Matrix3Xd& f,
         xs = soa(buf, 0);
         ds = buf.row(6).data();
       }
-      tables_->interpolate(c, f.col(Eigen::Index{e} * nn).data(),
-                           field_t_.col(Eigen::Index{e} * nn).data(), 3, buf.row(7).data(), len);
-      for (int r = 7; r < 10; ++r) {
+      tables_->interpolate(c, fe + e * element_block, fe_t + e * element_block, 3 * D,
+                           buf.row(7).data(), len);
+      for (int r = 7; r < 7 + 3 * D; ++r) {
         double* g = buf.row(r).data();
 #pragma omp simd
         for (Eigen::Index q = 0; q < m; ++q) g[q] *= ds[q];
       }
-      const Soa3 gs{{buf.row(7).data(), buf.row(8).data(), buf.row(9).data()}};
+      Soa3 gs[D];
+      density_rows<D>(buf, 7, gs);
       for (int j = inst_begin_[static_cast<size_t>(task)];
            j < inst_begin_[static_cast<size_t>(task) + 1]; ++j) {
         const int pk = inst_pairs_[static_cast<size_t>(j)];
-        near_sum_.col(pk) = stokeslet_sum(
+        Eigen::Vector3d sums[D];
+        stokeslet_sums<D>(
             xs, gs, m,
-            x_->col(targets_[static_cast<size_t>(pair_target_[static_cast<size_t>(pk)])]));
+            x_->col(targets_[static_cast<size_t>(pair_target_[static_cast<size_t>(pk)])]), sums);
+        for (int d = 0; d < D; ++d) near_sum_[static_cast<size_t>(d)].col(pk) = sums[d];
       }
     }
   }
 #pragma omp parallel for schedule(static)
   for (int t = 0; t < n; ++t) {
-    Eigen::Vector3d acc = far_stokeslet(t, field_q_);
-    for (int k = near_.pair_begin[static_cast<size_t>(t)];
-         k < near_.pair_begin[static_cast<size_t>(t) + 1]; ++k)
-      acc += near_sum_.col(k);
-    out.col(t) = acc;
+    const Eigen::Vector3d x0 = x_->col(targets_[static_cast<size_t>(t)]);
+    Eigen::Vector3d acc[D];
+    for (int d = 0; d < D; ++d) acc[d].setZero();
+    // The far elements: those without a pair (the pairs of t are sorted by element).
+    int k = near_.pair_begin[static_cast<size_t>(t)];
+    const int kend = near_.pair_begin[static_cast<size_t>(t) + 1];
+    for (int e = 0; e < n_elements_; ++e) {
+      if (k < kend && near_.pairs[static_cast<size_t>(k)].element == e) {
+        ++k;
+        continue;
+      }
+      const Eigen::Index q0 = Eigen::Index{e} * per_element_;
+      Soa3 gs[D];
+      for (int d = 0; d < D; ++d) gs[d] = soa(field_q_[static_cast<size_t>(d)], q0);
+      Eigen::Vector3d sums[D];
+      stokeslet_sums<D>(soa(xq_, q0), gs, per_element_, x0, sums);
+      for (int d = 0; d < D; ++d) acc[d] += sums[d];
+    }
+    for (int j = near_.pair_begin[static_cast<size_t>(t)];
+         j < near_.pair_begin[static_cast<size_t>(t) + 1]; ++j)
+      for (int d = 0; d < D; ++d) acc[d] += near_sum_[static_cast<size_t>(d)].col(j);
+    for (int d = 0; d < D; ++d) out[d]->col(t) = acc[d];
   }
+}
+
+template <int D>
+void LayerPotentials::double_layers(const Eigen::Matrix3Xd* const (&u)[D],
+                                    Eigen::Ref<Eigen::Matrix3Xd>* const (&out)[D]) const {
+  if (!stored_) throw std::logic_error("LayerPotentials::double_layer needs stored Duffy geometry");
+  const Eigen::Index nq = tables_->regular().n_points();
+  for (int d = 0; d < D; ++d) {
+    RowMatrix& q = field_q_[static_cast<size_t>(d)];
+    if (q.cols() != nq) q.resize(3, nq);
+    tables_->regular().values_into(*u[d], q);
+  }
+  const int nn = tables_->mesh().nodes_per_element(), n = n_targets();
+  const Eigen::Index npairs = static_cast<Eigen::Index>(near_.pairs.size());
+  for (int d = 0; d < D; ++d)
+    if (near_sum_[static_cast<size_t>(d)].cols() < npairs)
+      near_sum_[static_cast<size_t>(d)].resize(3, npairs + npairs / 4);
+  const double* ue_t = nullptr;
+  const double* ue = stack<D>(u, ue_t);
+  const Eigen::Index stride = xd_.cols(), element_block = Eigen::Index{3 * D} * nn;
+  const int n_used = static_cast<int>(used_instances_.size());
+#pragma omp parallel
+  {
+    RowMatrix& buf = thread_buffer(3 * D);  // the densities at the rule points
+    const Eigen::Index len = buf.cols();
+#pragma omp for schedule(dynamic, 8)
+    for (int k = 0; k < n_used; ++k) {
+      const int task = used_instances_[static_cast<size_t>(k)];
+      const int c = task / n_elements_, e = task % n_elements_;
+      const Eigen::Index m = tables_->duffy_size(c);
+      tables_->interpolate(c, ue + e * element_block, ue_t + e * element_block, 3 * D, buf.data(),
+                           len);
+      const double* xd = xd_.data() + inst_store_[static_cast<size_t>(task)];
+      const Soa3 xs{{xd, xd + stride, xd + 2 * stride}},
+          ms{{xd + 3 * stride, xd + 4 * stride, xd + 5 * stride}};
+      Soa3 us[D];
+      density_rows<D>(buf, 0, us);
+      for (int j = inst_begin_[static_cast<size_t>(task)];
+           j < inst_begin_[static_cast<size_t>(task) + 1]; ++j) {
+        const int pk = inst_pairs_[static_cast<size_t>(j)];
+        const int node = targets_[static_cast<size_t>(pair_target_[static_cast<size_t>(pk)])];
+        Eigen::Vector3d u0[D], sums[D];
+        for (int d = 0; d < D; ++d) u0[d] = u[d]->col(node);
+        stresslet_sums<D>(xs, ms, us, m, x_->col(node), u0, sums);
+        for (int d = 0; d < D; ++d) near_sum_[static_cast<size_t>(d)].col(pk) = sums[d];
+      }
+    }
+  }
+#pragma omp parallel for schedule(static)
+  for (int t = 0; t < n; ++t) {
+    const int node = targets_[static_cast<size_t>(t)];
+    const Eigen::Vector3d x0 = x_->col(node);
+    Eigen::Vector3d u0[D], acc[D];
+    for (int d = 0; d < D; ++d) {
+      u0[d] = u[d]->col(node);
+      acc[d].setZero();
+    }
+    int k = near_.pair_begin[static_cast<size_t>(t)];
+    const int kend = near_.pair_begin[static_cast<size_t>(t) + 1];
+    for (int e = 0; e < n_elements_; ++e) {  // the far elements, as in single_layers
+      if (k < kend && near_.pairs[static_cast<size_t>(k)].element == e) {
+        ++k;
+        continue;
+      }
+      const Eigen::Index q0 = Eigen::Index{e} * per_element_;
+      Soa3 us[D];
+      for (int d = 0; d < D; ++d) us[d] = soa(field_q_[static_cast<size_t>(d)], q0);
+      Eigen::Vector3d sums[D];
+      stresslet_sums<D>(soa(xq_, q0), soa(mq_, q0), us, per_element_, x0, u0, sums);
+      for (int d = 0; d < D; ++d) acc[d] += sums[d];
+    }
+    for (int j = near_.pair_begin[static_cast<size_t>(t)];
+         j < near_.pair_begin[static_cast<size_t>(t) + 1]; ++j)
+      for (int d = 0; d < D; ++d) acc[d] += near_sum_[static_cast<size_t>(d)].col(j);
+    // PV∮ u·T·n dS = ∮ (u - u0)·T·n dS + u0 · PV∮ T·n dS, PV∮ T·n dS = -4π I [Pozrikidis1992
+    // eq. 2.3.19]
+    for (int d = 0; d < D; ++d) out[d]->col(t) = acc[d] - 4.0 * std::numbers::pi * u0[d];
+  }
+}
+
+void LayerPotentials::single_layer(const Eigen::Matrix3Xd& f,
+                                   Eigen::Ref<Eigen::Matrix3Xd> out) const {
+  const Eigen::Matrix3Xd* const fs[1] = {&f};
+  Eigen::Ref<Eigen::Matrix3Xd>* const outs[1] = {&out};
+  single_layers<1>(fs, outs);
 }
 
 Eigen::Matrix3Xd LayerPotentials::single_layer(const Eigen::Matrix3Xd& f) const {
@@ -708,59 +844,33 @@ Eigen::Matrix3Xd LayerPotentials::single_layer(const Eigen::Matrix3Xd& f) const 
   return out;
 }
 
+void LayerPotentials::single_layer_pair(const Eigen::Matrix3Xd& f, const Eigen::Matrix3Xd& g,
+                                        Eigen::Ref<Eigen::Matrix3Xd> out_f,
+                                        Eigen::Ref<Eigen::Matrix3Xd> out_g) const {
+  const Eigen::Matrix3Xd* const fs[2] = {&f, &g};
+  Eigen::Ref<Eigen::Matrix3Xd>* const outs[2] = {&out_f, &out_g};
+  single_layers<2>(fs, outs);
+}
+
 void LayerPotentials::double_layer(const Eigen::Matrix3Xd& u,
                                    Eigen::Ref<Eigen::Matrix3Xd> out) const {
-  if (!stored_) throw std::logic_error("LayerPotentials::double_layer needs stored Duffy geometry");
-  const Eigen::Index nq = tables_->regular().n_points();
-  if (field_q_.cols() != nq) field_q_.resize(3, nq);
-  tables_->regular().values_into(u, field_q_);
-  const int nn = tables_->mesh().nodes_per_element(), n = n_targets();
-  const Eigen::Index npairs = static_cast<Eigen::Index>(near_.pairs.size());
-  if (near_sum_.cols() < npairs) near_sum_.resize(3, npairs + npairs / 4);
-  if (field_t_.cols() != u.cols()) field_t_.resize(3, u.cols());
-  transpose_nodes(u, tables_->mesh().n_b(), field_t_);
-  const Eigen::Index stride = xd_.cols();
-  const int n_used = static_cast<int>(used_instances_.size());
-#pragma omp parallel
-  {
-    RowMatrix& buf = thread_buffer(3);  // u at the rule points
-    const Eigen::Index len = buf.cols();
-#pragma omp for schedule(dynamic, 8)
-    for (int k = 0; k < n_used; ++k) {
-      const int task = used_instances_[static_cast<size_t>(k)];
-      const int c = task / n_elements_, e = task % n_elements_;
-      const Eigen::Index m = tables_->duffy_size(c);
-      tables_->interpolate(c, u.col(Eigen::Index{e} * nn).data(),
-                           field_t_.col(Eigen::Index{e} * nn).data(), 3, buf.data(), len);
-      const double* xd = xd_.data() + inst_store_[static_cast<size_t>(task)];
-      const Soa3 xs{{xd, xd + stride, xd + 2 * stride}},
-          ms{{xd + 3 * stride, xd + 4 * stride, xd + 5 * stride}};
-      const Soa3 us{{buf.row(0).data(), buf.row(1).data(), buf.row(2).data()}};
-      for (int j = inst_begin_[static_cast<size_t>(task)];
-           j < inst_begin_[static_cast<size_t>(task) + 1]; ++j) {
-        const int pk = inst_pairs_[static_cast<size_t>(j)];
-        const int node = targets_[static_cast<size_t>(pair_target_[static_cast<size_t>(pk)])];
-        near_sum_.col(pk) = stresslet_sum(xs, ms, us, m, x_->col(node), u.col(node));
-      }
-    }
-  }
-#pragma omp parallel for schedule(static)
-  for (int t = 0; t < n; ++t) {
-    const Eigen::Vector3d u0 = u.col(targets_[static_cast<size_t>(t)]);
-    Eigen::Vector3d acc = far_stresslet(t, field_q_, u0);
-    for (int k = near_.pair_begin[static_cast<size_t>(t)];
-         k < near_.pair_begin[static_cast<size_t>(t) + 1]; ++k)
-      acc += near_sum_.col(k);
-    // PV∮ u·T·n dS = ∮ (u - u0)·T·n dS + u0 · PV∮ T·n dS, PV∮ T·n dS = -4π I [Pozrikidis1992
-    // eq. 2.3.19]
-    out.col(t) = acc - 4.0 * std::numbers::pi * u0;
-  }
+  const Eigen::Matrix3Xd* const us[1] = {&u};
+  Eigen::Ref<Eigen::Matrix3Xd>* const outs[1] = {&out};
+  double_layers<1>(us, outs);
 }
 
 Eigen::Matrix3Xd LayerPotentials::double_layer(const Eigen::Matrix3Xd& u) const {
   Eigen::Matrix3Xd out(3, n_targets());
   double_layer(u, out);
   return out;
+}
+
+void LayerPotentials::double_layer_pair(const Eigen::Matrix3Xd& u, const Eigen::Matrix3Xd& v,
+                                        Eigen::Ref<Eigen::Matrix3Xd> out_u,
+                                        Eigen::Ref<Eigen::Matrix3Xd> out_v) const {
+  const Eigen::Matrix3Xd* const us[2] = {&u, &v};
+  Eigen::Ref<Eigen::Matrix3Xd>* const outs[2] = {&out_u, &out_v};
+  double_layers<2>(us, outs);
 }
 
 namespace {
@@ -905,9 +1015,10 @@ void LayerPotentials::flux_weights(Eigen::Ref<Eigen::Matrix3Xd> w) const {
 
 double LayerPotentials::normal_flux(const Eigen::Matrix3Xd& u) const {
   const Eigen::Index nq = tables_->regular().n_points();
-  if (field_q_.cols() != nq) field_q_.resize(3, nq);
-  tables_->regular().values_into(u, field_q_);
-  return (field_q_.array() * mq_.array()).sum();
+  RowMatrix& q = field_q_[0];
+  if (q.cols() != nq) q.resize(3, nq);
+  tables_->regular().values_into(u, q);
+  return (q.array() * mq_.array()).sum();
 }
 
 }  // namespace vekta::stokes

@@ -11,6 +11,7 @@
 // Layouts: surface fields [k, N] as SurfaceMesh; point clouds are row-major [3, P] so that
 // each component is contiguous (structure of arrays). Results are at the targets, [3, T].
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "geometry/surface_mesh.hpp"
@@ -141,6 +142,16 @@ class LayerPotentials {
   /// PV∮ T·n dS = -4π I; u shape [3, N] -> out [3, T].
   void double_layer(const Eigen::Matrix3Xd& u, Eigen::Ref<Eigen::Matrix3Xd> out) const;
   Eigen::Matrix3Xd double_layer(const Eigen::Matrix3Xd& u) const;
+  /// The single (double) layer of two densities at once, out_f = S[f], out_g = S[g]: the
+  /// geometry at each quadrature point is read once and the kernel's r-dependent part is
+  /// shared. Each result is the one-density call's, bit for bit where AVX-512 is used (the same
+  /// products in the same order; to round-off otherwise). Out arguments must not alias inputs.
+  void single_layer_pair(const Eigen::Matrix3Xd& f, const Eigen::Matrix3Xd& g,
+                         Eigen::Ref<Eigen::Matrix3Xd> out_f,
+                         Eigen::Ref<Eigen::Matrix3Xd> out_g) const;
+  void double_layer_pair(const Eigen::Matrix3Xd& u, const Eigen::Matrix3Xd& v,
+                         Eigen::Ref<Eigen::Matrix3Xd> out_u,
+                         Eigen::Ref<Eigen::Matrix3Xd> out_v) const;
   /// The double layer as a dense matrix on the reduced unknowns: D [3T, 3T] with
   /// D vec(v) = vec(double_layer(expand(v))) for v [3, T] (expand by the symmetry's factors;
   /// without symmetry v is the nodal field). The same quadrature as double_layer().
@@ -168,11 +179,17 @@ class LayerPotentials {
   /// element e, into out [7, stride]; scratch: [6, scratch_stride] for the tangents.
   void duffy_geometry(int c, int e, double* out, Eigen::Index stride, double* scratch,
                       Eigen::Index scratch_stride) const;
-  /// Σ over the elements not near target t of element_sum(first quadrature point index).
-  template <class ElementSum>
-  Eigen::Vector3d sum_far_elements(int t, ElementSum&& element_sum) const;
-  Eigen::Vector3d far_stokeslet(int t, const RowMatrix& g) const;
-  Eigen::Vector3d far_stresslet(int t, const RowMatrix& u, const Eigen::Vector3d& u0) const;
+  /// The single (double) layers of D = 1 or 2 densities: the evaluations above.
+  template <int D>
+  void single_layers(const Eigen::Matrix3Xd* const (&f)[D],
+                     Eigen::Ref<Eigen::Matrix3Xd>* const (&out)[D]) const;
+  template <int D>
+  void double_layers(const Eigen::Matrix3Xd* const (&u)[D],
+                     Eigen::Ref<Eigen::Matrix3Xd>* const (&out)[D]) const;
+  /// The nodal field the D densities are interpolated from ([3D, N], density d in rows 3d..3d+2;
+  /// for D = 1 the density itself), and its node-transposed copy in `transposed`.
+  template <int D>
+  const double* stack(const Eigen::Matrix3Xd* const (&f)[D], const double*& transposed) const;
   /// Per-thread scratch of at least `rows` rows of max_duffy_size() columns.
   RowMatrix& thread_buffer(int rows) const;
 
@@ -195,9 +212,10 @@ class LayerPotentials {
   std::vector<int> inst_begin_, inst_pairs_, pair_target_, inst_fill_;
   std::vector<int> used_instances_;  // tasks with at least one pair, ascending
   // Scratch of the evaluations (grow-only).
-  mutable Eigen::Matrix3Xd near_sum_;  // Duffy part of each pair
-  mutable RowMatrix field_q_;          // a density at the regular points
-  mutable Eigen::MatrixXd field_t_;    // transpose_nodes of a density
+  mutable std::array<Eigen::Matrix3Xd, 2> near_sum_;  // Duffy part of each pair, per density
+  mutable std::array<RowMatrix, 2> field_q_;          // the densities at the regular points
+  mutable Eigen::MatrixXd field_t_;                   // transpose_nodes of a density
+  mutable Eigen::MatrixXd stacked_, stacked_t_;       // two densities stacked [6, N], transposed
   mutable std::vector<RowMatrix> thread_buf_;
   std::vector<std::vector<NearPair>> classify_buf_;  // per target, reused by classify_targets
 };

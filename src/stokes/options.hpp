@@ -14,6 +14,14 @@ enum class Preconditioner {
   lu,    // LU factors of the assembled operator of an earlier geometry, refreshed on demand
 };
 
+/// How BoundaryIntegralSolver::solve_with_response runs its two solves (the area constraint's
+/// load and response, on one operator).
+enum class ResponseSolve {
+  fused,       // together: the single layers as a pair, the GMRES runs in step with paired
+               // double-layer applications (each solve's arithmetic unchanged)
+  sequential,  // one solve after the other
+};
+
 struct BieOptions {
   /// Gauss-Legendre points per direction per element for regular (far) integration;
   /// 0 means N_B of the mesh.
@@ -40,6 +48,7 @@ struct BieOptions {
   /// The LU preconditioner is refactored at the next solve once a solve has needed more than
   /// this many GMRES iterations (it ages as the nodes move with the membrane).
   int preconditioner_refresh = 5;
+  ResponseSolve response = ResponseSolve::fused;
 };
 
 }  // namespace vekta::stokes
