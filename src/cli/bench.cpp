@@ -255,7 +255,8 @@ void write_csv(const std::string& path, const BenchConfig& b, const Row& ref,
        "wall_per_step_s,"
        "wall_per_evaluation_s,gmres_iterations,factorisations,extrapolated,D,err_D,D_xy,err_D_xy,D_"
        "xy_mean,"
-       "err_D_xy_mean,D_xy_range,err_D_xy_range,period,err_period,t_steady,dissertation_setting\n";
+       "err_D_xy_mean,D_xy_range,err_D_xy_range,period,err_period,t_steady,dissertation_setting,"
+       "reference_cost_ratio\n";
   for (const Row& r : rows) {
     const Setting& s = r.setting;
     f << '"' << s.label << "\"," << s.elements << "," << s.points << ","
@@ -269,7 +270,8 @@ void write_csv(const std::string& path, const BenchConfig& b, const Row& ref,
       << csv_number(r.D_xy_mean) << "," << csv_number(r.err_D_xy_mean) << ","
       << csv_number(r.D_xy_range) << "," << csv_number(r.err_D_xy_range) << ","
       << csv_number(r.period) << "," << csv_number(r.err_period) << "," << csv_number(r.t_steady)
-      << "," << (is_dissertation_setting(s) ? 1 : 0) << "\n";
+      << "," << (is_dissertation_setting(s) ? 1 : 0) << ","
+      << csv_number(ref.wall_per_evaluation / r.wall_per_evaluation) << "\n";
   }
 }
 
@@ -399,18 +401,23 @@ int run_bench_command(const BenchOptions& opt) {
          {"t_steady", num(r.t_steady)},
          {"err_period", num(r.err_period)},
          {"wall_ratio_to_dissertation", diss ? num(r.wall / diss->wall) : nullptr},
-         {"dissertation_setting", is_dissertation_setting(r.setting)}});
+         {"dissertation_setting", is_dissertation_setting(r.setting)},
+         {"reference_cost_ratio", num(ref.wall_per_evaluation / r.wall_per_evaluation)}});
   if (opt.json) {
     std::cout << j.dump(2) << "\n";
   } else if (!opt.quiet) {
-    std::printf("vekta bench %s: reference %s, D(t_end) = %.8f (%.1f s)\n", b.name.c_str(),
-                ref.setting.label.c_str(), ref.D, ref.wall);
-    std::printf("  %-44s %10s %10s %12s %12s %12s %s\n", "setting", "wall (s)", "ratio", "ms/eval",
-                "|D - D_ref|", "|Dxy_mean err|", "");
+    std::printf("vekta bench %s: reference %s, D(t_end) = %.8f (%.1f s, %.3g ms/eval)\n",
+                b.name.c_str(), ref.setting.label.c_str(), ref.D, ref.wall,
+                1e3 * ref.wall_per_evaluation);
+    // ratio: wall over the dissertation setting's (when the bench has one); ref/eval: the
+    // reference's cost per velocity evaluation over the setting's.
+    std::printf("  %-44s %10s %10s %12s %10s %12s %12s %s\n", "setting", "wall (s)", "ratio",
+                "ms/eval", "ref/eval", "|D - D_ref|", "|Dxy_mean err|", "");
     for (const Row& r : rows)
-      std::printf("  %-44s %10.1f %10.3g %12.3g %12.3e %12.3e %s%s\n", r.setting.label.c_str(),
-                  r.wall, diss ? r.wall / diss->wall : kNaN, 1e3 * r.wall_per_evaluation, r.err_D,
-                  r.err_D_xy_mean, r.extrapolated ? "wall extrapolated " : "",
+      std::printf("  %-44s %10.1f %10.3g %12.3g %10.3g %12.3e %12.3e %s%s\n",
+                  r.setting.label.c_str(), r.wall, diss ? r.wall / diss->wall : kNaN,
+                  1e3 * r.wall_per_evaluation, ref.wall_per_evaluation / r.wall_per_evaluation,
+                  r.err_D, r.err_D_xy_mean, r.extrapolated ? "wall extrapolated " : "",
                   is_dissertation_setting(r.setting) ? "[dissertation]" : "");
     std::printf("  wrote %s\n", opt.csv_path.c_str());
   }

@@ -105,6 +105,8 @@ int run_dynamic(const config::SceneConfig& scene, const SimulateOptions& opt, bo
   summary["wall_seconds"] = out.wall_seconds;
   summary["evaluations"] = out.evaluations;
   summary["solver"] = {{"symmetry", sim.symmetry().name()},
+                       {"response", std::string(names::name_of(config::kResponseSolveNames,
+                                                               scene.solver.response))},
                        {"solves", out.solver.solves},
                        {"gmres_iterations", out.solver.iterations},
                        {"double_layer_applications", out.solver.applications},

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "run_vekta.hpp"
@@ -95,4 +96,30 @@ TEST_F(BenchCli, ExtrapolationTimeNeedsMeasuredSteps) {
   const vekta::testing::RunResult r = bench();
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("extrapolate_to"), std::string::npos) << r.err;
+}
+
+// The response lever is read like the others (a bad value names its key), labels its setting,
+// and every setting reports how many times cheaper its evaluations are than the reference's.
+TEST_F(BenchCli, ResponseLeverAndTheCostRatioToTheReference) {
+  write_bench("elements = 6\npoints = 6\nscheme = \"rk4\"\ndt = 1e-3\nresponse = \"paired\"\n");
+  const vekta::testing::RunResult bad = bench();
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("response"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("paired"), std::string::npos) << bad.err;
+  write_bench("elements = 6\npoints = 6\nscheme = \"rk4\"\ndt = 1e-3\nresponse = \"sequential\"\n");
+  const vekta::testing::RunResult r = bench(" --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json& s = j["settings"][0];
+  EXPECT_NE(s["label"].get<std::string>().find("response sequential"), std::string::npos) << s;
+  // The same mesh and scheme as the reference: the same cost to within the machine's noise.
+  const double ratio = s["reference_cost_ratio"].get<double>();
+  EXPECT_GT(ratio, 0.2) << s;
+  EXPECT_LT(ratio, 5.0) << s;
+  EXPECT_NEAR(ratio, j["reference"]["wall_s"].get<double>() / s["wall_s"].get<double>(),
+              1e-9 * ratio)
+      << s;  // equal step counts, so the cost ratio is the wall ratio
+  std::ifstream in(dir_ / "bench.csv");
+  const std::string csv((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(csv.find(",reference_cost_ratio\n"), std::string::npos) << csv;
 }

@@ -225,6 +225,8 @@ TEST_F(SimulateCli, RollOutOfTheShearPlaneBreaksTheMirrorAndIsRecordedAsAsymmetr
     const std::string symmetry = nlohmann::json::parse(r.out)["solver"]["symmetry"];
     vekta::io::H5File f(h5.string(), vekta::io::H5File::Mode::read_only);
     const double a0 = f.read_doubles("/timeseries/asymmetry").front();
+    // The area constraint's two solves ran fused (the default), and the summary says so.
+    EXPECT_EQ(nlohmann::json::parse(r.out)["solver"]["response"], "fused");
     if (roll == 0.0) {
       EXPECT_EQ(symmetry, "m_y, C2y, inversion");
       EXPECT_LT(a0, 1e-12);

@@ -72,6 +72,8 @@ TEST(SceneConfig, SolverDefaultsAreTheSolversOwn) {
   EXPECT_EQ(s.numerics.singular_radial, b.singular_radial);
   EXPECT_EQ(s.numerics.singular_angular, b.singular_angular);
   EXPECT_EQ(s.numerics.deflate, b.deflate_flux);
+  EXPECT_EQ(s.solver.response, b.response);
+  EXPECT_EQ(s.solver.response, stokes::ResponseSolve::fused);
   EXPECT_EQ(error_of("[mesh]\npoints = " + std::to_string(stokes::kMaxPoints + 1) + "\n").key(),
             "[mesh] points");
 }
@@ -233,6 +235,14 @@ TEST(SceneConfig, MovedKeyNamesWhereItWent) {
                                 "ok.toml")
                 .solver.gmres_tolerance,
             1e-8);
+  // [solver] response: the old path by name, recorded in the resolved scene; a bad value names
+  // the key.
+  const config::SceneConfig seq = config::parse_scene(
+      std::string(kGood) + "[solver]\nresponse = \"sequential\"\n", "ok.toml");
+  EXPECT_EQ(seq.solver.response, stokes::ResponseSolve::sequential);
+  EXPECT_EQ(config::to_json(seq)["solver"]["response"].get<std::string>(), "sequential");
+  EXPECT_EQ(error_of(std::string(kGood) + "[solver]\nresponse = \"paired\"\n").key(),
+            "[solver] response");
 }
 
 // [cell] bending_modulus and [prestress] form: defaults (off, "stretch"), values, and the
