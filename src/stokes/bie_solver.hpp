@@ -90,6 +90,10 @@ class BoundaryIntegralSolver {
   /// The solution for `load` and the response du to `dload` alone (no flow), on the same
   /// geometry, operator and near field: by linearity the solution for load + s dload is
   /// u + s du. dguess warm-starts du. Used for the area constraint (dynamics/capsule_model.hpp).
+  /// With BieOptions::response = fused (the default) the two solves run together: their single
+  /// layers as one pair, their GMRES runs in step with each double-layer application paired
+  /// (solve_prepared_pair); each solve's arithmetic is its sequential one but for the LU refresh,
+  /// which the pair decides once.
   /// `dload_scale` is the magnitude dload's round-off is relative to: for a difference quotient
   /// (f(α + h) − f(α)) / h it is 2 max|f| / h, since each of the two loads may carry the
   /// asymmetry a single load is allowed; 0 judges dload against its own magnitude.

@@ -121,6 +121,41 @@ BENCHMARK(BM_Solve)
     ->Args({8, 10, 2, 1, 0})
     ->Unit(benchmark::kMillisecond);
 
+// The area constraint's pair of solves (the load with the flow, and a response load without),
+// warm as BM_Solve, fused or one after the other (BieOptions::response); args: N_B, lambda x 10,
+// threads, fused (0/1). Symmetric solve, LU preconditioner.
+void BM_SolvePair(benchmark::State& state) {
+  const Scene& s = scene(10, static_cast<int>(state.range(0)));
+  const double lambda = static_cast<double>(state.range(1)) / 10.0;
+  omp_set_num_threads(static_cast<int>(state.range(2)));
+  stokes::BieOptions o = s.options(true);
+  o.response =
+      state.range(3) != 0 ? stokes::ResponseSolve::fused : stokes::ResponseSolve::sequential;
+  stokes::BoundaryIntegralSolver solver(s.mesh, o, &s.symmetry);
+  const Eigen::Matrix3Xd dload = 2.0 * s.load, load2 = 1.01 * s.load, dload2 = 1.01 * dload;
+  solver.solve_with_response(s.x_prev, load2, dload2, s.flow, lambda, 1.0, nullptr, nullptr);
+  const stokes::BiePair prev =
+      solver.solve_with_response(s.x_prev, load2, dload2, s.flow, lambda, 1.0, nullptr, nullptr);
+  int iterations = 0;
+  const long factorisations = solver.counters().factorisations;
+  for (auto _ : state) {
+    const stokes::BiePair r = solver.solve_with_response(s.x, s.load, dload, s.flow, lambda, 1.0,
+                                                         &prev.u.u, &prev.du.u);
+    iterations = r.u.iterations + r.du.iterations;
+    benchmark::DoNotOptimize(r.u.u.data());
+    benchmark::DoNotOptimize(r.du.u.data());
+  }
+  state.counters["gmres_iterations"] = iterations;
+  state.counters["refactorisations"] =
+      static_cast<double>(solver.counters().factorisations - factorisations);
+}
+BENCHMARK(BM_SolvePair)
+    ->ArgNames({"NB", "lambda10", "threads", "fused"})
+    ->ArgsProduct({{12}, {1}, {2}, {0, 1}})
+    ->Args({8, 1, 2, 0})
+    ->Args({8, 1, 2, 1})
+    ->Unit(benchmark::kMillisecond);
+
 // Parts of one solve at (10, N_B); args: part, symmetry, N_B, threads. Parts: 0 setup (geometry
 // at all points, near lists, stored Duffy geometry), 1 one single layer, 2 one double-layer
 // application, 3 the dense assembly of the double layer, 4 the LU factorisation of it.
