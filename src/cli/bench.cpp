@@ -410,14 +410,21 @@ int run_bench_command(const BenchOptions& opt) {
                 b.name.c_str(), ref.setting.label.c_str(), ref.D, ref.wall,
                 1e3 * ref.wall_per_evaluation);
     // ratio: wall over the dissertation setting's (when the bench has one); ref/eval: the
-    // reference's cost per velocity evaluation over the setting's.
-    std::printf("  %-44s %10s %10s %12s %10s %12s %12s %s\n", "setting", "wall (s)", "ratio",
+    // reference's cost per velocity evaluation over the setting's. "-": not measured here.
+    const auto cell = [](double v, bool scientific) {
+      char buf[32] = "-";
+      if (std::isfinite(v) && scientific) std::snprintf(buf, sizeof buf, "%.3e", v);
+      if (std::isfinite(v) && !scientific) std::snprintf(buf, sizeof buf, "%.3g", v);
+      return std::string(buf);
+    };
+    std::printf("  %-44s %10s %10s %12s %10s %12s %14s %s\n", "setting", "wall (s)", "ratio",
                 "ms/eval", "ref/eval", "|D - D_ref|", "|Dxy_mean err|", "");
     for (const Row& r : rows)
-      std::printf("  %-44s %10.1f %10.3g %12.3g %10.3g %12.3e %12.3e %s%s\n",
-                  r.setting.label.c_str(), r.wall, diss ? r.wall / diss->wall : kNaN,
+      std::printf("  %-44s %10.1f %10s %12.3g %10.3g %12s %14s %s%s\n", r.setting.label.c_str(),
+                  r.wall, cell(diss ? r.wall / diss->wall : kNaN, false).c_str(),
                   1e3 * r.wall_per_evaluation, ref.wall_per_evaluation / r.wall_per_evaluation,
-                  r.err_D, r.err_D_xy_mean, r.extrapolated ? "wall extrapolated " : "",
+                  cell(r.err_D, true).c_str(), cell(r.err_D_xy_mean, true).c_str(),
+                  r.extrapolated ? "wall extrapolated " : "",
                   is_dissertation_setting(r.setting) ? "[dissertation]" : "");
     std::printf("  wrote %s\n", opt.csv_path.c_str());
   }

@@ -112,13 +112,14 @@ TEST_F(BenchCli, ResponseLeverAndTheCostRatioToTheReference) {
   const nlohmann::json j = nlohmann::json::parse(r.out);
   const nlohmann::json& s = j["settings"][0];
   EXPECT_NE(s["label"].get<std::string>().find("response sequential"), std::string::npos) << s;
-  // The same mesh and scheme as the reference: the same cost to within the machine's noise.
+  // The same mesh and scheme as the reference, so the same number of evaluations: the cost
+  // ratio is the ratio of the wall times (whatever the machine's load made them).
   const double ratio = s["reference_cost_ratio"].get<double>();
-  EXPECT_GT(ratio, 0.2) << s;
-  EXPECT_LT(ratio, 5.0) << s;
+  EXPECT_GT(ratio, 0.0) << s;
+  EXPECT_EQ(s["steps"].get<long>(), j["reference"]["steps"].get<long>()) << s;
   EXPECT_NEAR(ratio, j["reference"]["wall_s"].get<double>() / s["wall_s"].get<double>(),
               1e-9 * ratio)
-      << s;  // equal step counts, so the cost ratio is the wall ratio
+      << s;
   std::ifstream in(dir_ / "bench.csv");
   const std::string csv((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(csv.find(",reference_cost_ratio\n"), std::string::npos) << csv;
