@@ -104,15 +104,15 @@ int run_dynamic(const config::SceneConfig& scene, const SimulateOptions& opt, bo
   summary["steps"] = out.steps;
   summary["wall_seconds"] = out.wall_seconds;
   summary["evaluations"] = out.evaluations;
-  summary["solver"] = {{"symmetry", sim.symmetry().name()},
-                       {"response", std::string(names::name_of(config::kResponseSolveNames,
-                                                               scene.solver.response))},
-                       {"solves", out.solver.solves},
-                       {"gmres_iterations", out.solver.iterations},
-                       {"double_layer_applications", out.solver.applications},
-                       {"factorisations", out.solver.factorisations},
-                       {"iterations_median", out.solver.iteration_quantile(0.5)},
-                       {"iterations_p95", out.solver.iteration_quantile(0.95)}};
+  summary["solver"] = {
+      {"symmetry", sim.symmetry().name()},
+      {"response", std::string(names::name_of(config::kResponseSolveNames, scene.solver.response))},
+      {"solves", out.solver.solves},
+      {"gmres_iterations", out.solver.iterations},
+      {"double_layer_applications", out.solver.applications},
+      {"factorisations", out.solver.factorisations},
+      {"iterations_median", out.solver.iteration_quantile(0.5)},
+      {"iterations_p95", out.solver.iteration_quantile(0.95)}};
   summary["mesh"] = {{"elements", sim.mesh().n_elements()}, {"points", sim.mesh().n_b()}};
   if (!out.failure.empty()) summary["failure"] = out.failure;
   if (scene.flow.type == config::FlowKind::shear && scene.time.t_end > 0) {

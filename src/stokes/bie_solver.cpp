@@ -151,8 +151,7 @@ void BoundaryIntegralSolver::right_hand_side(const Eigen::Matrix3Xd& x,
 void BoundaryIntegralSolver::right_hand_side_pair(const Eigen::Matrix3Xd& x,
                                                   const Eigen::Matrix3Xd& load,
                                                   const Eigen::Matrix3Xd& dload,
-                                                  const LinearFlow& flow,
-                                                  double capillary_number) {
+                                                  const LinearFlow& flow, double capillary_number) {
   // right_hand_side(load, flow) into rhs_ and right_hand_side(dload, no flow) into rhs2_, with
   // the two single layers evaluated as one pair.
   if (load.isZero(0.0) || dload.isZero(0.0)) {
@@ -200,8 +199,7 @@ void BoundaryIntegralSolver::operator_values(const Eigen::Matrix3Xd& u_full,
   const double a = 1.0 + lambda, b = (1.0 - lambda) / (4.0 * std::numbers::pi);
   Eigen::Map<Eigen::Matrix3Xd> out(y.data(), 3, v.cols());
   out = a * v - b * layer;
-  if (v_flux_ != 0.0)
-    out += ((1.0 - lambda) * layers_.normal_flux(u_full) / v_flux_) * v_targets_;
+  if (v_flux_ != 0.0) out += ((1.0 - lambda) * layers_.normal_flux(u_full) / v_flux_) * v_targets_;
 }
 
 void BoundaryIntegralSolver::refresh_preconditioner(double lambda, BieResult& result) {
@@ -287,8 +285,7 @@ BieResult BoundaryIntegralSolver::solve_prepared(const Eigen::Matrix3Xd& x, cons
   start_value(x, flow, lambda, guess, rhs_, gmres_x_);
   rhs_vector_ = Eigen::Map<const Eigen::VectorXd>(rhs_.data(), 3 * nt);
   const GmresReport rep = gmres(op, precondition ? &lu_map : nullptr, rhs_vector_, gmres_x_,
-                                tables_.options().gmres_tolerance,
-                                tables_.options().gmres_restart,
+                                tables_.options().gmres_tolerance, tables_.options().gmres_restart,
                                 tables_.options().gmres_max_iterations, gmres_);
   sol_ = Eigen::Map<const Eigen::Matrix3Xd>(gmres_x_.data(), 3, nt);
   record(rep, result);
@@ -361,8 +358,8 @@ BiePair BoundaryIntegralSolver::solve_prepared_pair(const Eigen::Matrix3Xd& x,
       const Eigen::VectorXd* v = v1 ? v1 : v2;
       expand(*v, u_full_);
       layers_.double_layer(u_full_, out_t_);
-      operator_values(u_full_, Eigen::Map<const Eigen::Matrix3Xd>(v->data(), 3, nt), out_t_,
-                      lambda, s.result());
+      operator_values(u_full_, Eigen::Map<const Eigen::Matrix3Xd>(v->data(), 3, nt), out_t_, lambda,
+                      s.result());
       s.deliver();
     }
   }

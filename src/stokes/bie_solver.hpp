@@ -154,15 +154,15 @@ class BoundaryIntegralSolver {
   const geometry::SurfaceMesh* mesh_;
   QuadratureTables tables_;
   Symmetry symmetry_;
-  LayerPotentials layers_;  // holds a pointer to symmetry_
+  LayerPotentials layers_;         // holds a pointer to symmetry_
   GmresWorkspace gmres_, gmres2_;  // the second: the response solve of a fused pair
   // Scratch of a solve, [3, T] (targets) and [3, N] (nodes); the 2s: the fused pair's response.
   Eigen::Matrix3Xd rhs_, sol_, v_targets_, flux_w_, u_full_, out_t_, load_t_, load_full_;
   Eigen::Matrix3Xd rhs2_, u_full2_, out_t2_, load_full2_;
   // The GMRES unknowns and right-hand sides, [3T].
   Eigen::VectorXd gmres_x_, rhs_vector_, gmres_x2_, rhs_vector2_;
-  double v_flux_ = 0.0;                   // ⟨n, v⟩ of the deflation vector (0: no deflation)
-  Eigen::MatrixXd dense_;                 // the assembled operator before factoring, [3T, 3T]
+  double v_flux_ = 0.0;    // ⟨n, v⟩ of the deflation vector (0: no deflation)
+  Eigen::MatrixXd dense_;  // the assembled operator before factoring, [3T, 3T]
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   bool factored_ = false;
   double factored_lambda_ = 0.0;

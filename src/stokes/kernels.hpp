@@ -57,8 +57,8 @@ struct KernelPoints {
   __m512d rx, ry, rz, ir;
 };
 
-inline KernelPoints kernel_points(Soa3 x, Eigen::Index n, Eigen::Index q, __m512d x0x,
-                                  __m512d x0y, __m512d x0z) {
+inline KernelPoints kernel_points(Soa3 x, Eigen::Index n, Eigen::Index q, __m512d x0x, __m512d x0y,
+                                  __m512d x0z) {
   KernelPoints p;
   p.mask = tail_mask(n, q);
   p.rx = _mm512_sub_pd(_mm512_maskz_loadu_pd(p.mask, x.c[0] + q), x0x);
@@ -208,8 +208,8 @@ void stresslet_sums(Soa3 x, Soa3 m, const Soa3 (&u)[D], Eigen::Index n, const Ei
       const double r2 = rx * rx + ry * ry + rz * rz;
       const double ir = 1.0 / std::sqrt(r2);
       const double ir2 = ir * ir;
-      const double ru = rx * (u[d].c[0][q] - u0x) + ry * (u[d].c[1][q] - u0y) +
-                        rz * (u[d].c[2][q] - u0z);
+      const double ru =
+          rx * (u[d].c[0][q] - u0x) + ry * (u[d].c[1][q] - u0y) + rz * (u[d].c[2][q] - u0z);
       const double rm = rx * m.c[0][q] + ry * m.c[1][q] + rz * m.c[2][q];
       const double s = -6.0 * ru * rm * ir * ir2 * ir2;
       ax += s * rx;

@@ -139,8 +139,8 @@ void BM_SolvePair(benchmark::State& state) {
   int iterations = 0;
   const long factorisations = solver.counters().factorisations;
   for (auto _ : state) {
-    const stokes::BiePair r = solver.solve_with_response(s.x, s.load, dload, s.flow, lambda, 1.0,
-                                                         &prev.u.u, &prev.du.u);
+    const stokes::BiePair r =
+        solver.solve_with_response(s.x, s.load, dload, s.flow, lambda, 1.0, &prev.u.u, &prev.du.u);
     iterations = r.u.iterations + r.du.iterations;
     benchmark::DoNotOptimize(r.u.u.data());
     benchmark::DoNotOptimize(r.du.u.data());

@@ -237,8 +237,8 @@ TEST(SceneConfig, MovedKeyNamesWhereItWent) {
             1e-8);
   // [solver] response: the old path by name, recorded in the resolved scene; a bad value names
   // the key.
-  const config::SceneConfig seq = config::parse_scene(
-      std::string(kGood) + "[solver]\nresponse = \"sequential\"\n", "ok.toml");
+  const config::SceneConfig seq =
+      config::parse_scene(std::string(kGood) + "[solver]\nresponse = \"sequential\"\n", "ok.toml");
   EXPECT_EQ(seq.solver.response, stokes::ResponseSolve::sequential);
   EXPECT_EQ(config::to_json(seq)["solver"]["response"].get<std::string>(), "sequential");
   EXPECT_EQ(error_of(std::string(kGood) + "[solver]\nresponse = \"paired\"\n").key(),

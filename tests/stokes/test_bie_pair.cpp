@@ -95,10 +95,10 @@ TEST(FusedResponse, EqualsTheSequentialSolvesAndAgreesOnceTheirRefreshesDiffer) 
       fused.preconditioner = sequential.preconditioner = prec;
       sequential.response = stokes::ResponseSolve::sequential;
       stokes::BoundaryIntegralSolver a(mesh, fused, &sym), b(mesh, sequential, &sym);
-      const stokes::BiePair pa = a.solve_with_response(x, load, dload, flow, lambda, 1.5, nullptr,
-                                                       nullptr);
-      const stokes::BiePair pb = b.solve_with_response(x, load, dload, flow, lambda, 1.5, nullptr,
-                                                       nullptr);
+      const stokes::BiePair pa =
+          a.solve_with_response(x, load, dload, flow, lambda, 1.5, nullptr, nullptr);
+      const stokes::BiePair pb =
+          b.solve_with_response(x, load, dload, flow, lambda, 1.5, nullptr, nullptr);
       // One geometry: a refactorisation between the sequential solves would factor the same
       // matrix, so the two paths take the same arithmetic.
       EXPECT_LE(diff(pa.u.u, pb.u.u), allowed(pb.u.u));
@@ -115,10 +115,10 @@ TEST(FusedResponse, EqualsTheSequentialSolvesAndAgreesOnceTheirRefreshesDiffer) 
       // GMRES tolerance.
       const Eigen::Matrix3Xd x2 = x + 0.05 * flow.at(x);
       const Eigen::Matrix3Xd n2 = geometry::compute_first_order_geometry(mesh, x2).n;
-      const stokes::BiePair qa = a.solve_with_response(x2, 0.4 * n2, 1.3 * n2, flow, lambda, 1.5,
-                                                       &pa.u.u, &pa.du.u);
-      const stokes::BiePair qb = b.solve_with_response(x2, 0.4 * n2, 1.3 * n2, flow, lambda, 1.5,
-                                                       &pb.u.u, &pb.du.u);
+      const stokes::BiePair qa =
+          a.solve_with_response(x2, 0.4 * n2, 1.3 * n2, flow, lambda, 1.5, &pa.u.u, &pa.du.u);
+      const stokes::BiePair qb =
+          b.solve_with_response(x2, 0.4 * n2, 1.3 * n2, flow, lambda, 1.5, &pb.u.u, &pb.du.u);
       EXPECT_LE(diff(qa.u.u, qb.u.u), tol::kFusedAfterRefresh * qb.u.u.cwiseAbs().maxCoeff());
       EXPECT_LE(diff(qa.du.u, qb.du.u), tol::kFusedAfterRefresh * qb.du.u.cwiseAbs().maxCoeff());
     }
