@@ -119,31 +119,38 @@ void BoundaryIntegralSolver::prepare(const Eigen::Matrix3Xd& x, double lambda,
   }
 }
 
+void BoundaryIntegralSolver::flow_term(const Eigen::Matrix3Xd& x, const LinearFlow* flow,
+                                       Eigen::Matrix3Xd& rhs) const {
+  const int nt = layers_.n_targets();
+  const std::vector<int>& targets = layers_.targets();
+  rhs.resize(3, nt);
+  if (flow) {
+    for (int t = 0; t < nt; ++t)
+      rhs.col(t) = 2.0 * (flow->grad * x.col(targets[static_cast<size_t>(t)]) + flow->U);
+  } else {
+    rhs.setZero();
+  }
+}
+
+const Eigen::Matrix3Xd& BoundaryIntegralSolver::invariant_load(const Eigen::Matrix3Xd& load,
+                                                               Eigen::Matrix3Xd& full) {
+  if (symmetry_.trivial()) return load;
+  // The invariant part of the load: the representatives' values and their exact images.
+  load_t_.resize(3, layers_.n_targets());
+  full.resize(3, load.cols());
+  symmetry_.restrict_to(load, load_t_);
+  symmetry_.expand(load_t_, full);
+  return full;
+}
+
 void BoundaryIntegralSolver::right_hand_side(const Eigen::Matrix3Xd& x,
                                              const Eigen::Matrix3Xd& load, const LinearFlow* flow,
                                              double capillary_number) {
   // rhs = 2 u∞ - (1/(4π Ca)) ∮ S·Δf dS at the targets
-  const int nt = layers_.n_targets();
-  const std::vector<int>& targets = layers_.targets();
-  rhs_.resize(3, nt);
-  if (flow) {
-    for (int t = 0; t < nt; ++t)
-      rhs_.col(t) = 2.0 * (flow->grad * x.col(targets[static_cast<size_t>(t)]) + flow->U);
-  } else {
-    rhs_.setZero();
-  }
+  flow_term(x, flow, rhs_);
   if (!load.isZero(0.0)) {
-    out_t_.resize(3, nt);
-    if (symmetry_.trivial()) {
-      layers_.single_layer(load, out_t_);
-    } else {
-      // The invariant part of the load: the representatives' values and their exact images.
-      load_t_.resize(3, nt);
-      load_full_.resize(3, load.cols());
-      symmetry_.restrict_to(load, load_t_);
-      symmetry_.expand(load_t_, load_full_);
-      layers_.single_layer(load_full_, out_t_);
-    }
+    out_t_.resize(3, layers_.n_targets());
+    layers_.single_layer(invariant_load(load, load_full_), out_t_);
     rhs_ -= out_t_ / (4.0 * std::numbers::pi * capillary_number);
   }
 }
@@ -160,35 +167,29 @@ void BoundaryIntegralSolver::right_hand_side_pair(const Eigen::Matrix3Xd& x,
     right_hand_side(x, load, &flow, capillary_number);
     return;
   }
-  const int nt = layers_.n_targets();
-  const std::vector<int>& targets = layers_.targets();
-  rhs_.resize(3, nt);
-  rhs2_.resize(3, nt);
-  for (int t = 0; t < nt; ++t)
-    rhs_.col(t) = 2.0 * (flow.grad * x.col(targets[static_cast<size_t>(t)]) + flow.U);
-  rhs2_.setZero();
-  out_t_.resize(3, nt);
-  out_t2_.resize(3, nt);
-  if (symmetry_.trivial()) {
-    layers_.single_layer_pair(load, dload, out_t_, out_t2_);
-  } else {
-    load_t_.resize(3, nt);
-    load_full_.resize(3, load.cols());
-    load_full2_.resize(3, load.cols());
-    symmetry_.restrict_to(load, load_t_);
-    symmetry_.expand(load_t_, load_full_);
-    symmetry_.restrict_to(dload, load_t_);
-    symmetry_.expand(load_t_, load_full2_);
-    layers_.single_layer_pair(load_full_, load_full2_, out_t_, out_t2_);
-  }
+  flow_term(x, &flow, rhs_);
+  flow_term(x, nullptr, rhs2_);
+  out_t_.resize(3, layers_.n_targets());
+  out_t2_.resize(3, layers_.n_targets());
+  layers_.single_layer_pair(invariant_load(load, load_full_), invariant_load(dload, load_full2_),
+                            out_t_, out_t2_);
   rhs_ -= out_t_ / (4.0 * std::numbers::pi * capillary_number);
   rhs2_ -= out_t2_ / (4.0 * std::numbers::pi * capillary_number);
 }
 
-void BoundaryIntegralSolver::operator_values(const Eigen::Matrix3Xd& u_full,
-                                             const Eigen::Matrix3Xd& v,
-                                             const Eigen::Matrix3Xd& layer, double lambda,
-                                             Eigen::VectorXd& y) const {
+void BoundaryIntegralSolver::expand_reduced(const Eigen::VectorXd& w,
+                                            Eigen::Matrix3Xd& full) const {
+  const Eigen::Map<const Eigen::Matrix3Xd> v(w.data(), 3, layers_.n_targets());
+  if (symmetry_.trivial()) {
+    full = v;
+  } else {
+    symmetry_.expand(v, full);
+  }
+}
+
+void BoundaryIntegralSolver::operator_values(const Eigen::VectorXd& w,
+                                             const Eigen::Matrix3Xd& layer, double flux,
+                                             double lambda, Eigen::VectorXd& y) const {
   // (1+λ) u - ((1-λ)/(4π)) PV∮ u·T·n dS = rhs
   // Wielandt deflation [Pozrikidis1992 §4.7]: with K = (1/4π) PV∮ ·T·n dS, the flux
   // functional ⟨n, u⟩ = ∮ u·n dS is a left eigenvector of K with eigenvalue 1, so the
@@ -197,9 +198,11 @@ void BoundaryIntegralSolver::operator_values(const Eigen::Matrix3Xd& u_full,
   // of the spectrum is unchanged. The exact solution has zero flux (incompressible interior),
   // so it solves both forms; the discrete flux error is divided by 1 + λ instead of 2λ.
   const double a = 1.0 + lambda, b = (1.0 - lambda) / (4.0 * std::numbers::pi);
-  Eigen::Map<Eigen::Matrix3Xd> out(y.data(), 3, v.cols());
+  const Eigen::Index nt = layers_.n_targets();
+  const Eigen::Map<const Eigen::Matrix3Xd> v(w.data(), 3, nt);
+  Eigen::Map<Eigen::Matrix3Xd> out(y.data(), 3, nt);
   out = a * v - b * layer;
-  if (v_flux_ != 0.0) out += ((1.0 - lambda) * layers_.normal_flux(u_full) / v_flux_) * v_targets_;
+  if (v_flux_ != 0.0) out += ((1.0 - lambda) * flux / v_flux_) * v_targets_;
 }
 
 void BoundaryIntegralSolver::refresh_preconditioner(double lambda, BieResult& result) {
@@ -267,26 +270,16 @@ BieResult BoundaryIntegralSolver::solve_prepared(const Eigen::Matrix3Xd& x, cons
   u_full_.resize(3, mesh_->n_nodes());
   out_t_.resize(3, nt);
   const auto op = [&](const Eigen::VectorXd& w, Eigen::VectorXd& y) {
-    const Eigen::Map<const Eigen::Matrix3Xd> v(w.data(), 3, nt);
-    if (symmetry_.trivial()) {
-      u_full_ = v;
-    } else {
-      symmetry_.expand(v, u_full_);
-    }
+    expand_reduced(w, u_full_);
     layers_.double_layer(u_full_, out_t_);
-    operator_values(u_full_, v, out_t_, lambda, y);
+    operator_values(w, out_t_, layers_.density_flux(0), lambda, y);
   };
   refresh_preconditioner(lambda, result);
-  const auto apply_lu = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) {
-    z.noalias() = lu_.solve(r);
-  };
-  const VectorMap lu_map(apply_lu);
-  const bool precondition = tables_.options().preconditioner == Preconditioner::lu;
+  const BieOptions& o = tables_.options();
   start_value(x, flow, lambda, guess, rhs_, gmres_x_);
   rhs_vector_ = Eigen::Map<const Eigen::VectorXd>(rhs_.data(), 3 * nt);
-  const GmresReport rep = gmres(op, precondition ? &lu_map : nullptr, rhs_vector_, gmres_x_,
-                                tables_.options().gmres_tolerance, tables_.options().gmres_restart,
-                                tables_.options().gmres_max_iterations, gmres_);
+  const GmresReport rep = gmres(op, preconditioner(), rhs_vector_, gmres_x_, o.gmres_tolerance,
+                                o.gmres_restart, o.gmres_max_iterations, gmres_);
   sol_ = Eigen::Map<const Eigen::Matrix3Xd>(gmres_x_.data(), 3, nt);
   record(rep, result);
   last_iterations_ = rep.iterations;
@@ -316,50 +309,33 @@ BiePair BoundaryIntegralSolver::solve_prepared_pair(const Eigen::Matrix3Xd& x,
   u_full2_.resize(3, mesh_->n_nodes());
   out_t_.resize(3, nt);
   out_t2_.resize(3, nt);
-  const auto expand = [&](const Eigen::VectorXd& w, Eigen::Matrix3Xd& full) {
-    const Eigen::Map<const Eigen::Matrix3Xd> v(w.data(), 3, nt);
-    if (symmetry_.trivial()) {
-      full = v;
-    } else {
-      symmetry_.expand(v, full);
-    }
-  };
   refresh_preconditioner(lambda, out.u);
-  const auto apply_lu = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) {
-    z.noalias() = lu_.solve(r);
-  };
-  const VectorMap lu_map(apply_lu);
-  const bool precondition = tables_.options().preconditioner == Preconditioner::lu;
   const BieOptions& o = tables_.options();
   start_value(x, flow, lambda, guess, rhs_, gmres_x_);
   start_value(x, nullptr, lambda, dguess, rhs2_, gmres_x2_);
   rhs_vector_ = Eigen::Map<const Eigen::VectorXd>(rhs_.data(), 3 * nt);
   rhs_vector2_ = Eigen::Map<const Eigen::VectorXd>(rhs2_.data(), 3 * nt);
-  GmresSolve s1(precondition ? &lu_map : nullptr, rhs_vector_, gmres_x_, o.gmres_tolerance,
-                o.gmres_restart, o.gmres_max_iterations, gmres_);
-  GmresSolve s2(precondition ? &lu_map : nullptr, rhs_vector2_, gmres_x2_, o.gmres_tolerance,
-                o.gmres_restart, o.gmres_max_iterations, gmres2_);
+  GmresSolve s1(preconditioner(), rhs_vector_, gmres_x_, o.gmres_tolerance, o.gmres_restart,
+                o.gmres_max_iterations, gmres_);
+  GmresSolve s2(preconditioner(), rhs_vector2_, gmres_x2_, o.gmres_tolerance, o.gmres_restart,
+                o.gmres_max_iterations, gmres2_);
   for (;;) {
     const Eigen::VectorXd* v1 = s1.request();
     const Eigen::VectorXd* v2 = s2.request();
     if (!v1 && !v2) break;
     if (v1 && v2) {
-      expand(*v1, u_full_);
-      expand(*v2, u_full2_);
+      expand_reduced(*v1, u_full_);
+      expand_reduced(*v2, u_full2_);
       layers_.double_layer_pair(u_full_, u_full2_, out_t_, out_t2_);
-      operator_values(u_full_, Eigen::Map<const Eigen::Matrix3Xd>(v1->data(), 3, nt), out_t_,
-                      lambda, s1.result());
-      operator_values(u_full2_, Eigen::Map<const Eigen::Matrix3Xd>(v2->data(), 3, nt), out_t2_,
-                      lambda, s2.result());
+      operator_values(*v1, out_t_, layers_.density_flux(0), lambda, s1.result());
+      operator_values(*v2, out_t2_, layers_.density_flux(1), lambda, s2.result());
       s1.deliver();
       s2.deliver();
     } else {
       GmresSolve& s = v1 ? s1 : s2;
-      const Eigen::VectorXd* v = v1 ? v1 : v2;
-      expand(*v, u_full_);
+      expand_reduced(v1 ? *v1 : *v2, u_full_);
       layers_.double_layer(u_full_, out_t_);
-      operator_values(u_full_, Eigen::Map<const Eigen::Matrix3Xd>(v->data(), 3, nt), out_t_, lambda,
-                      s.result());
+      operator_values(v1 ? *v1 : *v2, out_t_, layers_.density_flux(0), lambda, s.result());
       s.deliver();
     }
   }

@@ -137,9 +137,20 @@ class BoundaryIntegralSolver {
   /// step with their operator applications paired.
   BiePair solve_prepared_pair(const Eigen::Matrix3Xd& x, const LinearFlow* flow, double lambda,
                               const Eigen::Matrix3Xd* guess, const Eigen::Matrix3Xd* dguess);
-  /// y = the operator at the reduced unknowns v, given u_full = expand(v) and its double layer.
-  void operator_values(const Eigen::Matrix3Xd& u_full, const Eigen::Matrix3Xd& v,
-                       const Eigen::Matrix3Xd& layer, double lambda, Eigen::VectorXd& y) const;
+  /// y = the operator at the reduced unknowns w [3T], given the double layer of expand(w) and
+  /// its flux ∮ expand(w)·n dS (LayerPotentials::density_flux).
+  void operator_values(const Eigen::VectorXd& w, const Eigen::Matrix3Xd& layer, double flux,
+                       double lambda, Eigen::VectorXd& y) const;
+  /// full [3, N] = the nodal field of the reduced unknowns w [3T] (the symmetry's images).
+  void expand_reduced(const Eigen::VectorXd& w, Eigen::Matrix3Xd& full) const;
+  /// rhs [3, T] = 2 u∞ at the targets, or 0 without a flow.
+  void flow_term(const Eigen::Matrix3Xd& x, const LinearFlow* flow, Eigen::Matrix3Xd& rhs) const;
+  /// The load the solve integrates: itself, or with a symmetry its invariant part, in full.
+  const Eigen::Matrix3Xd& invariant_load(const Eigen::Matrix3Xd& load, Eigen::Matrix3Xd& full);
+  /// The right preconditioner for GMRES: the LU factors, or null for plain GMRES.
+  const VectorMap* preconditioner() const {
+    return tables_.options().preconditioner == Preconditioner::lu ? &lu_map_ : nullptr;
+  }
   /// Refactor the LU preconditioner if it is missing, of another λ, or has aged.
   void refresh_preconditioner(double lambda, BieResult& result);
   /// The GMRES start for right-hand side rhs (see solve_prepared) into start.
@@ -164,6 +175,15 @@ class BoundaryIntegralSolver {
   double v_flux_ = 0.0;    // ⟨n, v⟩ of the deflation vector (0: no deflation)
   Eigen::MatrixXd dense_;  // the assembled operator before factoring, [3T, 3T]
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  /// z = lu_⁻¹ r, and the map GMRES calls it through (the solver is neither copied nor moved).
+  struct LuSolve {
+    const Eigen::PartialPivLU<Eigen::MatrixXd>* lu;
+    void operator()(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
+      z.noalias() = lu->solve(r);
+    }
+  };
+  LuSolve lu_solve_{&lu_};
+  VectorMap lu_map_{lu_solve_};
   bool factored_ = false;
   double factored_lambda_ = 0.0;
   int last_iterations_ = 0;

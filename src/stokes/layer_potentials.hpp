@@ -169,6 +169,9 @@ class LayerPotentials {
   double area() const { return wq_.sum(); }
   /// The flux ∮ u·n dS of a nodal field u [3, N], by the regular rule.
   double normal_flux(const Eigen::Matrix3Xd& u) const;
+  /// normal_flux of density d (0, or 1 of a pair) of the last double layer, from the values at
+  /// the regular points that the double layer interpolated anyway (equal to normal_flux of it).
+  double density_flux(int d) const { return density_flux_[static_cast<size_t>(d)]; }
   /// n dS at the regular points, [3, N_E M^2] (row k: component k).
   const RowMatrix& normal_weights() const { return mq_; }
 
@@ -216,6 +219,7 @@ class LayerPotentials {
   mutable std::array<RowMatrix, 2> field_q_;          // the densities at the regular points
   mutable Eigen::MatrixXd field_t_;                   // transpose_nodes of a density
   mutable Eigen::MatrixXd stacked_, stacked_t_;       // two densities stacked [6, N], transposed
+  mutable std::array<double, 2> density_flux_{};      // of the last double layer's densities
   mutable std::vector<RowMatrix> thread_buf_;
   std::vector<std::vector<NearPair>> classify_buf_;  // per target, reused by classify_targets
 };
