@@ -3,6 +3,7 @@
 // only what a re-run (at another number of ranks) resumes, to the same table.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -212,14 +213,34 @@ pid_t rank_pid(int rank, const std::string& marker) {
 
 /// The time of the last checkpoint of a case file that another process is writing: its flushed
 /// state, read without HDF5's file lock (the writer holds it); -1 while unreadable.
+/// The read runs in a forked child that leaves by _exit: a file caught half written looks
+/// corrupt to HDF5, and HDF5 1.10 leaks on some of the error paths that parse corrupt metadata
+/// (HDFGroup/hdf5 PR 3435, issue 6386), which LeakSanitizer then reported in this test process
+/// now and then under load. The child's leaks end with it, unchecked; the test process itself
+/// only reads files that are complete.
 double flushed_checkpoint_time(const fs::path& file) {
   if (!fs::exists(file)) return -1.0;
-  try {
-    const vekta::io::H5File h5(file.string(), vekta::io::H5File::Mode::read_only);
-    return h5.read_doubles("/checkpoint/scalars").at(0);
-  } catch (const std::exception&) {
-    return -1.0;
+  int fds[2];
+  if (::pipe(fds) != 0) return -1.0;
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(fds[0]);
+    double t = -1.0;
+    try {
+      const vekta::io::H5File h5(file.string(), vekta::io::H5File::Mode::read_only);
+      t = h5.read_doubles("/checkpoint/scalars").at(0);
+    } catch (const std::exception&) {
+      t = -1.0;
+    }
+    const bool written = ::write(fds[1], &t, sizeof t) == static_cast<ssize_t>(sizeof t);
+    ::_exit(written ? 0 : 1);
   }
+  ::close(fds[1]);
+  double t = -1.0;
+  if (pid < 0 || ::read(fds[0], &t, sizeof t) != static_cast<ssize_t>(sizeof t)) t = -1.0;
+  ::close(fds[0]);
+  if (pid > 0) ::waitpid(pid, nullptr, 0);
+  return t;
 }
 
 }  // namespace
