@@ -98,6 +98,12 @@ AccuracyConfig read_accuracy(io::TableReader r) {
   AccuracyConfig a;
   a.D_xy_abs_tol = r.positive("D_xy_abs_tol", a.D_xy_abs_tol, 0.1);
   a.max_points = r.integer("max_points", a.max_points, 4, stokes::kMaxPoints);
+  a.points = r.integer("points", a.points, 0, stokes::kMaxPoints);
+  if (a.points > 0 && a.points < 4) {
+    std::ostringstream v;
+    v << a.points;
+    r.fail("points", v.str(), "give 0 (the resolution rule) or an N_B from 4 to 16");
+  }
   a.time_scheme = r.choice("time_scheme", a.time_scheme, kCaseTimeSchemeNames);
   r.finish();
   return a;

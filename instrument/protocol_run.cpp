@@ -131,16 +131,36 @@ constexpr int kRefineStep = 2;
 /// collapsed, a GMRES stall), and the shape a little earlier is still one the coarse mesh held.
 constexpr double kRefineBacktrack = 1.0;
 
+/// The estimated error of the resolution rule's finest mesh, |D_xy_mean - limit| (resolution_for):
+/// a tolerance below it gets that mesh without a measurement that it suffices.
+constexpr double kFinestMeasuredError = 3e-4;
+
 std::string mesh_text(Resolution r) {
   return "(" + std::to_string(r.elements) + "," + std::to_string(r.points) + ")";
+}
+
+/// The mesh a case starts on unless refined: `[accuracy] points` on N_E = 10 when given, else the
+/// resolution rule's for the protocol's tolerance and images.
+Resolution configured_mesh(const ProtocolConfig& p) {
+  if (p.accuracy.points > 0) return {10, p.accuracy.points};
+  return resolution_for(p.accuracy.D_xy_abs_tol, p.output.images);
 }
 
 /// Why a case that was not refined runs on the mesh of the resolution rule.
 std::string rule_reason(const ProtocolConfig& p, Resolution r) {
   std::ostringstream os;
+  if (p.accuracy.points > 0) {
+    os << mesh_text(r) << ": set by [accuracy] points (the resolution rule for D_xy within "
+       << p.accuracy.D_xy_abs_tol << " gives "
+       << mesh_text(resolution_for(p.accuracy.D_xy_abs_tol, p.output.images)) << ")";
+    return os.str();
+  }
   os << mesh_text(r) << ": the resolution rule for D_xy within " << p.accuracy.D_xy_abs_tol;
   if (p.output.images && r.points == 8 && resolution_for(p.accuracy.D_xy_abs_tol, false).points < 8)
     os << ", raised to (10,8) for the case images";
+  if (p.accuracy.D_xy_abs_tol < kFinestMeasuredError)
+    os << " (below the finest mesh's measured error, " << kFinestMeasuredError << " on "
+       << mesh_text(resolution_for(0.0, false)) << ": not established)";
   return os.str();
 }
 
@@ -163,7 +183,7 @@ std::optional<std::pair<Resolution, std::string>> refined_mesh(const std::string
 std::pair<Resolution, std::string> case_mesh(const ProtocolConfig& p, const std::string& file,
                                              const CaseResult* previous) {
   if (auto m = refined_mesh(file)) return *m;
-  Resolution r = resolution_for(p.accuracy.D_xy_abs_tol, p.output.images);
+  Resolution r = configured_mesh(p);
   if (!fs::exists(file) && previous && has_result(previous->status) &&
       previous->resolution.points > r.points && previous->final_x.cols() > 0)
     return {previous->resolution, mesh_text(previous->resolution) +
@@ -433,8 +453,7 @@ CaseResult run_attempt(const Case& c, const ProtocolConfig& p, const ProtocolRun
     }
     // In the file from its first checkpoint on: a case killed before it ends resumes knowing it.
     case_text += kStartComment + r.start + "\n";
-    if (res.points != resolution_for(p.accuracy.D_xy_abs_tol, p.output.images).points)
-      case_text += kMeshComment + mesh_reason + "\n";
+    if (res.points != configured_mesh(p).points) case_text += kMeshComment + mesh_reason + "\n";
   }
   dynamics::Simulation sim(config::parse_scene(case_text, r.run_file + ":/scene/text"));
   const dynamics::RunOutcome out = sim.run(ro);
@@ -645,25 +664,29 @@ std::vector<RheoscopeReading> rheoscope_readings(const ProtocolConfig& p,
 
 Resolution resolution_for(double tol, bool images) {
   // Calibrated by scripts/resolution_study.py (docs/validation.md, "Resolution"): the normal cell
-  // at lambda = 0.1 from rest to its periodic state (RKC at 1e-4, the section test at 1e-4),
-  // against (10,8). |D_xy_mean - (10,8)| at Ca 1.5 and 11: (10,5) 3.1e-3 and 9.1e-4, (10,6)
-  // 2.4e-4 and 7.2e-4; (10,4) lies 0.019 below (10,6) (§F). Each mesh is used where its largest
-  // measured error is at most about 2/3 of the tolerance; (10,8) and finer by the spectral decay
-  // of those differences (about 10x per two points of N_B).
-  Resolution r{10, 12};
+  // at lambda = 0.1 from rest to its periodic state (RKC at 1e-4, the section test at 1e-4) on
+  // (10,6) to (10,14) at Ca 1.5, 3.48 and 11. The means converge geometrically from N_B = 8
+  // (the difference shrinks by 0.5-0.6 per two points of N_B), so their limit is estimated by
+  // Aitken's delta-squared from the three finest meshes. The largest |D_xy_mean - limit| over the
+  // three Ca: (10,5) 1.6e-3 (the study of 2026-12-20, against (10,8)'s run), (10,6) 1.9e-3,
+  // (10,8) 1.7e-3, (10,10) 9.7e-4, (10,12) 5.4e-4, (10,14) 3.0e-4, all at Ca 1.5; (10,4) lies
+  // 0.019 below (10,6) (section F). Each tier takes the cheapest mesh whose estimated error is
+  // within the tolerance: (10,8) is no closer in the mean than (10,6) and is not a tier.
+  Resolution r{10, 14};
   if (tol >= 0.04)
     r = {10, 4};
   else if (tol >= 0.005)
     r = {10, 5};
   else if (tol >= 0.002)
     r = {10, 6};
-  else if (tol >= 0.0005)
-    r = {10, 8};
-  else if (tol >= 0.0002)
+  else if (tol >= 0.001)
     r = {10, 10};
+  else if (tol >= 0.0006)
+    r = {10, 12};
   // Pictures show the element edges as notches where the normals jump: the largest kink over the
-  // steady period is 43-67 deg on (10,5), 23-33 on (10,6), 14-24 on (10,8) (the same study), so
-  // a case with images runs on (10,8) at least.
+  // steady period is 43-67 deg on (10,5), 23-33 on (10,6), 14-24 on (10,8), 7-9 on (10,10), 5-7
+  // on (10,12) and 2.7-4.6 on (10,14) (the same study), so a case with images runs on (10,8) at
+  // least, a compromise of cost (the <= 3 deg that would hide the edges needs (10,14) or more).
   if (images && r.points < 8) r = {10, 8};
   return r;
 }
@@ -753,7 +776,7 @@ std::vector<CaseResult> run_protocol(const ProtocolConfig& p, const ProtocolRunO
   std::atomic<int> running{workers};
   const auto share = [&] { return std::max(1, threads / std::max(1, running.load())); };
   if (!opt.quiet && root) {
-    const Resolution r = resolution_for(p.accuracy.D_xy_abs_tol, p.output.images);
+    const Resolution r = configured_mesh(p);
     char where[96];
     if (mpi)
       std::snprintf(where, sizeof where, "%d ranks of %d threads", mpi->size(), threads);
@@ -872,7 +895,7 @@ std::vector<CaseResult> run_protocol(const ProtocolConfig& p, const ProtocolRunO
     if (results[k].status ==
         CaseStatus::pending) {  // a chain not taken: the sweep was stopped first
       results[k].c = cases[k];
-      results[k].resolution = resolution_for(p.accuracy.D_xy_abs_tol, p.output.images);
+      results[k].resolution = configured_mesh(p);
       results[k].run_file = own[k];
       results[k].status = CaseStatus::interrupted;
     }

@@ -10,8 +10,11 @@ the area constraint, the Poincaré steady test at STEADY, frames every 0.25.
 
 writes DIR/<case>.h5 / .json and DIR/resolution.md (and .csv): per Ca and mesh, D_xy mean and
 range, period, the largest edge kink over the last period's frames, steps, evaluations, wall
-time, and the differences of D_xy mean and range to the finest mesh of that Ca. Finished runs
-are reused, so the ladder can be extended one mesh at a time.
+time, the differences of D_xy mean and range to the finest mesh of that Ca, and the difference
+of the mean to its limit N_B -> infinity, estimated by Aitken's delta-squared from the three
+finest meshes (when they are converged, equally spaced in N_B, and their two differences have
+one sign and shrink; the geometric tail of the sequence, which the study's ladders follow).
+Finished runs are reused, so the ladder can be extended one mesh at a time.
 """
 import argparse
 import concurrent.futures as cf
@@ -92,6 +95,19 @@ def summarise(out, name):
     return row
 
 
+def aitken_limit(rows):
+    """The limit of the D_xy means of the three finest meshes by Aitken's delta-squared, or None."""
+    if len(rows) < 3:
+        return None
+    (m1, r1), (m2, r2), (m3, r3) = rows[-3:]
+    if not all(r["converged"] for r in (r1, r2, r3)) or m2[1] - m1[1] != m3[1] - m2[1]:
+        return None
+    d1, d2 = r2["mean"] - r1["mean"], r3["mean"] - r2["mean"]
+    if d1 * d2 <= 0 or abs(d2) >= abs(d1):
+        return None
+    return r3["mean"] - d2 * d2 / (d2 - d1)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", required=True)
@@ -121,30 +137,37 @@ def main():
     with cf.ThreadPoolExecutor(a.jobs) as ex:
         list(ex.map(lambda j: run(a.out, j[0], j[1], a.threads, a.vekta), jobs))
     lines = ["| Ca | mesh | status | D_xy mean | D_xy range | period | mean - finest | range - finest | "
-             "max kink over the period (deg) | kink at rest | t steady | steps | evaluations | wall s |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    csv = ["ca,elements,points,status,D_xy_mean,D_xy_range,period,d_mean,d_range,kink,kink_rest,t,steps,"
-           "evaluations,wall_s"]
+             "mean - limit | max kink over the period (deg) | kink at rest | t steady | steps | evaluations | "
+             "wall s |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    csv = ["ca,elements,points,status,D_xy_mean,D_xy_range,period,d_mean,d_range,d_mean_limit,kink,"
+           "kink_rest,t,steps,evaluations,wall_s"]
     for ca in cas:
         rows = [(m, summarise(a.out, "ca%g_%dx%d" % (ca, m[0], m[1]))) for m in meshes]
         finest = rows[-1][1]
+        limit = aitken_limit(rows)
         for (ne, nb), r in rows:
             ok = r["converged"] and finest["converged"]
             dm = r["mean"] - finest["mean"] if ok else float("nan")
             dr = r["range"] - finest["range"] if ok else float("nan")
-            lines.append("| %g | (%d,%d) | %s | %s | %s | %s | %+.1e | %+.1e | %.2f | %.2f | %s | %s | %s | %.0f |" % (
+            dl = r["mean"] - limit if limit is not None and r["converged"] else float("nan")
+            lines.append("| %g | (%d,%d) | %s | %s | %s | %s | %+.1e | %+.1e | %+.1e | %.2f | %.2f | %s | %s | %s | %.0f |" % (
                 ca, ne, nb, "converged" if r["converged"] else r["status"],
                 "%.5f" % r["mean"] if r["mean"] is not None else "", "%.5f" % r["range"] if r["range"] else "",
-                "%.3f" % r["period"] if r["period"] else "", dm, dr, r["kink"], r["kink_rest"],
+                "%.3f" % r["period"] if r["period"] else "", dm, dr, dl, r["kink"], r["kink_rest"],
                 "%.1f" % r["t"] if r["t"] else "", r["steps"], r["evaluations"], r["wall"] or 0))
             csv.append(",".join(str(v) for v in (ca, ne, nb, r["status"], r["mean"], r["range"], r["period"], dm, dr,
-                                                  r["kink"], r["kink_rest"], r["t"], r["steps"], r["evaluations"],
+                                                  dl, r["kink"], r["kink_rest"], r["t"], r["steps"], r["evaluations"],
                                                   r["wall"])))
     with open(os.path.join(a.out, "resolution.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     with open(os.path.join(a.out, "resolution.csv"), "w") as f:
         f.write("\n".join(csv) + "\n")
     print("\n".join(lines))
+    for ca in cas:
+        limit = aitken_limit([(m, summarise(a.out, "ca%g_%dx%d" % (ca, m[0], m[1]))) for m in meshes])
+        if limit is not None:
+            print("Ca %g: D_xy mean limit %.5f (Aitken, the three finest meshes)" % (ca, limit))
 
 
 if __name__ == "__main__":

@@ -8,22 +8,24 @@
 #   2. protocols/rheoscope/dobbe_cv{0.05,0.1,0.15,0.2}.toml: lognormal G_s, 5 nodes each, every
 #      node started from the converged normal cell of step 1 (the periodic state does not depend
 #      on the start, docs/validation.md, "Ramp continuation").
-# Usage: scripts/rheoscope_population.sh [TOL ...] runs both steps at each D_xy_abs_tol given
-# (default: 0.002, mesh (10,6), then 0.0005, mesh (10,8), whose spread is the converged one; the
-# second runs only cv 0.05 and 0.1, which bracket the answer). Cases run in
-# build/rheoscope/tol_TOL/ under `mpirun -n 2` (reused and resumed when run again). Writes one
+# Usage: scripts/rheoscope_population.sh [N_B ...] runs both steps on each mesh (10,N_B) given, by
+# `[accuracy] points` (default: 6, the resolution rule's mesh for the protocols' D_xy_abs_tol
+# 0.002, then 8, whose spread is converged to about 1 % (docs/validation.md, "Resolution": its
+# D_xy range lies 1.3e-3 from (10,12)'s at Ca 3.48); the second runs only cv 0.05 and 0.1, which
+# bracket the answer). Cases run in build/rheoscope/points_N_B/ under `mpirun -n 2` (reused and
+# resumed when run again). Writes one
 # JSON summary per population (*.json there), prints their spreads, and draws populations.png
-# there (vekta plot). About 10 min on 2 cores at 0.002, 25 min at 0.0005.
+# there (vekta plot). About 10 min on 2 cores on (10,6), 25 min on (10,8).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mpi=(mpirun -n 2 --oversubscribe --bind-to none)
 [ "$(id -u)" -ne 0 ] || mpi+=(--allow-run-as-root)
-tolerances=("$@")
-[ ${#tolerances[@]} -gt 0 ] || tolerances=(0.002 0.0005)
-for tol in "${tolerances[@]}"; do
-  out=build/rheoscope/tol_$tol
+meshes=("$@")
+[ ${#meshes[@]} -gt 0 ] || meshes=(6 8)
+for nb in "${meshes[@]}"; do
+  out=build/rheoscope/points_$nb
   mkdir -p "$out"
-  at_tol() { sed "s/^D_xy_abs_tol = .*/D_xy_abs_tol = $tol/" "$1"; }
+  at_tol() { sed "s/^D_xy_abs_tol = .*/D_xy_abs_tol = 0.002\npoints = $nb/" "$1"; }
   for f in 0 0.1 0.25 0.5; do
     at_tol protocols/rheoscope/dobbe_swollen.toml | sed "s/^swollen_fraction = .*/swollen_fraction = $f/" \
       > "$out/swollen$f.toml"
@@ -32,7 +34,7 @@ for tol in "${tolerances[@]}"; do
     cp "$out/swollen.h5" "$out/swollen$f.h5"  # this population's readings (its cases: swollen.h5.cases/)
   done
   cvs=(0.05 0.1 0.15 0.2)
-  [ "$tol" != 0.0005 ] || cvs=(0.05 0.1)
+  [ "$nb" -le 6 ] || cvs=(0.05 0.1)
   for cv in "${cvs[@]}"; do
     at_tol "protocols/rheoscope/dobbe_cv$cv.toml" > "$out/cv$cv.toml"
     "${mpi[@]}" ./build/vekta protocol "$out/cv$cv.toml" -o "$out/cv$cv.h5" \

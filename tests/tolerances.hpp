@@ -427,8 +427,8 @@ inline constexpr double kFitCliGs = 1e-3;
 /// form to round-off (1.8e-15), the non-linear one to its Brent search in log SS½ (measured
 /// 5.2e-9 on SS½).
 inline constexpr double kFitCliLbModel = 1e-6;
-/// The shipped protocols' [accuracy] D_xy_abs_tol at (10,6) (protocols/*.toml: within 7.2e-4
-/// of (10,8), docs/validation.md "Resolution").
+/// The shipped protocols' [accuracy] D_xy_abs_tol at (10,6) (protocols/*.toml: within 1.9e-3
+/// of the N_B -> infinity limit at Ca 1.5, 3.48 and 11, docs/validation.md "Resolution").
 inline constexpr double kProtocolDxyTolerance = 0.002;
 
 }  // namespace vekta::tol

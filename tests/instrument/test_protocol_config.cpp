@@ -202,6 +202,18 @@ TEST(ProtocolConfig, AccuracyMustBePositive) {
             "[accuracy] D_xy_abs_tol");
 }
 
+TEST(ProtocolConfig, AnExplicitMeshIsZeroOrAnNbFrom4To16) {
+  EXPECT_EQ(parse_protocol(kGood, "good.toml").accuracy.points, 0);  // the resolution rule
+  const std::string eight =
+      replace(kGood, "D_xy_abs_tol = 0.005", "D_xy_abs_tol = 0.005\npoints = 8");
+  EXPECT_EQ(parse_protocol(eight, "eight.toml").accuracy.points, 8);
+  for (const char* bad : {"points = 3", "points = 17", "points = -1", "points = 8.5"}) {
+    const InputError e = error_of(replace(eight, "points = 8", bad));
+    EXPECT_EQ(e.key(), "[accuracy] points") << bad;
+    EXPECT_EQ(e.file(), "bad.toml") << bad;
+  }
+}
+
 TEST(ProtocolConfig, RheoscopeTableOnlyForTheRheoscope) {
   const std::string rheo = std::string(kGood) + "[rheoscope]\ncells = 50\n";
   EXPECT_EQ(error_of(rheo).key(), "rheoscope");
