@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -98,12 +99,12 @@ AccuracyConfig read_accuracy(io::TableReader r) {
   AccuracyConfig a;
   a.D_xy_abs_tol = r.positive("D_xy_abs_tol", a.D_xy_abs_tol, 0.1);
   a.max_points = r.integer("max_points", a.max_points, 4, stokes::kMaxPoints);
-  a.points = r.integer("points", a.points, 0, stokes::kMaxPoints);
-  if (a.points > 0 && a.points < 4) {
-    std::ostringstream v;
-    v << a.points;
-    r.fail("points", v.str(), "give 0 (the resolution rule) or an N_B from 4 to 16");
-  }
+  a.points = r.integer("points", a.points, std::numeric_limits<int>::min(),
+                       std::numeric_limits<int>::max());
+  if (a.points != 0 && (a.points < 4 || a.points > stokes::kMaxPoints))
+    r.fail("points", r.value_text("points"),
+           "expected 0 (the resolution rule's mesh) or an N_B in [4, " +
+               std::to_string(stokes::kMaxPoints) + "]");
   a.time_scheme = r.choice("time_scheme", a.time_scheme, kCaseTimeSchemeNames);
   r.finish();
   return a;

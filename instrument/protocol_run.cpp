@@ -105,9 +105,10 @@ std::string case_scene(const Case& c, const ProtocolConfig& p, Resolution r, dou
 /// when the case ends): `# start: ramp from case 3`.
 constexpr const char* kStartComment = "# start: ";
 
-/// The scene text's record of why a case runs on another mesh than the resolution rule's
-/// (refined, or continuing a refined ramp): `# mesh: (10,8): (10,6) failed at ...`. Cases on
-/// the rule's mesh do not carry it (their mesh follows from the protocol).
+/// The scene text's record of why a case runs on another mesh than the protocol's (the rule's, or
+/// `[accuracy] points`; configured_mesh): refined, or continuing a refined ramp: `# mesh: (10,8):
+/// (10,6) failed at ...`. Cases on the protocol's mesh do not carry it (their mesh follows from
+/// the protocol).
 constexpr const char* kMeshComment = "# mesh: ";
 
 /// The text after the last line of `text` that starts with `comment`, or nullopt.
@@ -133,7 +134,7 @@ constexpr double kRefineBacktrack = 1.0;
 
 /// The estimated error of the resolution rule's finest mesh, |D_xy_mean - limit| (resolution_for):
 /// a tolerance below it gets that mesh without a measurement that it suffices.
-constexpr double kFinestMeasuredError = 3e-4;
+constexpr double kFinestMeasuredError = 3.3e-4;
 
 std::string mesh_text(Resolution r) {
   return "(" + std::to_string(r.elements) + "," + std::to_string(r.points) + ")";
@@ -146,7 +147,7 @@ Resolution configured_mesh(const ProtocolConfig& p) {
   return resolution_for(p.accuracy.D_xy_abs_tol, p.output.images);
 }
 
-/// Why a case that was not refined runs on the mesh of the resolution rule.
+/// Why a case that was not refined runs on the protocol's mesh (configured_mesh).
 std::string rule_reason(const ProtocolConfig& p, Resolution r) {
   std::ostringstream os;
   if (p.accuracy.points > 0) {
@@ -159,13 +160,13 @@ std::string rule_reason(const ProtocolConfig& p, Resolution r) {
   if (p.output.images && r.points == 8 && resolution_for(p.accuracy.D_xy_abs_tol, false).points < 8)
     os << ", raised to (10,8) for the case images";
   if (p.accuracy.D_xy_abs_tol < kFinestMeasuredError)
-    os << " (below the finest mesh's measured error, " << kFinestMeasuredError << " on "
+    os << " (below the finest mesh's estimated error, " << kFinestMeasuredError << " on "
        << mesh_text(resolution_for(0.0, false)) << ": not established)";
   return os.str();
 }
 
 /// The mesh and reason of case file `path` if an earlier invocation ran it on another mesh than
-/// the rule's.
+/// the protocol's.
 std::optional<std::pair<Resolution, std::string>> refined_mesh(const std::string& path) {
   if (!fs::exists(path)) return std::nullopt;
   const io::H5File h5(path, io::H5File::Mode::read_only);
@@ -665,13 +666,14 @@ std::vector<RheoscopeReading> rheoscope_readings(const ProtocolConfig& p,
 Resolution resolution_for(double tol, bool images) {
   // Calibrated by scripts/resolution_study.py (docs/validation.md, "Resolution"): the normal cell
   // at lambda = 0.1 from rest to its periodic state (RKC at 1e-4, the section test at 1e-4) on
-  // (10,6) to (10,14) at Ca 1.5, 3.48 and 11. The means converge geometrically from N_B = 8
+  // (10,5) to (10,14) at Ca 1.5, 3.48 and 11. The means converge geometrically from N_B = 8
   // (the difference shrinks by 0.5-0.6 per two points of N_B), so their limit is estimated by
   // Aitken's delta-squared from the three finest meshes. The largest |D_xy_mean - limit| over the
-  // three Ca: (10,5) 1.6e-3 (the study of 2026-12-20, against (10,8)'s run), (10,6) 1.9e-3,
-  // (10,8) 1.7e-3, (10,10) 9.7e-4, (10,12) 5.4e-4, (10,14) 3.0e-4, all at Ca 1.5; (10,4) lies
-  // 0.019 below (10,6) (section F). Each tier takes the cheapest mesh whose estimated error is
-  // within the tolerance: (10,8) is no closer in the mean than (10,6) and is not a tier.
+  // three Ca: (10,5) 1.6e-3, (10,6) 1.9e-3, (10,8) 1.7e-3, (10,10) 9.7e-4, (10,12) 5.4e-4,
+  // (10,14) 3.3e-4; (10,4) lies 0.019 below (10,6) (section F). Each tier takes the cheapest mesh
+  // whose estimated error in the mean is within the tolerance, but for 0.002: (10,5) and (10,6)
+  // both meet it, and (10,6) is kept for its D_xy range, twice as close (6.0e-3 against 1.2e-2 at
+  // Ca 1.5). (10,8) is no closer in the mean than (10,6) and is not a tier.
   Resolution r{10, 14};
   if (tol >= 0.04)
     r = {10, 4};

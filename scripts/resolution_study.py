@@ -96,8 +96,11 @@ def summarise(out, name):
 
 
 def aitken_limit(rows):
-    """The limit of the D_xy means of the three finest meshes by Aitken's delta-squared, or None."""
-    if len(rows) < 3:
+    """The limit of the D_xy means of the three finest meshes by Aitken's delta-squared, or None.
+    rows: ((N_E, N_B), summary) of one Ca. The estimate is the sequence's geometric tail; its
+    correction term is the finest mesh's estimated error, not an independent check of it."""
+    rows = sorted(rows, key=lambda mr: mr[0][1])
+    if len(rows) < 3 or len({m[0] for m, _ in rows}) != 1:
         return None
     (m1, r1), (m2, r2), (m3, r3) = rows[-3:]
     if not all(r["converged"] for r in (r1, r2, r3)) or m2[1] - m1[1] != m3[1] - m2[1]:
@@ -142,10 +145,12 @@ def main():
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     csv = ["ca,elements,points,status,D_xy_mean,D_xy_range,period,d_mean,d_range,d_mean_limit,kink,"
            "kink_rest,t,steps,evaluations,wall_s"]
+    limits = {}
     for ca in cas:
-        rows = [(m, summarise(a.out, "ca%g_%dx%d" % (ca, m[0], m[1]))) for m in meshes]
+        rows = sorted([(m, summarise(a.out, "ca%g_%dx%d" % (ca, m[0], m[1]))) for m in meshes],
+                      key=lambda mr: (mr[0][1], mr[0][0]))
         finest = rows[-1][1]
-        limit = aitken_limit(rows)
+        limit = limits[ca] = aitken_limit(rows)
         for (ne, nb), r in rows:
             ok = r["converged"] and finest["converged"]
             dm = r["mean"] - finest["mean"] if ok else float("nan")
@@ -164,8 +169,7 @@ def main():
     with open(os.path.join(a.out, "resolution.csv"), "w") as f:
         f.write("\n".join(csv) + "\n")
     print("\n".join(lines))
-    for ca in cas:
-        limit = aitken_limit([(m, summarise(a.out, "ca%g_%dx%d" % (ca, m[0], m[1]))) for m in meshes])
+    for ca, limit in limits.items():
         if limit is not None:
             print("Ca %g: D_xy mean limit %.5f (Aitken, the three finest meshes)" % (ca, limit))
 

@@ -10,12 +10,12 @@
 #      on the start, docs/validation.md, "Ramp continuation").
 # Usage: scripts/rheoscope_population.sh [N_B ...] runs both steps on each mesh (10,N_B) given, by
 # `[accuracy] points` (default: 6, the resolution rule's mesh for the protocols' D_xy_abs_tol
-# 0.002, then 8, whose spread is converged to about 1 % (docs/validation.md, "Resolution": its
-# D_xy range lies 1.3e-3 from (10,12)'s at Ca 3.48); the second runs only cv 0.05 and 0.1, which
-# bracket the answer). Cases run in build/rheoscope/points_N_B/ under `mpirun -n 2` (reused and
+# 0.002, then 8, whose D_xy range, and so the spread, lies within about 1 % of (10,14)'s at Ca
+# 3.48, docs/validation.md, "Resolution"; the second runs only cv 0.05 and 0.1, which bracket
+# the answer). Cases run in build/rheoscope/points_N_B/ under `mpirun -n 2` (reused and
 # resumed when run again). Writes one
 # JSON summary per population (*.json there), prints their spreads, and draws populations.png
-# there (vekta plot). About 10 min on 2 cores on (10,6), 25 min on (10,8).
+# there (vekta plot). About 9 min on 2 cores on (10,6), 11 min on (10,8).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mpi=(mpirun -n 2 --oversubscribe --bind-to none)
@@ -23,11 +23,15 @@ mpi=(mpirun -n 2 --oversubscribe --bind-to none)
 meshes=("$@")
 [ ${#meshes[@]} -gt 0 ] || meshes=(6 8)
 for nb in "${meshes[@]}"; do
+  [[ $nb =~ ^[0-9]+$ ]] && [ "$nb" -ge 4 ] && [ "$nb" -le 16 ] ||
+    { echo "rheoscope_population.sh: expected N_B values from 4 to 16, got '$nb'" >&2; exit 2; }
+done
+for nb in "${meshes[@]}"; do
   out=build/rheoscope/points_$nb
   mkdir -p "$out"
-  at_tol() { sed "s/^D_xy_abs_tol = .*/D_xy_abs_tol = 0.002\npoints = $nb/" "$1"; }
+  on_mesh() { sed -e "s/^D_xy_abs_tol = .*/D_xy_abs_tol = 0.002/" -e "/^D_xy_abs_tol = /a points = $nb" "$1"; }
   for f in 0 0.1 0.25 0.5; do
-    at_tol protocols/rheoscope/dobbe_swollen.toml | sed "s/^swollen_fraction = .*/swollen_fraction = $f/" \
+    on_mesh protocols/rheoscope/dobbe_swollen.toml | sed "s/^swollen_fraction = .*/swollen_fraction = $f/" \
       > "$out/swollen$f.toml"
     "${mpi[@]}" ./build/vekta protocol "$out/swollen$f.toml" -o "$out/swollen.h5" --threads 1 --quiet --json \
       > "$out/swollen$f.json"
@@ -36,7 +40,7 @@ for nb in "${meshes[@]}"; do
   cvs=(0.05 0.1 0.15 0.2)
   [ "$nb" -le 6 ] || cvs=(0.05 0.1)
   for cv in "${cvs[@]}"; do
-    at_tol "protocols/rheoscope/dobbe_cv$cv.toml" > "$out/cv$cv.toml"
+    on_mesh "protocols/rheoscope/dobbe_cv$cv.toml" > "$out/cv$cv.toml"
     "${mpi[@]}" ./build/vekta protocol "$out/cv$cv.toml" -o "$out/cv$cv.h5" \
       --seed "$out/swollen.h5" --threads 1 --quiet --json > "$out/cv$cv.json"
   done

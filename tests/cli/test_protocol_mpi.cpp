@@ -2,11 +2,13 @@
 // curve table is bitwise the serial run's (same chain layout), and a rank killed mid-case loses
 // only what a re-run (at another number of ranks) resumes, to the same table.
 #include <gtest/gtest.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -216,8 +218,9 @@ pid_t rank_pid(int rank, const std::string& marker) {
 /// The read runs in a forked child that leaves by _exit: a file caught half written looks
 /// corrupt to HDF5, and HDF5 1.10 leaks on some of the error paths that parse corrupt metadata
 /// (HDFGroup/hdf5 PR 3435, issue 6386), which LeakSanitizer then reported in this test process
-/// now and then under load. The child's leaks end with it, unchecked; the test process itself
-/// only reads files that are complete.
+/// now and then under load. The child's leaks end with it, unchecked. A child that has not
+/// answered within 30 s is killed and counts as unreadable. (The test process itself opens the
+/// case file only once its writer is dead.)
 double flushed_checkpoint_time(const fs::path& file) {
   if (!fs::exists(file)) return -1.0;
   int fds[2];
@@ -237,9 +240,23 @@ double flushed_checkpoint_time(const fs::path& file) {
   }
   ::close(fds[1]);
   double t = -1.0;
-  if (pid < 0 || ::read(fds[0], &t, sizeof t) != static_cast<ssize_t>(sizeof t)) t = -1.0;
+  if (pid > 0) {
+    pollfd ready{fds[0], POLLIN, 0};
+    int n;
+    do n = ::poll(&ready, 1, 30000);
+    while (n < 0 && errno == EINTR);
+    ssize_t got = -1;
+    if (n > 0) {
+      do got = ::read(fds[0], &t, sizeof t);
+      while (got < 0 && errno == EINTR);
+    } else {
+      ::kill(pid, SIGKILL);
+    }
+    if (got != static_cast<ssize_t>(sizeof t)) t = -1.0;
+    while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
+    }
+  }
   ::close(fds[0]);
-  if (pid > 0) ::waitpid(pid, nullptr, 0);
   return t;
 }
 

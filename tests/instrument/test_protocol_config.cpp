@@ -207,10 +207,11 @@ TEST(ProtocolConfig, AnExplicitMeshIsZeroOrAnNbFrom4To16) {
   const std::string eight =
       replace(kGood, "D_xy_abs_tol = 0.005", "D_xy_abs_tol = 0.005\npoints = 8");
   EXPECT_EQ(parse_protocol(eight, "eight.toml").accuracy.points, 8);
-  for (const char* bad : {"points = 3", "points = 17", "points = -1", "points = 8.5"}) {
-    const InputError e = error_of(replace(eight, "points = 8", bad));
-    EXPECT_EQ(e.key(), "[accuracy] points") << bad;
-    EXPECT_EQ(e.file(), "bad.toml") << bad;
+  for (const std::string value : {"3", "17", "-1", "8.5"}) {
+    const InputError e = error_of(replace(eight, "points = 8", "points = " + value));
+    EXPECT_EQ(e.key(), "[accuracy] points") << value;
+    EXPECT_EQ(e.file(), "bad.toml") << value;
+    EXPECT_EQ(e.value(), value) << value;
   }
 }
 

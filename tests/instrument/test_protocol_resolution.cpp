@@ -1,6 +1,7 @@
 // The mesh a protocol's cases start on (instrument/protocol_run.cpp, resolution_for): the
 // resolution rule's tiers for [accuracy] D_xy_abs_tol (calibrated in docs/validation.md,
-// "Resolution"), the images floor, and [accuracy] points, which overrides the rule and says so.
+// "Resolution"), the images floor, and [accuracy] points, which overrides the rule (images
+// included: the mesh asked for is the mesh used) and says so.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -20,8 +21,8 @@ TEST(ProtocolResolution, EachToleranceGetsTheCheapestMeshWhoseEstimatedErrorIsWi
     EXPECT_EQ(r.elements, 10) << tol;
     return r.points;
   };
-  // Estimated |D_xy_mean - limit|: (10,5) 1.6e-3, (10,6) 1.9e-3, (10,10) 9.7e-4, (10,12)
-  // 5.4e-4, (10,14) 3.0e-4; (10,4) 0.019.
+  // Estimated |D_xy_mean - limit|: (10,5) 1.6e-3, (10,6) 1.9e-3 (its range twice as close),
+  // (10,10) 9.7e-4, (10,12) 5.4e-4, (10,14) 3.3e-4; (10,4) 0.019.
   EXPECT_EQ(points(0.1), 4);
   EXPECT_EQ(points(0.04), 4);
   EXPECT_EQ(points(0.0399), 5);
@@ -61,5 +62,11 @@ TEST(ProtocolResolution, AccuracyPointsOverridesTheRuleAndTheCaseSaysWhy) {
   EXPECT_NE(rs[0].mesh_reason.find("set by [accuracy] points"), std::string::npos)
       << rs[0].mesh_reason;
   EXPECT_NE(rs[0].mesh_reason.find("gives (10,4)"), std::string::npos) << rs[0].mesh_reason;
+  // The same protocol again reuses the case: its mesh follows from the protocol.
+  const std::vector<instrument::CaseResult> again =
+      instrument::run_protocol(instrument::parse_protocol(text, "p.toml"), o);
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_EQ(again[0].status, instrument::CaseStatus::reused);
+  EXPECT_EQ(again[0].resolution.points, 5);
   fs::remove_all(dir);
 }
