@@ -81,7 +81,7 @@ TEST(ProtocolCli, ImagesPerCaseWhenAsked) {
       "protocol " + p.string() + " -o " + (dir / "c.h5").string() + " --t-max 0.002 --json", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   // At 0.05 a case without pictures runs on (10,4); one that is drawn on (10,8), whose element
-  // edges show least (instrument/protocol_run.cpp, resolution_for).
+  // edges show less (instrument/protocol_run.cpp, resolution_for).
   EXPECT_EQ(nlohmann::json::parse(r.out)["cases"][0]["mesh"]["points"], 8) << r.out;
   EXPECT_GT(fs::file_size(dir / "c.h5.cases" / "case_000_xy.png"), 1000u);
   EXPECT_GT(fs::file_size(dir / "c.h5.cases" / "case_000_3d.png"), 1000u);
