@@ -54,7 +54,7 @@ inline constexpr auto kCaseTimeSchemeNames =
 struct AccuracyConfig {
   double D_xy_abs_tol = 0.005;  // absolute tolerance of the time-averaged D_xy
   /// The finest N_B a case that fails by a numerical failure is refined to, two points at a
-  /// time (no refinement when it is at most the resolution rule's N_B).
+  /// time (no refinement when it is at most the starting mesh's N_B).
   int max_points = 12;
   /// N_B of every case's starting mesh (N_E = 10), overriding the resolution rule; 0: the rule's
   /// mesh for D_xy_abs_tol (protocol_run.hpp, resolution_for).

@@ -134,7 +134,7 @@ constexpr double kRefineBacktrack = 1.0;
 
 /// The estimated error of the resolution rule's finest mesh, |D_xy_mean - limit| (resolution_for):
 /// a tolerance below it gets that mesh without a measurement that it suffices.
-constexpr double kFinestMeasuredError = 3.3e-4;
+constexpr double kFinestEstimatedError = 3.3e-4;
 
 std::string mesh_text(Resolution r) {
   return "(" + std::to_string(r.elements) + "," + std::to_string(r.points) + ")";
@@ -159,8 +159,8 @@ std::string rule_reason(const ProtocolConfig& p, Resolution r) {
   os << mesh_text(r) << ": the resolution rule for D_xy within " << p.accuracy.D_xy_abs_tol;
   if (p.output.images && r.points == 8 && resolution_for(p.accuracy.D_xy_abs_tol, false).points < 8)
     os << ", raised to (10,8) for the case images";
-  if (p.accuracy.D_xy_abs_tol < kFinestMeasuredError)
-    os << " (below the finest mesh's estimated error, " << kFinestMeasuredError << " on "
+  if (p.accuracy.D_xy_abs_tol < kFinestEstimatedError)
+    os << " (below the finest mesh's estimated error, " << kFinestEstimatedError << " on "
        << mesh_text(resolution_for(0.0, false)) << ": not established)";
   return os.str();
 }
