@@ -97,9 +97,9 @@ def summarise(out, name):
 
 def aitken_limit(rows):
     """The limit of the D_xy means of the three finest meshes by Aitken's delta-squared, or None.
-    rows: ((N_E, N_B), summary) of one Ca. The estimate is the sequence's geometric tail; its
-    correction term is the finest mesh's estimated error, not an independent check of it."""
-    rows = sorted(rows, key=lambda mr: mr[0][1])
+    rows: ((N_E, N_B), summary) of one Ca, in ascending N_B. The estimate is the sequence's
+    geometric tail; its correction term is the finest mesh's estimated error, not an independent
+    check of it."""
     if len(rows) < 3 or len({m[0] for m, _ in rows}) != 1:
         return None
     (m1, r1), (m2, r2), (m3, r3) = rows[-3:]

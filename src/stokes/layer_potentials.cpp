@@ -762,7 +762,7 @@ void LayerPotentials::double_layers(const Eigen::Matrix3Xd* const (&u)[D],
     RowMatrix& q = field_q_[static_cast<size_t>(d)];
     if (q.cols() != nq) q.resize(3, nq);
     tables_->regular().values_into(*u[d], q);
-    density_flux_[static_cast<size_t>(d)] = (q.array() * mq_.array()).sum();  // as normal_flux
+    density_flux_[static_cast<size_t>(d)] = regular_flux(q);
   }
   const int nn = tables_->mesh().nodes_per_element(), n = n_targets();
   const Eigen::Index npairs = static_cast<Eigen::Index>(near_.pairs.size());
@@ -1019,7 +1019,7 @@ double LayerPotentials::normal_flux(const Eigen::Matrix3Xd& u) const {
   RowMatrix& q = field_q_[0];
   if (q.cols() != nq) q.resize(3, nq);
   tables_->regular().values_into(u, q);
-  return (q.array() * mq_.array()).sum();
+  return regular_flux(q);
 }
 
 }  // namespace vekta::stokes

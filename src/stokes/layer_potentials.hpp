@@ -193,6 +193,8 @@ class LayerPotentials {
   /// for D = 1 the density itself), and its node-transposed copy in `transposed`.
   template <int D>
   const double* stack(const Eigen::Matrix3Xd* const (&f)[D], const double*& transposed) const;
+  /// ∮ u·n dS by the regular rule, from u's values q [3, N_E M^2] at the regular points.
+  double regular_flux(const RowMatrix& q) const { return (q.array() * mq_.array()).sum(); }
   /// Per-thread scratch of at least `rows` rows of max_duffy_size() columns.
   RowMatrix& thread_buffer(int rows) const;
 
