@@ -60,6 +60,10 @@ struct AccuracyConfig {
   /// mesh for D_xy_abs_tol (protocol_run.hpp, resolution_for).
   int points = 0;
   CaseTimeScheme time_scheme = CaseTimeScheme::automatic;
+  /// k of every case's hinge penalty (scene [numerics] hinge_penalty, units of G_s l); unset: the
+  /// erythrocyte default, or the images' larger one with [output] images (protocol_run.hpp,
+  /// case_hinge_penalty).
+  std::optional<double> hinge_penalty;
 };
 
 struct RheoscopeConfig {

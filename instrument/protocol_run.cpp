@@ -52,6 +52,9 @@ constexpr int kPairMaxPoints = 6;
 constexpr double kPairMinCa = 1.0;        // on N_B = kPairMaxPoints
 constexpr double kPairMinCaCoarse = 0.6;  // on N_B < kPairMaxPoints
 
+/// The coarsest mesh of a case with images (resolution_for): N_B on N_E = 10.
+constexpr int kImageMinPoints = 6;
+
 /// Shape frames every this much time (units of 1/G): about 35 per period at Ca 1.5-3.5 serve
 /// the diffraction EI and the case images. The rheoscope's distribution is its frames' own
 /// silhouettes, sampled at random phases; it takes 5 times as many, so that a histogram of bins
@@ -76,8 +79,9 @@ std::string toml_float(double v) {
 std::string case_scene(const Case& c, const ProtocolConfig& p, Resolution r, double t_max,
                        const std::string& numerics,
                        std::optional<CaseStepping> recorded = std::nullopt) {
-  const CaseStepping st =
-      recorded.value_or(stepping_for(p.accuracy.time_scheme, r, c.capillary_number, c.geometry));
+  const double hinge = case_hinge_penalty(p, c.capillary_number);
+  const CaseStepping st = recorded.value_or(
+      stepping_for(p.accuracy.time_scheme, r, c.capillary_number, c.geometry, hinge));
   std::ostringstream os;
   os.precision(17);
   os << "# protocol " << p.name << ", case " << c.index << ": " << c.shear_stress_Pa
@@ -97,7 +101,13 @@ std::string case_scene(const Case& c, const ProtocolConfig& p, Resolution r, dou
   if (p.model.prestress_form != mechanics::PrestressForm::stretch)
     os << "[prestress]\nform = \""
        << names::name_of(config::kPrestressFormNames, p.model.prestress_form) << "\"\n";
-  if (!numerics.empty()) os << "[numerics]\n" << numerics << (numerics.back() == '\n' ? "" : "\n");
+  // [numerics]: the hinge penalty where it is not the scene's erythrocyte default, and the
+  // caller's lines.
+  std::string table;
+  if (hinge != config::kErythrocyteHingePenalty)
+    table += "hinge_penalty = " + toml_float(hinge) + "\n";
+  if (!numerics.empty()) table += numerics + (numerics.back() == '\n' ? "" : "\n");
+  if (!table.empty()) os << "[numerics]\n" << table;
   return os.str();
 }
 
@@ -157,8 +167,9 @@ std::string rule_reason(const ProtocolConfig& p, Resolution r) {
     return os.str();
   }
   os << mesh_text(r) << ": the resolution rule for D_xy within " << p.accuracy.D_xy_abs_tol;
-  if (p.output.images && r.points == 8 && resolution_for(p.accuracy.D_xy_abs_tol, false).points < 8)
-    os << ", raised to (10,8) for the case images";
+  if (p.output.images && r.points == kImageMinPoints &&
+      resolution_for(p.accuracy.D_xy_abs_tol, false).points < kImageMinPoints)
+    os << ", raised to " << mesh_text(r) << " for the case images";
   if (p.accuracy.D_xy_abs_tol < kFinestEstimatedError)
     os << " (below the finest mesh's estimated error, " << kFinestEstimatedError << " on "
        << mesh_text(resolution_for(0.0, false)) << ": not established)";
@@ -229,6 +240,14 @@ std::string failed_attempt_file(const std::string& file, Resolution r) {
       .string();
 }
 
+/// `v` with the stream's default 6 significant digits, for messages (0.05, not toml_float's
+/// 0.050000000000000003).
+std::string short_number(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
 std::string case_file(const std::string& output, int index) {
   char name[32];
   std::snprintf(name, sizeof name, "case_%03d.h5", index);
@@ -254,12 +273,17 @@ bool finished(const std::string& path, const config::SceneConfig& expected,
   if (h5.exists("/scene/text")) {
     const config::SceneConfig was =
         config::parse_scene(h5.read_string("/scene/text"), path + ":/scene/text");
-    if (!same_model(was, expected) || was.flow.capillary_number != expected.flow.capillary_number) {
+    // The hinge penalty changes the case's answer (by <= 1.3e-4 in D_xy at the images' k) and
+    // not the shape's kind, so it is checked here and not in same_model: a seed made under
+    // another penalty is a fine start.
+    if (!same_model(was, expected) || was.flow.capillary_number != expected.flow.capillary_number ||
+        was.numerics.hinge_penalty != expected.numerics.hinge_penalty) {
       const auto describe = [](const config::SceneConfig& sc) {
         return "Ca " + std::to_string(sc.flow.capillary_number) + ", mesh (" +
                std::to_string(sc.mesh.elements) + "," + std::to_string(sc.mesh.points) + "), C " +
                toml_float(sc.cell.C) + ", prestress form \"" +
-               std::string(names::name_of(config::kPrestressFormNames, sc.prestress.form)) + "\"";
+               std::string(names::name_of(config::kPrestressFormNames, sc.prestress.form)) +
+               "\", hinge penalty " + short_number(sc.numerics.hinge_penalty);
       };
       throw InputError(path, "/scene/text", describe(was),
                        "this case file belongs to another protocol (expected " +
@@ -685,20 +709,29 @@ Resolution resolution_for(double tol, bool images) {
     r = {10, 10};
   else if (tol >= 0.0006)
     r = {10, 12};
-  // Pictures show the element edges as notches where the normals jump: the largest kink over the
-  // steady period is 43-67 deg on (10,5), 23-33 on (10,6), 14-24 on (10,8), 7-9 on (10,10), 5-7
-  // on (10,12) and 2.7-4.6 on (10,14) (the same study), so a case with images runs on (10,8) at
-  // least, a compromise of cost (the <= 3 deg that would hide the edges needs (10,14) or more).
-  if (images && r.points < 8) r = {10, 8};
+  // Pictures show the element edges as notches where the normals jump. Under the default hinge
+  // penalty the largest kink over the steady period is 43-67 deg on (10,5), 23-33 on (10,6),
+  // 14-24 on (10,8), 7-9 on (10,10), 5-7 on (10,12) and 2.7-4.6 on (10,14) (the same study).
+  // A case with images therefore carries the images' hinge penalty (case_hinge_penalty), under
+  // which (10,6) keeps them within 3 deg; on (10,5) and (10,4) that is not measured, so such a
+  // case runs on (10,6).
+  if (images && r.points < kImageMinPoints) r = {10, kImageMinPoints};
   return r;
 }
 
+double case_hinge_penalty(const ProtocolConfig& p, double capillary_number) {
+  if (p.accuracy.hinge_penalty) return *p.accuracy.hinge_penalty;
+  if (!p.output.images) return config::kErythrocyteHingePenalty;
+  return std::max(kImageHingePenaltyMin, kImageHingePenaltyPerCa * capillary_number);
+}
+
 CaseStepping stepping_for(CaseTimeScheme choice, Resolution r, double capillary_number,
-                          CellGeometry geometry) {
+                          CellGeometry geometry, double hinge_penalty) {
   const double min_ca = r.points < kPairMaxPoints ? kPairMinCaCoarse : kPairMinCa;
   const bool pair = choice == CaseTimeScheme::adaptive ||
                     (choice == CaseTimeScheme::automatic && geometry == CellGeometry::normal &&
-                     r.points <= kPairMaxPoints && capillary_number >= min_ca);
+                     r.points <= kPairMaxPoints && capillary_number >= min_ca &&
+                     hinge_penalty <= config::kErythrocyteHingePenalty);
   return pair ? CaseStepping{config::TimeScheme::adaptive, kPairTolerance}
               : CaseStepping{config::TimeScheme::rkc, kRkcTolerance};
 }

@@ -47,6 +47,21 @@ struct Resolution {
 };
 Resolution resolution_for(double D_xy_abs_tol, bool images);
 
+/// The hinge penalty of a case whose cell is drawn ([output] images), in G_s l:
+/// k = max(kImageHingePenaltyMin, kImageHingePenaltyPerCa Ca). The kinks at element edges, which
+/// pictures show as notches, fall with k at every Ca measured and grow with Ca at fixed k (on
+/// (10,6) under k = 4: 0.65 deg at Ca 1.5, 3.8 at Ca 25), as the membrane tension that folds the
+/// edges does; and the penalty's stiffness against the membrane's grows like k/Ca, so a fixed k
+/// large enough at Ca 25 moves D_xy and costs most at small Ca (k = 8 at Ca 0.6: D_xy mean
+/// +6.9e-4, 7.8 times the evaluations). So k follows Ca above a floor. Calibration and costs:
+/// docs/validation.md, "Edge kinks and the images' hinge penalty".
+inline constexpr double kImageHingePenaltyMin = 1.5;
+inline constexpr double kImageHingePenaltyPerCa = 0.3;
+/// The hinge penalty k of the case at `capillary_number` of protocol p: `[accuracy]
+/// hinge_penalty` if set, else the images' with `[output] images`, else the erythrocyte default
+/// (config::kErythrocyteHingePenalty).
+double case_hinge_penalty(const ProtocolConfig& p, double capillary_number);
+
 /// How a case is stepped: its scheme and local error tolerance.
 struct CaseStepping {
   config::TimeScheme scheme;
@@ -56,9 +71,11 @@ struct CaseStepping {
 /// `[accuracy] time_scheme`. Under "auto": the explicit 3(2) pair at 1e-5 for the normal cell on
 /// N_B <= 5 at Ca >= 0.6 and on N_B = 6 at Ca >= 1, where its stability-bound step is large
 /// enough, and Runge-Kutta-Chebyshev at 1e-4 on finer meshes, at smaller Ca and for the swollen
-/// cell, where RKC needs fewer evaluations (docs/performance.md, "Time stepping").
+/// cell, where RKC needs fewer evaluations (docs/performance.md, "Time stepping"); RKC too under a
+/// hinge penalty above the erythrocyte default (its stiffness holds the explicit pair's step).
 CaseStepping stepping_for(CaseTimeScheme choice, Resolution r, double capillary_number,
-                          CellGeometry geometry);
+                          CellGeometry geometry,
+                          double hinge_penalty = config::kErythrocyteHingePenalty);
 
 /// Where a case of a sweep stands: not run (yet), run to its end (complete), taken from an
 /// earlier invocation's finished case file (reused), stopped by a numerical failure, or

@@ -76,6 +76,7 @@ int run_protocol_command(const ProtocolOptions& opt) {
                {{"elements", r.resolution.elements},
                 {"points", r.resolution.points},
                 {"reason", r.mesh_reason}}},
+              {"hinge_penalty", instrument::case_hinge_penalty(protocol, r.c.capillary_number)},
               {"start", r.start},
               {"run_file", r.run_file},
               {"xdmf", xdmf}});

@@ -80,9 +80,12 @@ TEST(ProtocolCli, ImagesPerCaseWhenAsked) {
   const Result r = run(
       "protocol " + p.string() + " -o " + (dir / "c.h5").string() + " --t-max 0.002 --json", dir);
   ASSERT_EQ(r.code, 0) << r.err;
-  // At 0.05 a case without pictures runs on (10,4); one that is drawn on (10,8), whose element
-  // edges show less (instrument/protocol_run.cpp, resolution_for).
-  EXPECT_EQ(nlohmann::json::parse(r.out)["cases"][0]["mesh"]["points"], 8) << r.out;
+  // At 0.05 a case without pictures runs on (10,4); one that is drawn on (10,6), under the
+  // images' hinge penalty, which keeps its element edges from showing (instrument/protocol_run.hpp,
+  // case_hinge_penalty). The JSON says which penalty each case had.
+  const nlohmann::json c = nlohmann::json::parse(r.out)["cases"][0];
+  EXPECT_EQ(c["mesh"]["points"], 6) << r.out;
+  EXPECT_EQ(c["hinge_penalty"], 1.5) << r.out;
   EXPECT_GT(fs::file_size(dir / "c.h5.cases" / "case_000_xy.png"), 1000u);
   EXPECT_GT(fs::file_size(dir / "c.h5.cases" / "case_000_3d.png"), 1000u);
   fs::remove_all(dir);

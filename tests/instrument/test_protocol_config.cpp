@@ -215,6 +215,19 @@ TEST(ProtocolConfig, AnExplicitMeshIsZeroOrAnNbFrom4To16) {
   }
 }
 
+TEST(ProtocolConfig, AHingePenaltyIsANumberFrom0To100AndUnsetByDefault) {
+  EXPECT_FALSE(parse_protocol(kGood, "good.toml").accuracy.hinge_penalty.has_value());
+  const std::string set =
+      replace(kGood, "D_xy_abs_tol = 0.005", "D_xy_abs_tol = 0.005\nhinge_penalty = 0.5");
+  EXPECT_EQ(parse_protocol(set, "set.toml").accuracy.hinge_penalty, 0.5);
+  for (const std::string value : {"-1.0", "101.0", "'high'"}) {
+    const InputError e = error_of(replace(set, "hinge_penalty = 0.5", "hinge_penalty = " + value));
+    EXPECT_EQ(e.key(), "[accuracy] hinge_penalty") << value;
+    EXPECT_EQ(e.file(), "bad.toml") << value;
+    EXPECT_EQ(e.value(), value) << value;
+  }
+}
+
 TEST(ProtocolConfig, RheoscopeTableOnlyForTheRheoscope) {
   const std::string rheo = std::string(kGood) + "[rheoscope]\ncells = 50\n";
   EXPECT_EQ(error_of(rheo).key(), "rheoscope");
