@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's main job: the demo ektacytometer protocol (protocols/demo.toml: 0.95, 3 and
-# 9.49 Pa, mesh (10,4), each case run to its periodic steady state), a fit of G_s to the LoRRca
+# 9.49 Pa, mesh (10,6), each case run to its periodic steady state), a fit of G_s to the LoRRca
 # healthy curve on 0.9-3.1 Pa (inside the model's Ca span for any G_s in its admissible range)
 # with EI_max and SS½ of data and model, the curve plot, a picture of the cell at 3 Pa, and the
 # one-file report. Output goes to DIR (default: demo/); the last line printed is the report's path.
