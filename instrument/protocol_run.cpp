@@ -273,7 +273,7 @@ bool finished(const std::string& path, const config::SceneConfig& expected,
   if (h5.exists("/scene/text")) {
     const config::SceneConfig was =
         config::parse_scene(h5.read_string("/scene/text"), path + ":/scene/text");
-    // The hinge penalty changes the case's answer (by <= 1.3e-4 in D_xy at the images' k) and
+    // The hinge penalty changes the case's answer (by up to 6e-4 in D_xy at the images' k) and
     // not the shape's kind, so it is checked here and not in same_model: a seed made under
     // another penalty is a fine start.
     if (!same_model(was, expected) || was.flow.capillary_number != expected.flow.capillary_number ||
