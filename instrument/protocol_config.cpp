@@ -106,7 +106,8 @@ AccuracyConfig read_accuracy(io::TableReader r) {
            "expected 0 (the resolution rule's mesh) or an N_B in [4, " +
                std::to_string(stokes::kMaxPoints) + "]");
   a.time_scheme = r.choice("time_scheme", a.time_scheme, kCaseTimeSchemeNames);
-  if (r.has("hinge_penalty")) a.hinge_penalty = r.number("hinge_penalty", 0.0, 0.0, 100.0);
+  if (r.has("hinge_penalty"))
+    a.hinge_penalty = r.number("hinge_penalty", 0.0, 0.0, config::kMaxHingePenalty);
   r.finish();
   return a;
 }

@@ -254,8 +254,9 @@ std::string case_file(const std::string& output, int index) {
   return (fs::path(output + ".cases") / name).string();
 }
 
-/// Whether two case scenes have the same cell model and mesh (Ca aside): what a case file must
-/// share with its case to be reused, and a seed to be started from.
+/// Whether two case scenes have the same cell model and mesh (Ca aside): what a seed must share
+/// with a case to start it, and a case file with its case to be reused (finished() checks the Ca
+/// and the hinge penalty too).
 bool same_model(const config::SceneConfig& a, const config::SceneConfig& b) {
   return a.cell.shape == b.cell.shape && a.cell.C == b.cell.C &&
          a.cell.bending_modulus == b.cell.bending_modulus && a.prestress.form == b.prestress.form &&
@@ -264,8 +265,8 @@ bool same_model(const config::SceneConfig& a, const config::SceneConfig& b) {
 }
 
 /// A case file that finished ("complete") and holds its steady-state analysis. A file of the
-/// same name from another protocol (another Ca, model or mesh: same_model) is an input error:
-/// reusing it would put a wrong case into the curve.
+/// same name from another protocol (another Ca, model or mesh: same_model; or hinge penalty) is
+/// an input error: reusing it would put a wrong case into the curve.
 bool finished(const std::string& path, const config::SceneConfig& expected,
               analysis::SteadyState* st) {
   if (!fs::exists(path)) return false;
@@ -287,7 +288,9 @@ bool finished(const std::string& path, const config::SceneConfig& expected,
       };
       throw InputError(path, "/scene/text", describe(was),
                        "this case file belongs to another protocol (expected " +
-                           describe(expected) + "): remove it or choose another output");
+                           describe(expected) +
+                           "; a case's mesh and hinge penalty follow [accuracy] and [output] "
+                           "images): remove it or choose another output");
     }
   }
   if (!h5.exists("/steady/D_xy_mean") || h5.attribute("/", "status") != "complete") return false;
@@ -722,7 +725,8 @@ Resolution resolution_for(double tol, bool images) {
 double case_hinge_penalty(const ProtocolConfig& p, double capillary_number) {
   if (p.accuracy.hinge_penalty) return *p.accuracy.hinge_penalty;
   if (!p.output.images) return config::kErythrocyteHingePenalty;
-  return std::max(kImageHingePenaltyMin, kImageHingePenaltyPerCa * capillary_number);
+  return std::clamp(kImageHingePenaltyPerCa * capillary_number, kImageHingePenaltyMin,
+                    config::kMaxHingePenalty);
 }
 
 CaseStepping stepping_for(CaseTimeScheme choice, Resolution r, double capillary_number,

@@ -31,7 +31,8 @@ struct ProtocolRunOptions {
   std::vector<std::string> seeds;
   const std::atomic<bool>* interrupted = nullptr;
   /// Lines appended to every case's scene under `[numerics]` (e.g. a failure limit): for tests
-  /// and expert runs; recorded in each case file's scene text.
+  /// and expert runs; recorded in each case file's scene text. Not hinge_penalty, which the
+  /// scene already sets when it is not the default (`[accuracy] hinge_penalty`).
   std::string case_numerics;
   /// Under mpirun (more than one rank): the ranks take the chains, each on its `threads`, and
   /// every rank returns every case's result; only rank 0 writes the curve table.
@@ -48,7 +49,8 @@ struct Resolution {
 Resolution resolution_for(double D_xy_abs_tol, bool images);
 
 /// The hinge penalty of a case whose cell is drawn ([output] images), in G_s l:
-/// k = max(kImageHingePenaltyMin, kImageHingePenaltyPerCa Ca). The kinks at element edges, which
+/// k = max(kImageHingePenaltyMin, kImageHingePenaltyPerCa Ca), at most config::kMaxHingePenalty
+/// (Ca > 333). The kinks at element edges, which
 /// pictures show as notches, fall with k at every Ca measured and grow with Ca at fixed k (on
 /// (10,6) under k = 4: 0.65 deg at Ca 1.5, 3.8 at Ca 25), as the membrane tension that folds the
 /// edges does; and the penalty's stiffness against the membrane's grows like k/Ca, so a fixed k
@@ -77,8 +79,7 @@ struct CaseStepping {
 /// cell, where RKC needs fewer evaluations (docs/performance.md, "Time stepping"); RKC too under a
 /// hinge penalty above the erythrocyte default (its stiffness holds the explicit pair's step).
 CaseStepping stepping_for(CaseTimeScheme choice, Resolution r, double capillary_number,
-                          CellGeometry geometry,
-                          double hinge_penalty = config::kErythrocyteHingePenalty);
+                          CellGeometry geometry, double hinge_penalty);
 
 /// Where a case of a sweep stands: not run (yet), run to its end (complete), taken from an
 /// earlier invocation's finished case file (reused), stopped by a numerical failure, or

@@ -1,5 +1,6 @@
 #include "cli/report.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include "cli/html.hpp"
 #include "cli/plot.hpp"
 #include "core/errors.hpp"
+#include "instrument/protocol_run.hpp"
 #include "instrument/units_conversion.hpp"
 #include "io/h5file.hpp"
 
@@ -31,17 +33,30 @@ struct ReportInputs {
   Json resolved;              // /scene/resolved of the first case file on disk: the model as run
   std::string resolved_from;  // that case file
   Json fit;  // vekta fit's summary (with --data), else the model's LB parameters only
+  /// The smallest and largest hinge penalty k of the case files on disk: drawn cases carry one
+  /// that follows Ca (instrument::case_hinge_penalty).
+  double hinge_min = 0.0, hinge_max = 0.0;
 };
 
+double hinge_penalty(const Json& r) {
+  return (r.contains("numerics") ? r["numerics"] : r["solver"])["hinge_penalty"].get<double>();
+}
+
 ReportInputs read_inputs(const ReportOptions& opt) {
-  ReportInputs in{read_curve_file(opt.curve_path), Json::object(), "", Json::object()};
-  for (const CurveCase& c : in.curve.cases)
-    if (fs::exists(c.run_file)) {
-      const io::H5File h5(c.run_file, io::H5File::Mode::read_only);
-      in.resolved = Json::parse(h5.read_string("/scene/resolved"));
+  ReportInputs in{read_curve_file(opt.curve_path), Json::object(), "", Json::object(), 0.0, 0.0};
+  for (const CurveCase& c : in.curve.cases) {
+    if (!fs::exists(c.run_file)) continue;
+    const io::H5File h5(c.run_file, io::H5File::Mode::read_only);
+    const Json resolved = Json::parse(h5.read_string("/scene/resolved"));
+    const double k = hinge_penalty(resolved);
+    if (in.resolved_from.empty()) {
+      in.resolved = resolved;
       in.resolved_from = c.run_file;
-      break;
+      in.hinge_min = in.hinge_max = k;
     }
+    in.hinge_min = std::min(in.hinge_min, k);
+    in.hinge_max = std::max(in.hinge_max, k);
+  }
   if (in.resolved_from.empty())
     throw InputError(opt.curve_path, "cases", opt.curve_path + ".cases/",
                      "no case file of the curve is on disk");
@@ -88,12 +103,18 @@ std::string protocol_section(const CurveFile& curve) {
 }
 
 /// [numerics] hinge_penalty of a resolved scene (in [solver] in files written before [numerics]).
-double hinge_penalty(const Json& r) {
-  return (r.contains("numerics") ? r["numerics"] : r["solver"])["hinge_penalty"].get<double>();
-}
 
 /// [numerics] hinge_reference of a resolved scene: "rest" or "flat" ("flat" in files written
 /// before the key existed).
+/// k of the cases with its unit: one number, or its range over the cases and how drawn cases
+/// set it.
+std::string hinge_text(const ReportInputs& in) {
+  if (in.hinge_min == in.hinge_max) return number(in.hinge_min) + " G_s l";
+  return number(in.hinge_min) + "–" + number(in.hinge_max) +
+         " G_s l (by case; drawn cases carry k = max(" + number(instrument::kImageHingePenaltyMin) +
+         ", " + number(instrument::kImageHingePenaltyPerCa) + " Ca))";
+}
+
 std::string hinge_reference(const Json& r) {
   return (r.contains("numerics") ? r["numerics"] : r["solver"]).value("hinge_reference", "flat");
 }
@@ -124,8 +145,8 @@ std::string assumptions(const ReportInputs& in) {
           ", with <b>no membrane viscosity</b> and "
           "<b>no bending stiffness</b>: it resists only in-plane shear and area change. (The "
           "penalty k = " +
-          number(hinge_penalty(r)) +
-          " G_s l on normal jumps across element edges keeps "
+          hinge_text(in) +
+          " on normal jumps across element edges keeps "
           "the discretised membrane from folding along them; it vanishes on " +
           (hinge_reference(r) == "rest"
                ? std::string("the rest shape (it is measured from the rest shape's own jumps)")
@@ -165,8 +186,7 @@ std::string model_section(const ReportInputs& in) {
       {"prestress", escape(r["prestress"]["mode"].get<std::string>()) + ", area control " +
                         escape(r["prestress"]["controller"].get<std::string>()) + ", form " +
                         escape(prestress_form(r))},
-      {"edge penalty k",
-       number(hinge_penalty(r)) + " G_s l, from the " + escape(hinge_reference(r)) + " edge"},
+      {"edge penalty k", hinge_text(in) + ", from the " + escape(hinge_reference(r)) + " edge"},
       {"time stepping", escape(r["time"]["scheme"].get<std::string>()) + ", tolerance " +
                             number(r["time"]["tolerance"].get<double>())},
       {"steady state",

@@ -143,7 +143,7 @@ NumericsConfig read_numerics(io::TableReader r, geometry::ShapeKind shape) {
   n.smoothing = r.boolean("smoothing", n.smoothing);
   // The C0 hinge penalty on normal jumps across element edges (mechanics/membrane.hpp).
   if (geometry::is_erythrocyte(shape)) n.hinge_penalty = kErythrocyteHingePenalty;
-  n.hinge_penalty = r.number("hinge_penalty", n.hinge_penalty, 0.0, 100.0);
+  n.hinge_penalty = r.number("hinge_penalty", n.hinge_penalty, 0.0, kMaxHingePenalty);
   n.hinge_from_rest = r.choice("hinge_reference", n.hinge_from_rest, kHingeReferenceNames);
   if (geometry::is_erythrocyte(shape)) n.volume_correction = true;
   n.volume_correction = r.boolean("volume_correction", n.volume_correction);

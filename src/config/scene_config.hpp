@@ -141,6 +141,8 @@ struct TimeConfig {
 /// (docs/validation.md §E). k = 0.05 bounds the kinks at a cost in D_xy below 4e-4 (§E); it does
 /// not remove them (14-24° at the steady state on (10,8): docs/validation.md, "Resolution").
 inline constexpr double kErythrocyteHingePenalty = 0.05;
+/// The largest [numerics] hinge_penalty a scene accepts (G_s l).
+inline constexpr double kMaxHingePenalty = 100.0;
 
 /// Mirror symmetry of the BIE (stokes/symmetry.hpp): "auto" reduces the solve to the
 /// representatives of the scene's symmetry where the symmetric state is the stable one.

@@ -92,8 +92,35 @@ TEST_F(ReportCli, OneSelfContainedPageWithEveryImageAndEveryNumber) {
        {"no membrane viscosity", "no bending stiffness", "viscosity ratio λ = 0.1",
         "Ca = l σ / G_s with l = a_eq = 2.822 µm",
         // the settings the cases ran with: the section test, the area constraint
-        "at successive maxima of L repeats within", "area control constraint"})
+        "at successive maxima of L repeats within", "area control constraint",
+        // the hinge penalty the cases ran with: the erythrocyte default, one number
+        "penalty k = 0.05 G_s l on normal jumps"})
     EXPECT_NE(page.find(phrase), std::string::npos) << phrase;
+}
+
+TEST(ReportCliDrawn, GivesTheHingePenaltyOfDrawnCasesAsTheirRange) {
+  // Drawn cases carry k = max(1.5, 0.3 Ca) (instrument/protocol_run.hpp): 1.5 at Ca 0.615 and
+  // 1.857 at Ca 6.19; the report states the range and the rule, not the first case's k.
+  const fs::path dir =
+      fs::temp_directory_path() / ("vekta_report_drawn_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  ::setenv("OMP_NUM_THREADS", "1", 1);
+  std::ofstream(dir / "d.toml") << "[protocol]\nname = \"drawn\"\n[sweep]\n"
+                                   "shear_stress_Pa = [0.53, 5.33]\n[accuracy]\nD_xy_abs_tol = "
+                                   "0.05\n[output]\nimages = true\n";
+  const fs::path curve = dir / "d.h5";
+  const Result r = run("protocol " + (dir / "d.toml").string() + " -o " + curve.string() +
+                           " --t-max 0.002 --threads 1 --quiet",
+                       dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Result rep = run("report " + curve.string() + " -o " + (dir / "d.html").string(), dir);
+  ASSERT_EQ(rep.code, 0) << rep.err;
+  std::ifstream in(dir / "d.html");
+  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(page.find("penalty k = 1.5–1.857 G_s l (by case; drawn cases carry k = max(1.5, 0.3 "
+                      "Ca)) on normal jumps"),
+            std::string::npos);
+  fs::remove_all(dir);
 }
 
 TEST_F(ReportCli, WithoutDataAndOnBadInput) {

@@ -220,6 +220,12 @@ TEST(ProtocolConfig, AHingePenaltyIsANumberFrom0To100AndUnsetByDefault) {
   const std::string set =
       replace(kGood, "D_xy_abs_tol = 0.005", "D_xy_abs_tol = 0.005\nhinge_penalty = 0.5");
   EXPECT_EQ(parse_protocol(set, "set.toml").accuracy.hinge_penalty, 0.5);
+  for (const double bound : {0.0, 100.0})  // off, and the scene's largest
+    EXPECT_EQ(parse_protocol(
+                  replace(set, "hinge_penalty = 0.5", "hinge_penalty = " + std::to_string(bound)),
+                  "set.toml")
+                  .accuracy.hinge_penalty,
+              bound);
   for (const std::string value : {"-1.0", "101.0", "'high'"}) {
     const InputError e = error_of(replace(set, "hinge_penalty = 0.5", "hinge_penalty = " + value));
     EXPECT_EQ(e.key(), "[accuracy] hinge_penalty") << value;

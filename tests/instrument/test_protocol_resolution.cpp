@@ -58,6 +58,7 @@ TEST(ProtocolResolution, ADrawnCaseCarriesTheImagesHingePenaltyAndIsSteppedByRkc
   EXPECT_EQ(k(drawn, 0.35), 1.5);
   EXPECT_EQ(k(drawn, 5.0), 1.5);
   EXPECT_DOUBLE_EQ(k(drawn, 25.0), 7.5);
+  EXPECT_EQ(k(drawn, 1000.0), config::kMaxHingePenalty);  // what a scene accepts
   // [accuracy] hinge_penalty wins, drawn or not.
   const std::string set = "hinge_penalty = 0.5\n";
   EXPECT_EQ(k(base + set, 25.0), 0.5);
@@ -105,7 +106,20 @@ TEST(ProtocolResolution, ADrawnCaseCarriesTheImagesHingePenaltyAndIsSteppedByRkc
     ADD_FAILURE() << "a case file under another hinge penalty was reused";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("hinge penalty 1.5"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("hinge penalty 0.05)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("hinge penalty 0.05;"), std::string::npos) << e.what();
+  }
+  // A hand-set k reaches the scene and the stepping (a new output: another penalty).
+  o.output_path = (dir / "set.h5").string();
+  const std::vector<instrument::CaseResult> hand =
+      instrument::run_protocol(instrument::parse_protocol(base + set, "p.toml"), o);
+  ASSERT_EQ(hand.size(), 1u);
+  {
+    const io::H5File h5(hand[0].run_file, io::H5File::Mode::read_only);
+    const config::SceneConfig scene =
+        config::parse_scene(h5.read_string("/scene/text"), hand[0].run_file);
+    EXPECT_EQ(scene.numerics.hinge_penalty, 0.5);
+    EXPECT_EQ(scene.mesh.points, 4);  // not drawn: the rule's (10,4)
+    EXPECT_EQ(scene.time.scheme, config::TimeScheme::rkc);
   }
   fs::remove_all(dir);
 }

@@ -60,7 +60,7 @@ TEST(ProtocolStepping, AutoStepsWithThePairOnlyOnCoarseMeshesAtLargerCa) {
   using instrument::CellGeometry;
   using vekta::config::TimeScheme;
   const auto step = [](CaseTimeScheme choice, int points, double Ca, CellGeometry g) {
-    return instrument::stepping_for(choice, {10, points}, Ca, g);
+    return instrument::stepping_for(choice, {10, points}, Ca, g, config::kErythrocyteHingePenalty);
   };
   const auto pair = [&](int points, double Ca) {
     const instrument::CaseStepping s =
