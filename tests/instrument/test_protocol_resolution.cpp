@@ -18,6 +18,26 @@
 using namespace vekta;
 namespace fs = std::filesystem;
 
+namespace {
+
+/// Options of a one-thread, quiet run of a few steps (t = 0.002) into `curve`.
+instrument::ProtocolRunOptions short_run(const fs::path& curve) {
+  instrument::ProtocolRunOptions o;
+  o.output_path = curve.string();
+  o.threads = 1;
+  o.quiet = true;
+  o.t_max = 0.002;
+  return o;
+}
+
+/// The scene a case ran, as its file records it.
+config::SceneConfig scene_of(const instrument::CaseResult& r) {
+  const io::H5File h5(r.run_file, io::H5File::Mode::read_only);
+  return config::parse_scene(h5.read_string("/scene/text"), r.run_file);
+}
+
+}  // namespace
+
 TEST(ProtocolResolution, EachToleranceGetsTheCheapestMeshWhoseEstimatedErrorIsWithinIt) {
   const auto points = [](double tol, bool images = false) {
     const instrument::Resolution r = instrument::resolution_for(tol, images);
@@ -82,24 +102,15 @@ TEST(ProtocolResolution, ADrawnCaseCarriesTheImagesHingePenaltyAndIsSteppedByRkc
   const fs::path dir = fs::temp_directory_path() / ("vekta_images_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  instrument::ProtocolRunOptions o;
-  o.output_path = (dir / "curve.h5").string();
-  o.threads = 1;
-  o.quiet = true;
-  o.t_max = 0.002;
+  instrument::ProtocolRunOptions o = short_run(dir / "curve.h5");
   const std::vector<instrument::CaseResult> rs =
       instrument::run_protocol(instrument::parse_protocol(drawn, "p.toml"), o);
   ASSERT_EQ(rs.size(), 1u);
   EXPECT_EQ(rs[0].resolution.points, 6);
   EXPECT_NE(rs[0].mesh_reason.find("raised to (10,6) for the case images"), std::string::npos)
       << rs[0].mesh_reason;
-  {
-    const io::H5File h5(rs[0].run_file, io::H5File::Mode::read_only);
-    const config::SceneConfig scene =
-        config::parse_scene(h5.read_string("/scene/text"), rs[0].run_file);
-    EXPECT_EQ(scene.numerics.hinge_penalty, instrument::kImageHingePenaltyMin);  // Ca 1.96
-    EXPECT_EQ(scene.time.scheme, config::TimeScheme::rkc);
-  }
+  EXPECT_EQ(scene_of(rs[0]).numerics.hinge_penalty, instrument::kImageHingePenaltyMin);  // Ca 1.96
+  EXPECT_EQ(scene_of(rs[0]).time.scheme, config::TimeScheme::rkc);
   const std::string undrawn_on_6 = "[sweep]\nshear_stress_Pa = [1.69]\n[accuracy]\npoints = 6\n";
   try {
     instrument::run_protocol(instrument::parse_protocol(undrawn_on_6, "p.toml"), o);
@@ -113,14 +124,10 @@ TEST(ProtocolResolution, ADrawnCaseCarriesTheImagesHingePenaltyAndIsSteppedByRkc
   const std::vector<instrument::CaseResult> hand =
       instrument::run_protocol(instrument::parse_protocol(base + set, "p.toml"), o);
   ASSERT_EQ(hand.size(), 1u);
-  {
-    const io::H5File h5(hand[0].run_file, io::H5File::Mode::read_only);
-    const config::SceneConfig scene =
-        config::parse_scene(h5.read_string("/scene/text"), hand[0].run_file);
-    EXPECT_EQ(scene.numerics.hinge_penalty, 0.5);
-    EXPECT_EQ(scene.mesh.points, 4);  // not drawn: the rule's (10,4)
-    EXPECT_EQ(scene.time.scheme, config::TimeScheme::rkc);
-  }
+  const config::SceneConfig scene = scene_of(hand[0]);
+  EXPECT_EQ(scene.numerics.hinge_penalty, 0.5);
+  EXPECT_EQ(scene.mesh.points, 4);  // not drawn: the rule's (10,4)
+  EXPECT_EQ(scene.time.scheme, config::TimeScheme::rkc);
   fs::remove_all(dir);
 }
 
@@ -132,11 +139,7 @@ TEST(ProtocolResolution, AccuracyPointsOverridesTheRuleAndTheCaseSaysWhy) {
   // At 0.05 the rule gives (10,4); points = 5 puts the case on (10,5).
   const std::string text =
       "[sweep]\nshear_stress_Pa = [1.69]\n[accuracy]\nD_xy_abs_tol = 0.05\npoints = 5\n";
-  instrument::ProtocolRunOptions o;
-  o.output_path = (dir / "curve.h5").string();
-  o.threads = 1;
-  o.quiet = true;
-  o.t_max = 0.002;
+  const instrument::ProtocolRunOptions o = short_run(dir / "curve.h5");
   const std::vector<instrument::CaseResult> rs =
       instrument::run_protocol(instrument::parse_protocol(text, "p.toml"), o);
   ASSERT_EQ(rs.size(), 1u);
