@@ -6,6 +6,14 @@
 
 namespace vekta::cli {
 
+/// Whether this build draws (VEKTA_BUILD_RENDER): without it a protocol that asks for images is
+/// refused before its cases run, not after.
+#ifdef VEKTA_HAVE_RENDER
+inline constexpr bool kHaveRenderer = true;
+#else
+inline constexpr bool kHaveRenderer = false;
+#endif
+
 /// The time of the largest /timeseries/D_xy at or after t_start (units of 1/G).
 double time_of_max_D_xy(const std::string& run_file, double t_start);
 

@@ -36,6 +36,9 @@ int exit_after_error(int code) {
 
 int run_protocol_command(const ProtocolOptions& opt) {
   const instrument::ProtocolConfig protocol = instrument::load_protocol(opt.protocol_path);
+  if (protocol.output.images && !kHaveRenderer)
+    throw InputError(opt.protocol_path, "[output] images", "true",
+                     "this build has no renderer (VEKTA_BUILD_RENDER=OFF): set images = false");
   // Under mpirun every rank runs this; rank 0 alone writes the curve, the XDMF and the images
   // and prints, and every rank returns the same exit code (each has every case's result).
   std::optional<instrument::mpi::Session> mpi;
