@@ -38,6 +38,7 @@ struct ReportInputs {
   double hinge_min = 0.0, hinge_max = 0.0;
 };
 
+/// [numerics] hinge_penalty of a resolved scene (in [solver] in files written before [numerics]).
 double hinge_penalty(const Json& r) {
   return (r.contains("numerics") ? r["numerics"] : r["solver"])["hinge_penalty"].get<double>();
 }
@@ -102,10 +103,6 @@ std::string protocol_section(const CurveFile& curve) {
          element("pre", escape(p.text), "class=\"protocol\"") + "\n";
 }
 
-/// [numerics] hinge_penalty of a resolved scene (in [solver] in files written before [numerics]).
-
-/// [numerics] hinge_reference of a resolved scene: "rest" or "flat" ("flat" in files written
-/// before the key existed).
 /// k of the cases with its unit: one number, or its range over the cases and how drawn cases
 /// set it.
 std::string hinge_text(const ReportInputs& in) {
@@ -115,6 +112,8 @@ std::string hinge_text(const ReportInputs& in) {
          ", " + number(instrument::kImageHingePenaltyPerCa) + " Ca))";
 }
 
+/// [numerics] hinge_reference of a resolved scene: "rest" or "flat" ("flat" in files written
+/// before the key existed).
 std::string hinge_reference(const Json& r) {
   return (r.contains("numerics") ? r["numerics"] : r["solver"]).value("hinge_reference", "flat");
 }
