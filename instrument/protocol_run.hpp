@@ -55,8 +55,8 @@ Resolution resolution_for(double D_xy_abs_tol, bool images);
 /// Ca 25), as the membrane tension that folds the edges does; and the penalty's stiffness
 /// against the membrane's grows like k/Ca, so a fixed k large enough at Ca 25 costs most at
 /// small Ca (k = 8 at Ca 0.6: 7.8 times the evaluations, against 3.5 at k = 1.5). So k follows
-/// Ca above a floor. Under it the largest kink over the steady period on (10,6) is 1.2-2.4 deg at
-/// Ca 0.35-25 (18-35 under the default), and D_xy mean moves by <= 2.2e-4 at Ca 1.5-25 (5-6e-4
+/// Ca above a floor. Under it the largest kink over the steady period on (10,6) is 1.2-2.7 deg at
+/// Ca 0.35-34.8 (18-41 under the default), and D_xy mean moves by <= 2.5e-4 at Ca 1.5-34.8 (5-6e-4
 /// at Ca 0.35 and 0.6; at 0.6 towards the finer mesh's value), at 1.8-3.5 times the
 /// evaluations. Calibration: docs/validation.md, "Edge kinks and the images' hinge penalty".
 inline constexpr double kImageHingePenaltyMin = 1.5;
