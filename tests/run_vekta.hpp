@@ -14,6 +14,14 @@ struct RunResult {
   std::string out, err;
 };
 
+/// The whole text of the file at `path` ("" if it cannot be read).
+inline std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 /// `vekta ARGS` with stdout/stderr captured in files under `dir` and no standard input;
 /// `launcher` (e.g. an mpirun command line) goes before the binary.
 inline RunResult run_vekta(const std::string& args, const std::filesystem::path& dir,
@@ -22,13 +30,7 @@ inline RunResult run_vekta(const std::string& args, const std::filesystem::path&
   const int st = std::system((launcher + std::string(VEKTA_BINARY) + " " + args + " >" +
                               out.string() + " 2>" + err.string() + " </dev/null")
                                  .c_str());
-  auto slurp = [](const std::filesystem::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out), slurp(err)};
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, read_text(out), read_text(err)};
 }
 
 /// Whether `path` starts with the PNG signature and holds more than `min_bytes` (a plot with

@@ -139,7 +139,8 @@ struct TimeConfig {
 /// at element edges and the model has no bending stiffness, so the compressed membrane of a cell
 /// in shear (tau_min down to -0.5 G_s) kinks there without it, until GMRES stalls
 /// (docs/validation.md §E). k = 0.05 bounds the kinks at a cost in D_xy below 4e-4 (§E); it does
-/// not remove them (14-24° at the steady state on (10,8): docs/validation.md, "Resolution").
+/// not remove them (14-24° at the steady state on (10,8): docs/validation.md, "Resolution");
+/// protocol cases that are drawn carry a larger one (instrument::case_hinge_penalty).
 inline constexpr double kErythrocyteHingePenalty = 0.05;
 /// The largest [numerics] hinge_penalty a scene accepts (G_s l).
 inline constexpr double kMaxHingePenalty = 100.0;

@@ -21,6 +21,18 @@ Result run(const std::string& args, const fs::path& dir) {
   return vekta::testing::run_vekta(args, dir);
 }
 
+/// Creates `dir`, keeps OpenMP to one thread (ctest runs tests side by side), and runs the protocol
+/// `toml` there to t = t_max into `curve` (quiet).
+Result run_protocol_in(const fs::path& dir, const std::string& toml, const fs::path& curve,
+                       double t_max) {
+  fs::create_directories(dir);
+  ::setenv("OMP_NUM_THREADS", "1", 1);
+  std::ofstream(dir / "p.toml") << toml;
+  return run("protocol " + (dir / "p.toml").string() + " -o " + curve.string() + " --t-max " +
+                 std::to_string(t_max) + " --threads 1 --quiet",
+             dir);
+}
+
 const std::string kLorrca =
     std::string(VEKTA_SOURCE_DIR) + "/data/published/lorrca_healthy_blank_2024.csv";
 
@@ -86,8 +98,7 @@ TEST_F(ReportCli, OneSelfContainedPageWithEveryImageAndEveryNumber) {
   EXPECT_GT(c["numbers_checked"].get<int>(), 100);
   EXPECT_EQ(c["missing"].size(), 0u) << c["missing"];
   // The assumptions are stated.
-  std::ifstream in(dir_ / "report.html");
-  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string page = vekta::testing::read_text(dir_ / "report.html");
   for (const char* phrase :
        {"no membrane viscosity", "no bending stiffness", "viscosity ratio λ = 0.1",
         "Ca = l σ / G_s with l = a_eq = 2.822 µm",
@@ -103,20 +114,16 @@ TEST(ReportCliDrawn, GivesTheHingePenaltyOfDrawnCasesAsTheirRange) {
   // 1.857 at Ca 6.19; the report states the range and the rule, not the first case's k.
   const fs::path dir =
       fs::temp_directory_path() / ("vekta_report_drawn_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  ::setenv("OMP_NUM_THREADS", "1", 1);
-  std::ofstream(dir / "d.toml") << "[protocol]\nname = \"drawn\"\n[sweep]\n"
-                                   "shear_stress_Pa = [0.53, 5.33]\n[accuracy]\nD_xy_abs_tol = "
-                                   "0.05\n[output]\nimages = true\n";
   const fs::path curve = dir / "d.h5";
-  const Result r = run("protocol " + (dir / "d.toml").string() + " -o " + curve.string() +
-                           " --t-max 0.002 --threads 1 --quiet",
-                       dir);
+  const Result r = run_protocol_in(dir,
+                                   "[protocol]\nname = \"drawn\"\n[sweep]\nshear_stress_Pa = "
+                                   "[0.53, 5.33]\n[accuracy]\nD_xy_abs_tol = 0.05\n[output]\n"
+                                   "images = true\n",
+                                   curve, 0.002);
   ASSERT_EQ(r.code, 0) << r.err;
   const Result rep = run("report " + curve.string() + " -o " + (dir / "d.html").string(), dir);
   ASSERT_EQ(rep.code, 0) << rep.err;
-  std::ifstream in(dir / "d.html");
-  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string page = vekta::testing::read_text(dir / "d.html");
   EXPECT_NE(page.find("penalty k = 1.5–1.857 G_s l (by case; drawn cases carry k = max(1.5, 0.3 "
                       "Ca)) on normal jumps"),
             std::string::npos);
@@ -127,8 +134,7 @@ TEST_F(ReportCli, WithoutDataAndOnBadInput) {
   const Result r =
       run("report " + curve().string() + " -o " + (dir_ / "model.html").string(), dir_);
   ASSERT_EQ(r.code, 0) << r.err;
-  std::ifstream in(dir_ / "model.html");
-  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string page = vekta::testing::read_text(dir_ / "model.html");
   EXPECT_NE(page.find("no fit"), std::string::npos);
   EXPECT_NE(page.find("D_xy mean"), std::string::npos);  // the model's own EI_max and SS½
   const Result not_curve =
@@ -145,16 +151,12 @@ TEST_F(ReportCli, WithoutDataAndOnBadInput) {
 TEST(ReportCliRheoscope, DrawsThePopulationBesideTheCurve) {
   const fs::path dir =
       fs::temp_directory_path() / ("vekta_report_rheo_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  ::setenv("OMP_NUM_THREADS", "1", 1);
-  std::ofstream(dir / "r.toml")
-      << "[protocol]\nname = \"rheo_report\"\ninstrument = \"rheoscope\"\n"
-         "[sweep]\nshear_stress_Pa = [3.0]\n[accuracy]\nD_xy_abs_tol = 0.05\n"
-         "[rheoscope]\ncells = 40\n";
   const fs::path curve = dir / "r.h5";
-  const Result r = run("protocol " + (dir / "r.toml").string() + " -o " + curve.string() +
-                           " --t-max 0.3 --threads 1 --quiet",
-                       dir);
+  const Result r = run_protocol_in(dir,
+                                   "[protocol]\nname = \"rheo_report\"\ninstrument = "
+                                   "\"rheoscope\"\n[sweep]\nshear_stress_Pa = [3.0]\n"
+                                   "[accuracy]\nD_xy_abs_tol = 0.05\n[rheoscope]\ncells = 40\n",
+                                   curve, 0.3);
   ASSERT_EQ(r.code, 0) << r.err;
   {  // as if converged, so that the curve section draws (the reading itself stays flagged)
     vekta::io::H5File h5(curve.string(), vekta::io::H5File::Mode::read_write);
@@ -163,8 +165,7 @@ TEST(ReportCliRheoscope, DrawsThePopulationBesideTheCurve) {
   }
   const Result rep = run("report " + curve.string() + " -o " + (dir / "r.html").string(), dir);
   ASSERT_EQ(rep.code, 0) << rep.err;
-  std::ifstream in(dir / "r.html");
-  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string page = vekta::testing::read_text(dir / "r.html");
   EXPECT_NE(page.find("alt=\"rheoscope D_xy distribution\""), std::string::npos);
   size_t images = 0;
   for (size_t at = page.find("data:image/png"); at != std::string::npos;
